@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.25)
+project(svo VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
+endif()
+
+option(SVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SVO_WERROR "Treat warnings as errors" OFF)
+option(SVO_BUILD_TESTS "Build the Catch2 test suite" ON)
+
+include(cmake/Warnings.cmake)
+include(cmake/Glad.cmake)
+include(cmake/Embed.cmake)
+
+find_package(glm REQUIRED)
+find_package(glfw3 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(Threads REQUIRED)
+find_library(EGL_LIBRARY NAMES EGL REQUIRED)
+find_library(STB_LIBRARY NAMES stb REQUIRED)
+find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+
+# Shaders are read at run time from the source tree (hot reload later), and also
+# embedded so an installed binary works without the tree.
+set(SVO_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+set(SVO_SHARED_SCENES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/scenes")
+
+# The embedded default scene (scenes/cornell-box.json) is compiled into the library.
+svo_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/scenes/cornell-box.json
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp svo_default_scene_json)
+
+file(GLOB SVO_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/voxelize/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
+
+add_library(svo_core STATIC ${SVO_CORE_SOURCES}
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp)
+target_include_directories(svo_core PUBLIC
+  ${CMAKE_CURRENT_SOURCE_DIR}/src
+  ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
+target_include_directories(svo_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_compile_definitions(svo_core PUBLIC
+  SVO_SHADER_DIR="${SVO_SHADER_DIR}"
+  SVO_SHARED_SCENES_DIR="${SVO_SHARED_SCENES_DIR}"
+  GLM_FORCE_XYZW_ONLY)
+target_link_libraries(svo_core
+  PUBLIC glad_gl glm::glm Threads::Threads
+  PRIVATE glfw ${EGL_LIBRARY} nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
+          TinyGLTF::TinyGLTF ${STB_LIBRARY})
+svo_set_warnings(svo_core)
+
+add_executable(svo src/app/main.cpp src/app/VoxelImage.cpp)
+target_link_libraries(svo PRIVATE svo_core CLI11::CLI11)
+target_include_directories(svo SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(svo PRIVATE ${STB_LIBRARY})
+svo_set_warnings(svo)
+
+if(SVO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,43 @@
+// Lets the headers in shaders/shared compile both as C++ (host side) and as GLSL 4.50.
+// Write shared code in the common subset: vecN/uvecN types, float literals with an `f`
+// suffix, no references, no bool members in GPU structs, and SVO_INLINE before functions.
+#ifndef SVO_SHARED_COMMON_H
+#define SVO_SHARED_COMMON_H
+
+#ifdef __cplusplus
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <glm/gtc/packing.hpp>
+#define SVO_INLINE inline
+#define SVO_NAMESPACE_BEGIN namespace svo::shared {
+#define SVO_NAMESPACE_END }
+SVO_NAMESPACE_BEGIN
+using uint = std::uint32_t;
+using glm::abs;
+using glm::clamp;
+using glm::cross;
+using glm::dot;
+using glm::exp2;
+using glm::floor;
+using glm::ivec3;
+using glm::log2;
+using glm::max;
+using glm::min;
+using glm::packSnorm4x8;
+using glm::packUnorm4x8;
+using glm::unpackSnorm4x8;
+using glm::unpackUnorm4x8;
+using glm::uvec2;
+using glm::uvec3;
+using glm::uvec4;
+using glm::vec2;
+using glm::vec3;
+using glm::vec4;
+SVO_NAMESPACE_END
+#else
+#define SVO_INLINE
+#define SVO_NAMESPACE_BEGIN
+#define SVO_NAMESPACE_END
+#endif
+
+#endif

@@ -1,0 +1,101 @@
+// Triangle/voxel overlap after Schwarz & Seidel 2010 ("Fast parallel surface and solid
+// voxelization on GPUs", sec. 3), in grid space where a voxel p is the box [p, p + 1].
+// One implementation, compiled both by the CPU reference voxelizer and by the GPU
+// voxelization fragment shader, so that both sides make the same decision per voxel.
+//
+// SVO_MODE_CONSERVATIVE: the 26-separating (conservative) set: every voxel whose closed box
+//   touches the triangle.
+// SVO_MODE_THIN: the 6-separating set: the triangle's plane meets the voxel's inner diamond
+//   and every 2D projection of the triangle meets the projected diamond.
+//
+// `lo` and `size` describe the box tested for voxel p: [p + lo, p + lo + size]. The normal
+// test uses lo = 0, size = 1; the tolerance checks of the tests grow or shrink it.
+#ifndef SVO_TRI_BOX_OVERLAP_H
+#define SVO_TRI_BOX_OVERLAP_H
+#include "shared/common.h"
+
+#define SVO_MODE_CONSERVATIVE 0u
+#define SVO_MODE_THIN 1u
+
+SVO_NAMESPACE_BEGIN
+
+struct TriBoxSetup {
+  vec3 n;            // plane normal, unnormalised: cross(e0, e1)
+  float planeA;      // conservative: the two critical-point offsets; thin: offset, limit
+  float planeB;
+  vec2 nXY[3];       // edge normals and offsets in the xy, yz and zx projections
+  float dXY[3];
+  vec2 nYZ[3];
+  float dYZ[3];
+  vec2 nZX[3];
+  float dZX[3];
+  uint mode;
+};
+
+// Offset of one 2D edge function: conservative uses the box corner that is most inside,
+// thin uses the projected diamond of the voxel.
+SVO_INLINE float svoEdgeOffset(vec2 nE, vec2 vE, float size, uint mode) {
+  if (mode == SVO_MODE_CONSERVATIVE) {
+    return -dot(nE, vE) + max(0.0f, size * nE.x) + max(0.0f, size * nE.y);
+  }
+  float h = 0.5f * size;
+  return -dot(nE, vE) + dot(nE, vec2(h, h)) + h * max(abs(nE.x), abs(nE.y));
+}
+
+SVO_INLINE TriBoxSetup svoTriBoxSetup(vec3 a, vec3 b, vec3 c, float lo, float size, uint mode) {
+  TriBoxSetup s;
+  vec3 v[3];
+  v[0] = a - vec3(lo);
+  v[1] = b - vec3(lo);
+  v[2] = c - vec3(lo);
+  vec3 e[3];
+  e[0] = v[1] - v[0];
+  e[1] = v[2] - v[1];
+  e[2] = v[0] - v[2];
+  s.n = cross(e[0], e[1]);
+  s.mode = mode;
+  if (mode == SVO_MODE_CONSERVATIVE) {
+    vec3 crit = vec3(s.n.x > 0.0f ? size : 0.0f, s.n.y > 0.0f ? size : 0.0f,
+                     s.n.z > 0.0f ? size : 0.0f);
+    s.planeA = dot(s.n, crit - v[0]);
+    s.planeB = dot(s.n, vec3(size) - crit - v[0]);
+  } else {
+    float h = 0.5f * size;
+    s.planeA = dot(s.n, vec3(h) - v[0]);
+    s.planeB = h * max(abs(s.n.x), max(abs(s.n.y), abs(s.n.z)));
+  }
+  float sxy = s.n.z >= 0.0f ? 1.0f : -1.0f;
+  float syz = s.n.x >= 0.0f ? 1.0f : -1.0f;
+  float szx = s.n.y >= 0.0f ? 1.0f : -1.0f;
+  for (int i = 0; i < 3; ++i) {
+    s.nXY[i] = vec2(-e[i].y, e[i].x) * sxy;
+    s.dXY[i] = svoEdgeOffset(s.nXY[i], vec2(v[i].x, v[i].y), size, mode);
+    s.nYZ[i] = vec2(-e[i].z, e[i].y) * syz;
+    s.dYZ[i] = svoEdgeOffset(s.nYZ[i], vec2(v[i].y, v[i].z), size, mode);
+    s.nZX[i] = vec2(-e[i].x, e[i].z) * szx;
+    s.dZX[i] = svoEdgeOffset(s.nZX[i], vec2(v[i].z, v[i].x), size, mode);
+  }
+  return s;
+}
+
+// p: integer voxel coordinates as floats (the box's minimum corner before `lo`).
+SVO_INLINE uint svoTriBoxOverlap(TriBoxSetup s, vec3 p) {
+  float np = dot(s.n, p);
+  if (s.mode == SVO_MODE_CONSERVATIVE) {
+    float a = np + s.planeA;
+    float b = np + s.planeB;
+    if (min(a, b) > 0.0f || max(a, b) < 0.0f) return 0u;
+  } else {
+    if (abs(np + s.planeA) > s.planeB) return 0u;
+  }
+  for (int i = 0; i < 3; ++i) {
+    if (dot(s.nXY[i], vec2(p.x, p.y)) + s.dXY[i] < 0.0f) return 0u;
+    if (dot(s.nYZ[i], vec2(p.y, p.z)) + s.dYZ[i] < 0.0f) return 0u;
+    if (dot(s.nZX[i], vec2(p.z, p.x)) + s.dZX[i] < 0.0f) return 0u;
+  }
+  return 1u;
+}
+
+SVO_NAMESPACE_END
+
+#endif

@@ -1,0 +1,18 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+file(GLOB SVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(svo_tests ${SVO_TEST_SOURCES})
+target_link_libraries(svo_tests PRIVATE svo_core Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_include_directories(svo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(svo_tests PRIVATE
+  SVO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  SVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+svo_set_warnings(svo_tests)
+
+# One ctest entry per Catch2 test case, labelled by the tag that says what it needs:
+# [cpu] needs no GL, [gl] needs an OpenGL 4.5 context (llvmpipe is enough).
+catch_discover_tests(svo_tests TEST_SPEC "[cpu]" TEST_PREFIX "cpu: "
+  PROPERTIES LABELS cpu TIMEOUT 600)
+catch_discover_tests(svo_tests TEST_SPEC "[gl]" TEST_PREFIX "gl: "
+  PROPERTIES LABELS gl TIMEOUT 900)
