@@ -59,8 +59,9 @@ target_link_libraries(svo_core
           TinyGLTF::TinyGLTF ${STB_LIBRARY})
 svo_set_warnings(svo_core)
 
-add_executable(svo src/app/main.cpp src/app/VoxelImage.cpp)
-target_link_libraries(svo PRIVATE svo_core CLI11::CLI11)
+file(GLOB SVO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)
+add_executable(svo ${SVO_APP_SOURCES})
+target_link_libraries(svo PRIVATE svo_core CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_include_directories(svo SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(svo PRIVATE ${STB_LIBRARY})
 svo_set_warnings(svo)

@@ -5,6 +5,7 @@
 #define SVO_SHARED_COMMON_H
 
 #ifdef __cplusplus
+#include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <glm/gtc/packing.hpp>

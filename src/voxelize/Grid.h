@@ -4,6 +4,8 @@
 // is world space mapped so that this box is [i, i + 1] x [j, j + 1] x [k, k + 1].
 #pragma once
 
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "scene/Scene.h"
@@ -35,5 +37,8 @@ inline constexpr float kGridMargin = 0.01f;
 Grid makeGrid(const Scene& scene, int depth);
 // The cube around `bounds` (its largest side plus `margin` of it on every side).
 Grid fitGrid(const Bounds& bounds, int depth, float margin);
+
+// Grid::toGrid of every point: world-space triangles to the grid space the voxelizers use.
+std::vector<glm::vec3> toGridSpace(const std::vector<glm::vec3>& world, const Grid& grid);
 
 }  // namespace svo

@@ -1,0 +1,105 @@
+// Voxelization, geometry stage: projects each triangle orthographically along its dominant
+// axis onto an R x R viewport and enlarges it so that the rasterizer produces a fragment for
+// every pixel the triangle touches (Hasselgren et al. 2005, as used by Crassin & Green 2012
+// and the seed thesis). Conservative mode grows each edge by the pixel's half-diagonal in the
+// edge's normal direction (the pixel square); thin mode by the pixel's inner diamond, the 2D
+// form of the 6-separating test. The fragment stage clips against the enlarged bounding box
+// and makes the exact per-voxel decision.
+#include "lib/voxelize_common.glsl"
+
+layout(triangles) in;
+layout(triangle_strip, max_vertices = 4) out;
+
+in VertexData {
+  vec3 gridPosition;
+  vec3 normal;
+  vec2 uv;
+} vIn[];
+
+flat out vec3 gV0;
+flat out vec3 gV1;
+flat out vec3 gV2;
+flat out vec3 gN0;
+flat out vec3 gN1;
+flat out vec3 gN2;
+flat out vec2 gUv0;
+flat out vec2 gUv1;
+flat out vec2 gUv2;
+flat out vec4 gClipBox;  // pixel-centre bounds in viewport pixels: xy min, zw max
+flat out uint gAxis;
+
+void main() {
+  vec3 p0 = vIn[0].gridPosition;
+  vec3 p1 = vIn[1].gridPosition;
+  vec3 p2 = vIn[2].gridPosition;
+  vec3 n = cross(p1 - p0, p2 - p1);
+  vec3 an = abs(n);
+  if (an.x + an.y + an.z == 0.0) return;  // degenerate in grid precision
+  uint axis = (an.x >= an.y && an.x >= an.z) ? 0u : (an.y >= an.z ? 1u : 2u);
+
+  vec2 q[3];
+  q[0] = swizzleToDominant(p0, axis).xy;
+  q[1] = swizzleToDominant(p1, axis).xy;
+  q[2] = swizzleToDominant(p2, axis).xy;
+
+  // Orient counter-clockwise so that each edge line is positive inside.
+  float area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
+  if (area < 0.0) {
+    vec2 t = q[1];
+    q[1] = q[2];
+    q[2] = t;
+  }
+
+  // Edge lines in homogeneous form, pushed outwards. A little over half a pixel so that
+  // boxes that only touch an edge are never lost to rounding; the exact test follows.
+  const float grow = 0.5 + 1.0e-3;
+  vec3 line[3];
+  for (int i = 0; i < 3; ++i) {
+    vec3 l = cross(vec3(q[i], 1.0), vec3(q[(i + 1) % 3], 1.0));
+    float reach = params.mode == SVO_MODE_CONSERVATIVE ? abs(l.x) + abs(l.y)
+                                                       : max(abs(l.x), abs(l.y));
+    l.z += grow * reach;
+    line[i] = l;
+  }
+
+  vec2 lo = min(q[0], min(q[1], q[2]));
+  vec2 hi = max(q[0], max(q[1], q[2]));
+  // A pixel overlaps [lo, hi] when its centre lies within half a pixel of it.
+  vec4 clipBox = vec4(lo - vec2(grow), hi + vec2(grow));
+
+  // Corners of the enlarged triangle. Where two edges are nearly parallel (a sliver's tip)
+  // the corner runs off far away; then the clip box itself is drawn as a quad instead.
+  vec2 corner[4];
+  int count = 3;
+  for (int i = 0; i < 3; ++i) {
+    vec3 a = line[(i + 2) % 3], b = line[i];
+    vec3 v = cross(a, b);  // meeting point of the two edges around vertex i
+    float sine = abs(v.z) / max(length(a.xy) * length(b.xy), 1.0e-30);
+    if (sine < 1.0e-4) count = 4;
+    corner[i] = v.xy / v.z;
+  }
+  if (count == 4) {
+    corner[0] = clipBox.xy;
+    corner[1] = vec2(clipBox.z, clipBox.y);
+    corner[2] = vec2(clipBox.x, clipBox.w);
+    corner[3] = clipBox.zw;
+  }
+
+  float invR = 1.0 / float(params.resolution);
+  for (int i = 0; i < count; ++i) {
+    gV0 = p0;
+    gV1 = p1;
+    gV2 = p2;
+    gN0 = vIn[0].normal;
+    gN1 = vIn[1].normal;
+    gN2 = vIn[2].normal;
+    gUv0 = vIn[0].uv;
+    gUv1 = vIn[1].uv;
+    gUv2 = vIn[2].uv;
+    gClipBox = clipBox;
+    gAxis = axis;
+    gl_Position = vec4(corner[i] * (2.0 * invR) - 1.0, 0.0, 1.0);
+    EmitVertex();
+  }
+  EndPrimitive();
+}

@@ -1,0 +1,35 @@
+// The subcommands of the `svo` program. Each returns the process exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "voxelize/ReferenceVoxelizer.h"
+
+namespace svo::app {
+
+struct VoxelizeArgs {
+  std::string scene;  // empty: the embedded default scene
+  int depth = 0;      // 0: the scene's voxel depth
+  VoxelMode mode = VoxelMode::Conservative;
+  std::string image = "out/voxels.png";
+  std::string json;   // empty: no JSON stats
+  int width = 512;
+  int height = 512;
+  bool reference = false;  // also run the CPU reference and compare
+  bool debug = false;
+};
+int runVoxelize(const VoxelizeArgs& args);
+
+struct BenchVoxelizeArgs {
+  std::vector<std::string> scenes;  // empty: the default scene and the shared bunny
+  std::vector<int> depths{6, 7, 8, 9};
+  int repeat = 3;
+  bool cpu = true;
+  std::string json;
+};
+int runBenchVoxelize(const BenchVoxelizeArgs& args);
+
+int runInfo(bool debug);
+
+}  // namespace svo::app

@@ -1,0 +1,17 @@
+// Small helpers the commands share: which scene to load and from where to look at it.
+#pragma once
+
+#include <string>
+
+#include "scene/Scene.h"
+
+namespace svo::app {
+
+// The scene at `path`, or the embedded default scene when `path` is empty. Prints the
+// loader's counts and warnings to stderr.
+Scene loadSceneOrDefault(const std::string& path);
+
+// The scene's camera, or one that frames its bounds from the front (+z) when it has none.
+Camera cameraFor(const Scene& scene);
+
+}  // namespace svo::app

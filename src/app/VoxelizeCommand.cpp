@@ -1,0 +1,124 @@
+// `svo voxelize`: the main job until the renderer exists.
+#include <chrono>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "app/Commands.h"
+#include "app/SceneSetup.h"
+#include "app/VoxelImage.h"
+#include "gl/Context.h"
+#include "gl/ShaderLoader.h"
+#include "report/OutputFiles.h"
+#include "report/Profiler.h"
+#include "scene/TriangleSoup.h"
+#include "voxelize/GpuGeometry.h"
+#include "voxelize/VoxelCompare.h"
+#include "voxelize/VoxelizePass.h"
+
+namespace svo::app {
+
+int runVoxelize(const VoxelizeArgs& args) {
+  const Scene scene = loadSceneOrDefault(args.scene);
+  const int depth = args.depth > 0 ? args.depth : scene.voxels.depth;
+  const Grid grid = makeGrid(scene, depth);
+  const char* modeName = args.mode == VoxelMode::Conservative ? "conservative" : "thin";
+  std::fprintf(stderr, "grid: %d^3 voxels of %.5g, origin (%.4g, %.4g, %.4g), %s\n",
+               grid.resolution(), double(grid.voxelSize()), double(grid.origin.x),
+               double(grid.origin.y), double(grid.origin.z), modeName);
+
+  gl::ContextOptions options;
+  options.debug = args.debug;
+  gl::HeadlessContext context(options);
+  Profiler profiler(context.info().timerQueries);
+  gl::ShaderLibrary shaders;
+
+  const TriangleSoup soup = flatten(scene);
+  std::unique_ptr<GpuGeometry> geometry;
+  {
+    auto scope = profiler.scope("upload.geometry");
+    geometry = std::make_unique<GpuGeometry>(scene, soup);
+  }
+  VoxelizePass pass(shaders);
+  FragmentList list = pass.run(*geometry, grid, args.mode, profiler);
+  const std::vector<shared::VoxelFragment> fragments = list.download();
+  const std::size_t voxels = distinctPositions(fragments).size();
+  const double gpuMs = profiler.find("voxelize.count")->milliseconds +
+                       profiler.find("voxelize.write")->milliseconds;
+
+  std::printf("triangles        %zu\n", soup.size());
+  std::printf("voxel fragments  %u (%.2f MiB)\n", list.count, double(list.bytes()) / 1048576.0);
+  std::printf("distinct voxels  %zu (%.3f%% of %d^3)\n", voxels,
+              100.0 * double(voxels) / std::pow(double(grid.resolution()), 3.0), grid.resolution());
+  std::printf("timings:\n%s", profiler.table().c_str());
+  std::printf("fragments/s      %.3g (counting + writing pass)\n",
+              double(list.count) / (gpuMs * 1e-3));
+
+  nlohmann::json stats = {{"scene", scene.source},
+                          {"renderer", context.info().renderer},
+                          {"depth", depth},
+                          {"resolution", grid.resolution()},
+                          {"mode", modeName},
+                          {"triangles", soup.size()},
+                          {"degenerate_triangles_skipped", scene.stats.degenerateTrianglesSkipped},
+                          {"fragments", list.count},
+                          {"fragment_list_bytes", list.bytes()},
+                          {"voxels", voxels}};
+  for (const PassTiming& p : profiler.passes()) stats["timings_ms"][p.name] = p.milliseconds;
+
+  if (args.reference) {
+    const std::vector<glm::vec3> tris = toGridSpace(soup.positions, grid);
+    const auto t0 = std::chrono::steady_clock::now();
+    ReferenceOptions ro;
+    ro.mode = args.mode;
+    const ReferenceResult ref = voxelizeReference(tris, grid.resolution(), ro);
+    const double cpuMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const VoxelComparison cmp = compareWithReference(fragments, ref, tris, args.mode);
+    std::printf("reference        %.1f ms on the CPU\n", cpuMs);
+    std::printf("compare          %s\n", cmp.summary().c_str());
+    stats["reference"] = {{"cpu_ms", cpuMs},
+                          {"cpu_fragments", cmp.cpuFragments},
+                          {"cpu_voxels", cmp.cpuVoxels},
+                          {"only_gpu", cmp.onlyGpu},
+                          {"only_cpu", cmp.onlyCpu},
+                          {"boundary_only_gpu", cmp.boundaryOnlyGpu},
+                          {"boundary_only_cpu", cmp.boundaryOnlyCpu},
+                          {"unexplained", cmp.unexplained.size()}};
+    if (!cmp.exactUpToBoundary()) {
+      std::fprintf(stderr, "svo: error: %zu voxels differ from the reference beyond the boundary "
+                           "tolerance\n", cmp.unexplained.size());
+      return 2;
+    }
+  }
+
+  if (!args.image.empty()) {
+    const VoxelImage image = renderVoxels(fragments, grid, cameraFor(scene), args.width, args.height);
+    writePng(args.image, image.width, image.height, 3, image.rgb);
+    std::printf("wrote            %s (%dx%d)\n", args.image.c_str(), image.width, image.height);
+  }
+  if (!args.json.empty()) {
+    writeFileAtomic(args.json, stats.dump(2) + "\n");
+    std::printf("wrote            %s\n", args.json.c_str());
+  }
+  return 0;
+}
+
+int runInfo(bool debug) {
+  gl::ContextOptions options;
+  options.debug = debug;
+  options.verbose = false;
+  gl::HeadlessContext context(options);
+  std::printf("%s\n", context.info().summary().c_str());
+  GLint v = 0;
+  glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &v);
+  std::printf("max framebuffer width   %d\n", v);
+  GLint64 s = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &s);
+  std::printf("max SSBO size           %lld bytes\n", static_cast<long long>(s));
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &v);
+  std::printf("max 3D texture size     %d\n", v);
+  return 0;
+}
+
+}  // namespace svo::app

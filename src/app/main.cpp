@@ -1,0 +1,67 @@
+// svo: sparse voxel octree global illumination. The command-line entry point.
+#include <cstdio>
+#include <exception>
+#include <map>
+
+#include <CLI/CLI.hpp>
+
+#include "app/Commands.h"
+#include "voxelize/Grid.h"
+
+int main(int argc, char** argv) {
+  using namespace svo;
+  CLI::App cli{"svo: a sparse voxel octree renderer with voxel cone tracing (OpenGL 4.5)"};
+  cli.require_subcommand(1);
+  const std::map<std::string, VoxelMode> modes{{"conservative", VoxelMode::Conservative},
+                                                {"thin", VoxelMode::Thin}};
+
+  app::VoxelizeArgs vox;
+  CLI::App* voxelize = cli.add_subcommand(
+      "voxelize", "Voxelize a scene on the GPU, print counts and timings, write a picture");
+  voxelize->add_option("scene", vox.scene, "Scene file (.json, .obj, .gltf, .glb); default: the "
+                                           "embedded Cornell box")
+      ->check(CLI::ExistingFile);
+  voxelize->add_option("-d,--depth", vox.depth, "Octree depth D: 2^D voxels per axis (default: "
+                                                "the scene's)")
+      ->check(CLI::Range(kMinDepth, kMaxDepth));
+  voxelize->add_option("-m,--mode", vox.mode, "conservative (26-separating) or thin (6-separating)")
+      ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case));
+  voxelize->add_option("-o,--image", vox.image, "PNG picture of the voxels")
+      ->capture_default_str();
+  voxelize->add_option("--width", vox.width, "Picture width")->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  voxelize->add_option("--height", vox.height, "Picture height")->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  voxelize->add_option("--json", vox.json, "Write the counts and timings as JSON here");
+  voxelize->add_flag("--reference", vox.reference,
+                     "Also run the CPU reference voxelizer and compare voxel for voxel");
+  voxelize->add_flag("--debug", vox.debug, "Debug GL context; KHR_debug messages to stderr");
+
+  app::BenchVoxelizeArgs bench;
+  CLI::App* benchCmd = cli.add_subcommand(
+      "bench-voxelize", "Voxel fragments per second of the GPU pass and the CPU reference");
+  benchCmd->add_option("--scene", bench.scenes, "Scenes to measure (default: the Cornell box and "
+                                                "the Stanford bunny)")
+      ->check(CLI::ExistingFile);
+  benchCmd->add_option("--depths", bench.depths, "Depths to measure")
+      ->check(CLI::Range(kMinDepth, kMaxDepth))->delimiter(',')->capture_default_str();
+  benchCmd->add_option("--repeat", bench.repeat, "Timed repetitions per case (median is kept)")
+      ->check(CLI::Range(1, 100))->capture_default_str();
+  benchCmd->add_flag("!--no-cpu", bench.cpu, "Skip the CPU reference");
+  benchCmd->add_option("--json", bench.json, "Write the results as JSON here");
+
+  bool infoDebug = false;
+  CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
+  info->add_flag("--debug", infoDebug, "Debug GL context");
+
+  CLI11_PARSE(cli, argc, argv);
+  try {
+    if (*voxelize) return app::runVoxelize(vox);
+    if (*benchCmd) return app::runBenchVoxelize(bench);
+    if (*info) return app::runInfo(infoDebug);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "svo: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,25 @@
+// Writing output files atomically: to a temporary file next to the target, then a rename,
+// so that a failed write never leaves a partial file behind.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace svo {
+
+class OutputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Throws OutputError naming the path when the folder is missing or not writable.
+void writeFileAtomic(const std::filesystem::path& path, const std::string& bytes);
+
+// 8-bit RGB or RGBA PNG, rows top to bottom.
+void writePng(const std::filesystem::path& path, int width, int height, int channels,
+              const std::vector<std::uint8_t>& pixels);
+
+}  // namespace svo

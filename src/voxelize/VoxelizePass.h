@@ -1,0 +1,49 @@
+// The GPU voxelization of Crassin & Green 2012: all triangles are drawn into a framebuffer
+// with no attachments at R x R, each projected along its dominant axis, and the fragment
+// stage appends one voxel fragment per (triangle, voxel) overlap to a fragment list. A
+// counting pass sizes the list exactly; the writing pass fills it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gl/Handles.h"
+#include "gl/ShaderLoader.h"
+#include "report/Profiler.h"
+#include "voxelize/GpuGeometry.h"
+#include "voxelize/Grid.h"
+#include "voxelize/ReferenceVoxelizer.h"
+#include "shared/voxel_fragment.h"
+
+namespace svo {
+
+struct FragmentList {
+  gl::Buffer buffer;          // VoxelFragment[count], std430
+  std::uint32_t count = 0;    // fragments written (== the counting pass's count)
+  std::uint32_t counted = 0;  // fragments the counting pass found
+  Grid grid;
+  VoxelMode mode = VoxelMode::Conservative;
+
+  [[nodiscard]] std::size_t bytes() const { return std::size_t(count) * sizeof(shared::VoxelFragment); }
+  [[nodiscard]] std::vector<shared::VoxelFragment> download() const;
+};
+
+class VoxelizePass {
+ public:
+  explicit VoxelizePass(const gl::ShaderLibrary& shaders);
+
+  // Voxelizes `geometry` into a new fragment list sized to it. Throws GlError naming the
+  // pass on a GL error, and std::runtime_error naming the bytes when the list cannot be
+  // allocated.
+  FragmentList run(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode, Profiler& profiler);
+
+ private:
+  void draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode, std::uint32_t capacity,
+            bool write);
+  gl::Program program_;
+  gl::Framebuffer framebuffer_;
+  gl::Buffer params_;
+  gl::Buffer counter_;
+};
+
+}  // namespace svo

@@ -1,0 +1,90 @@
+// The GL platform layer: context, RAII handles, errors that name the pass, the profiler.
+#include <catch2/catch.hpp>
+
+#include <string>
+
+#include "GlTestContext.h"
+#include "gl/GlError.h"
+#include "gl/Handles.h"
+#include "report/Profiler.h"
+
+using namespace svo;
+
+TEST_CASE("headless context is OpenGL 4.5 core", "[gl][platform]") {
+  const gl::ContextInfo& info = test::glContext().info();
+  GLint major = 0, minor = 0, profile = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
+  CHECK(major * 10 + minor >= 45);
+  CHECK((profile & GL_CONTEXT_CORE_PROFILE_BIT) != 0);
+  CHECK_FALSE(info.renderer.empty());
+  CHECK((info.platform == "EGL_EXT_platform_device" ||
+         info.platform == "EGL_MESA_platform_surfaceless"));
+  CHECK_THAT(info.summary(), Catch::Contains(info.renderer));
+}
+
+TEST_CASE("handles are move-only owners that delete once", "[gl][platform]") {
+  test::glContext();
+  GLuint id = 0;
+  {
+    gl::Buffer a("test.buffer", 64);
+    id = a.id();
+    REQUIRE(id != 0);
+    CHECK(glIsBuffer(id) == GL_TRUE);
+    gl::Buffer b(std::move(a));
+    CHECK(a.id() == 0);  // NOLINT: moved-from state is specified as empty
+    CHECK(b.id() == id);
+    CHECK(b.size() == 64);
+    gl::Buffer c;
+    c = std::move(b);
+    CHECK(c.id() == id);
+    CHECK(glIsBuffer(id) == GL_TRUE);
+    char label[64] = {};
+    GLsizei length = 0;
+    glGetObjectLabel(GL_BUFFER, id, sizeof label, &length, label);
+    CHECK(std::string(label) == "test.buffer");
+  }
+  CHECK(glIsBuffer(id) == GL_FALSE);
+  gl::checkErrors("handles");
+}
+
+TEST_CASE("buffer upload and download round-trip", "[gl][platform]") {
+  test::glContext();
+  std::vector<std::uint32_t> data{1, 2, 3, 0xdeadbeef};
+  gl::Buffer b("test.roundtrip", data.size() * 4, data.data());
+  CHECK(b.read<std::uint32_t>(4) == data);
+  b.clearToZero();
+  CHECK(b.read<std::uint32_t>(4) == std::vector<std::uint32_t>(4, 0));
+}
+
+TEST_CASE("GL errors surface as exceptions naming the pass", "[gl][platform]") {
+  test::glContext();
+  glBindBuffer(0x1234, 0);  // GL_INVALID_ENUM
+  try {
+    gl::checkErrors("my.pass");
+    FAIL("no exception");
+  } catch (const gl::GlError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("my.pass"));
+    CHECK_THAT(e.what(), Catch::Contains("GL_INVALID_ENUM"));
+  }
+  CHECK_NOTHROW(gl::checkErrors("clean"));
+}
+
+TEST_CASE("profiler names and times passes", "[gl][platform]") {
+  test::glContext();
+  Profiler profiler(test::glContext().info().timerQueries);
+  {
+    auto s = profiler.scope("clear");
+    gl::Buffer b("test.profiled", 1 << 20);
+    b.clearToZero();
+  }
+  { auto s = profiler.scope("clear"); }
+  const PassTiming* p = profiler.find("clear");
+  REQUIRE(p != nullptr);
+  CHECK(p->calls == 2);
+  CHECK(p->milliseconds >= 0.0);
+  CHECK(p->gpuTimer == test::glContext().info().timerQueries);
+  CHECK_THAT(profiler.table(), Catch::Contains("clear"));
+  CHECK(profiler.find("missing") == nullptr);
+}

@@ -1,0 +1,146 @@
+// The headers in shaders/shared compile as C++ and as GLSL; these tests check that both
+// sides agree on layouts (offsets and strides read back from the linked programs) and on the
+// results of the shared functions.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <random>
+
+#include "GlTestContext.h"
+#include "gl/GlError.h"
+#include "shared/tri_box_overlap.h"
+#include "shared/voxel_fragment.h"
+#include "shared/voxelize_params.h"
+
+using namespace svo;
+
+namespace {
+
+GLint resourceValue(GLuint program, GLenum interface, const char* name, GLenum property) {
+  const GLuint index = glGetProgramResourceIndex(program, interface, name);
+  REQUIRE(index != GL_INVALID_INDEX);
+  GLint value = -1;
+  glGetProgramResourceiv(program, interface, index, 1, &property, 1, nullptr, &value);
+  return value;
+}
+
+}  // namespace
+
+TEST_CASE("VoxelFragment has the same std430 layout in C++ and GLSL", "[gl][layout]") {
+  gl::Program p = test::shaderLibrary().build(
+      "voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"});
+  using shared::VoxelFragment;
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].position",
+                      GL_OFFSET) == offsetof(VoxelFragment, position));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].albedo",
+                      GL_OFFSET) == offsetof(VoxelFragment, albedo));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].normal",
+                      GL_OFFSET) == offsetof(VoxelFragment, normal));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].emission",
+                      GL_OFFSET) == offsetof(VoxelFragment, emission));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].position",
+                      GL_TOP_LEVEL_ARRAY_STRIDE) == sizeof(VoxelFragment));
+}
+
+TEST_CASE("VoxelizeParams has the same std140 layout in C++ and GLSL", "[gl][layout]") {
+  gl::Program p = test::shaderLibrary().build(
+      "voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"});
+  using shared::VoxelizeParams;
+  CHECK(resourceValue(p.id(), GL_UNIFORM_BLOCK, "VoxelizeParamsBlock", GL_BUFFER_DATA_SIZE) ==
+        sizeof(VoxelizeParams));
+  const struct {
+    const char* name;
+    std::size_t offset;
+  } members[] = {
+      {"params.gridOriginScale", offsetof(VoxelizeParams, gridOriginScale)},
+      {"params.albedo", offsetof(VoxelizeParams, albedo)},
+      {"params.emission", offsetof(VoxelizeParams, emission)},
+      {"params.resolution", offsetof(VoxelizeParams, resolution)},
+      {"params.mode", offsetof(VoxelizeParams, mode)},
+      {"params.capacity", offsetof(VoxelizeParams, capacity)},
+      {"params.writeFragments", offsetof(VoxelizeParams, writeFragments)},
+  };
+  for (const auto& m : members) {
+    INFO(m.name);
+    CHECK(resourceValue(p.id(), GL_UNIFORM, m.name, GL_OFFSET) == GLint(m.offset));
+  }
+}
+
+TEST_CASE("shared functions give the same results in C++ and GLSL", "[gl][layout]") {
+  gl::Program p = test::shaderLibrary().build("test.shared_layout", {"test/shared_layout.comp"});
+  struct Case {
+    glm::vec4 a, b, c, voxel;
+  };
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> coord(0.0f, 8.0f);
+  std::uniform_real_distribution<float> jitter(-1.5f, 1.5f);
+  std::vector<Case> cases;
+  for (int i = 0; i < 4096; ++i) {
+    glm::vec3 base(coord(rng), coord(rng), coord(rng));
+    const float mode = float(i % 2);
+    Case c{glm::vec4(base, mode), glm::vec4(base + glm::vec3(jitter(rng), jitter(rng), jitter(rng)), 0),
+           glm::vec4(base + glm::vec3(jitter(rng), jitter(rng), jitter(rng)), 0),
+           glm::vec4(glm::floor(base + glm::vec3(jitter(rng), jitter(rng), jitter(rng))), 0)};
+    cases.push_back(c);
+  }
+  std::vector<glm::vec4> colours;
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (int i = 0; i < 1024; ++i) colours.emplace_back(unit(rng), unit(rng), unit(rng), unit(rng));
+
+  gl::Buffer in("test.cases", cases.size() * sizeof(Case), cases.data());
+  gl::Buffer out("test.results", cases.size() * 4);
+  gl::Buffer col("test.colours", colours.size() * sizeof(glm::vec4), colours.data());
+  gl::Buffer packed("test.packed", colours.size() * sizeof(shared::VoxelFragment));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, out.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, col.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, packed.id());
+  p.use();
+  glUniform1ui(p.uniform("caseCount"), GLuint(cases.size()));
+  glUniform1ui(p.uniform("colourCount"), GLuint(colours.size()));
+  glDispatchCompute(GLuint(cases.size() / 64), 1, 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl::checkErrors("test.shared_layout");
+
+  const auto gpu = out.read<std::uint32_t>(cases.size());
+  std::size_t mismatches = 0, overlaps = 0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const Case& c = cases[i];
+    const auto s = shared::svoTriBoxSetup(glm::vec3(c.a), glm::vec3(c.b), glm::vec3(c.c), 0.0f,
+                                          1.0f, std::uint32_t(c.a.w));
+    const std::uint32_t cpu = shared::svoTriBoxOverlap(s, glm::vec3(c.voxel));
+    overlaps += cpu;
+    if (cpu != gpu[i]) {
+      // Allowed only where rounding can decide: the box touches within 1e-5 of a voxel.
+      const bool boundary =
+          triangleTouchesVoxel(glm::vec3(c.a), glm::vec3(c.b), glm::vec3(c.c),
+                               glm::ivec3(c.voxel), VoxelMode(std::uint32_t(c.a.w)), 1e-5f) &&
+          !triangleTouchesVoxel(glm::vec3(c.a), glm::vec3(c.b), glm::vec3(c.c),
+                                glm::ivec3(c.voxel), VoxelMode(std::uint32_t(c.a.w)), -1e-5f);
+      if (!boundary) ++mismatches;
+    }
+  }
+  CHECK(overlaps > 500);  // the cases exercise both outcomes
+  CHECK(overlaps < cases.size() - 500);
+  CHECK(mismatches == 0);
+
+  const auto frags = packed.read<shared::VoxelFragment>(colours.size());
+  for (std::size_t i = 0; i < colours.size(); ++i) {
+    const glm::vec4 c = colours[i];
+    const std::uint32_t u = std::uint32_t(i);
+    INFO(i);
+    CHECK(frags[i].position ==
+          shared::svoPackPosition(glm::uvec3(u % 1024u, (u * 7u) % 1024u, (u * 13u) % 1024u)));
+    CHECK(frags[i].albedo == shared::packUnorm4x8(c));
+    // Packing may differ by one unit of rounding between drivers and glm.
+    const glm::vec4 nGpu = shared::unpackSnorm4x8(frags[i].normal);
+    const glm::vec3 nRef = glm::normalize(glm::vec3(c) - 0.5f);
+    CHECK(glm::length(glm::vec3(nGpu) - nRef) < 0.02f);
+    const glm::vec3 eGpu = shared::svoUnpackRgb9e5(frags[i].emission);
+    const glm::vec3 eCpu = shared::svoUnpackRgb9e5(shared::svoPackRgb9e5(glm::vec3(c) * 100.0f));
+    const float maxC = std::max(c.x, std::max(c.y, c.z)) * 100.0f;
+    CHECK(glm::length(eGpu - eCpu) <= maxC / 256.0f);
+    CHECK(glm::length(eCpu - glm::vec3(c) * 100.0f) <= maxC / 256.0f);
+  }
+}
