@@ -16,3 +16,11 @@ catch_discover_tests(svo_tests TEST_SPEC "[cpu]" TEST_PREFIX "cpu: "
   PROPERTIES LABELS cpu TIMEOUT 600)
 catch_discover_tests(svo_tests TEST_SPEC "[gl]" TEST_PREFIX "gl: "
   PROPERTIES LABELS gl TIMEOUT 900)
+
+# The windowed (GLFW) context needs an X server: run it under Xvfb in its own process.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME "window: GLFW context under Xvfb"
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo_tests> "[window]")
+  set_tests_properties("window: GLFW context under Xvfb" PROPERTIES LABELS "gl;window" TIMEOUT 300)
+endif()

@@ -58,8 +58,10 @@ TEST_CASE("includes resolve once, defines and #version are prepended", "[gl][sha
 TEST_CASE("compile errors are reported as file:line with the source line", "[gl][shaders]") {
   test::glContext();
   TempShaderDir dir;
-  dir.write("lib/bad.glsl", "float ok() { return 1.0; }\nfloat broken() { return undefined_name; }\n");
-  dir.write("bad.comp", "layout(local_size_x = 1) in;\n#include \"lib/bad.glsl\"\nvoid main() {}\n");
+  dir.write("lib/bad.glsl",
+            "float ok() { return 1.0; }\nfloat broken() { return undefined_name; }\n");
+  dir.write("bad.comp",
+            "layout(local_size_x = 1) in;\n#include \"lib/bad.glsl\"\nvoid main() {}\n");
   gl::ShaderLibrary lib(dir.root);
   try {
     (void)lib.build("test.bad", {"bad.comp"});
@@ -75,14 +77,15 @@ TEST_CASE("compile errors are reported as file:line with the source line", "[gl]
 TEST_CASE("missing includes, missing files and #version are errors", "[gl][shaders]") {
   test::glContext();
   TempShaderDir dir;
-  dir.write("inc.comp", "layout(local_size_x = 1) in;\n\n#include \"lib/nope.glsl\"\nvoid main() {}\n");
+  dir.write("inc.comp",
+            "layout(local_size_x = 1) in;\n\n#include \"lib/nope.glsl\"\nvoid main() {}\n");
   dir.write("ver.comp", "#version 430\nvoid main() {}\n");
   dir.write("lib/cycle.glsl", "#include \"cycle2.glsl\"\n");
   dir.write("lib/cycle2.glsl", "#include \"cycle.glsl\"\n");
   dir.write("cyc.comp", "#include \"lib/cycle.glsl\"\n");
   gl::ShaderLibrary lib(dir.root);
-  CHECK_THROWS_WITH(lib.resolve("inc.comp", {}), Catch::Contains("inc.comp:3") &&
-                                                     Catch::Contains("nope.glsl"));
+  CHECK_THROWS_WITH(lib.resolve("inc.comp", {}),
+                    Catch::Contains("inc.comp:3") && Catch::Contains("nope.glsl"));
   CHECK_THROWS_WITH(lib.resolve("missing.comp", {}), Catch::Contains("missing.comp"));
   CHECK_THROWS_WITH(lib.resolve("ver.comp", {}), Catch::Contains("ver.comp:1"));
   CHECK_THROWS_WITH(lib.resolve("cyc.comp", {}), Catch::Contains("cycle"));

@@ -28,24 +28,24 @@ GLint resourceValue(GLuint program, GLenum interface, const char* name, GLenum p
 }  // namespace
 
 TEST_CASE("VoxelFragment has the same std430 layout in C++ and GLSL", "[gl][layout]") {
-  gl::Program p = test::shaderLibrary().build(
-      "voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"});
+  gl::Program p =
+      test::shaderLibrary().build("voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"});
   using shared::VoxelFragment;
-  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].position",
-                      GL_OFFSET) == offsetof(VoxelFragment, position));
-  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].albedo",
-                      GL_OFFSET) == offsetof(VoxelFragment, albedo));
-  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].normal",
-                      GL_OFFSET) == offsetof(VoxelFragment, normal));
-  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].emission",
-                      GL_OFFSET) == offsetof(VoxelFragment, emission));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].position", GL_OFFSET) ==
+        offsetof(VoxelFragment, position));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].albedo", GL_OFFSET) ==
+        offsetof(VoxelFragment, albedo));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].normal", GL_OFFSET) ==
+        offsetof(VoxelFragment, normal));
+  CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].emission", GL_OFFSET) ==
+        offsetof(VoxelFragment, emission));
   CHECK(resourceValue(p.id(), GL_BUFFER_VARIABLE, "fragments[0].position",
                       GL_TOP_LEVEL_ARRAY_STRIDE) == sizeof(VoxelFragment));
 }
 
 TEST_CASE("VoxelizeParams has the same std140 layout in C++ and GLSL", "[gl][layout]") {
-  gl::Program p = test::shaderLibrary().build(
-      "voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"});
+  gl::Program p =
+      test::shaderLibrary().build("voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"});
   using shared::VoxelizeParams;
   CHECK(resourceValue(p.id(), GL_UNIFORM_BLOCK, "VoxelizeParamsBlock", GL_BUFFER_DATA_SIZE) ==
         sizeof(VoxelizeParams));
@@ -79,7 +79,8 @@ TEST_CASE("shared functions give the same results in C++ and GLSL", "[gl][layout
   for (int i = 0; i < 4096; ++i) {
     glm::vec3 base(coord(rng), coord(rng), coord(rng));
     const float mode = float(i % 2);
-    Case c{glm::vec4(base, mode), glm::vec4(base + glm::vec3(jitter(rng), jitter(rng), jitter(rng)), 0),
+    Case c{glm::vec4(base, mode),
+           glm::vec4(base + glm::vec3(jitter(rng), jitter(rng), jitter(rng)), 0),
            glm::vec4(base + glm::vec3(jitter(rng), jitter(rng), jitter(rng)), 0),
            glm::vec4(glm::floor(base + glm::vec3(jitter(rng), jitter(rng), jitter(rng))), 0)};
     cases.push_back(c);
@@ -114,10 +115,10 @@ TEST_CASE("shared functions give the same results in C++ and GLSL", "[gl][layout
     if (cpu != gpu[i]) {
       // Allowed only where rounding can decide: the box touches within 1e-5 of a voxel.
       const bool boundary =
-          triangleTouchesVoxel(glm::vec3(c.a), glm::vec3(c.b), glm::vec3(c.c),
-                               glm::ivec3(c.voxel), VoxelMode(std::uint32_t(c.a.w)), 1e-5f) &&
-          !triangleTouchesVoxel(glm::vec3(c.a), glm::vec3(c.b), glm::vec3(c.c),
-                                glm::ivec3(c.voxel), VoxelMode(std::uint32_t(c.a.w)), -1e-5f);
+          triangleTouchesVoxel(glm::vec3(c.a), glm::vec3(c.b), glm::vec3(c.c), glm::ivec3(c.voxel),
+                               VoxelMode(std::uint32_t(c.a.w)), 1e-5f) &&
+          !triangleTouchesVoxel(glm::vec3(c.a), glm::vec3(c.b), glm::vec3(c.c), glm::ivec3(c.voxel),
+                                VoxelMode(std::uint32_t(c.a.w)), -1e-5f);
       if (!boundary) ++mismatches;
     }
   }

@@ -67,16 +67,20 @@ TEST_CASE("GPU conservative voxelization equals the reference on single triangle
   for (VoxelMode mode : {VoxelMode::Conservative, VoxelMode::Thin}) {
     SECTION(mode == VoxelMode::Conservative ? "conservative" : "thin") {
       // Axis-aligned, in the middle of a voxel layer and exactly on a voxel face.
-      compareScene(test::sceneFromTriangles({{1.2f, 1.3f, 3.5f}, {12.7f, 1.4f, 3.5f}, {2.1f, 10.9f, 3.5f}}),
-                   grid, mode, "axis-aligned");
-      compareScene(test::sceneFromTriangles({{1.2f, 1.3f, 4.0f}, {12.7f, 1.4f, 4.0f}, {2.1f, 10.9f, 4.0f}}),
-                   grid, mode, "on a face");
+      compareScene(
+          test::sceneFromTriangles({{1.2f, 1.3f, 3.5f}, {12.7f, 1.4f, 3.5f}, {2.1f, 10.9f, 3.5f}}),
+          grid, mode, "axis-aligned");
+      compareScene(
+          test::sceneFromTriangles({{1.2f, 1.3f, 4.0f}, {12.7f, 1.4f, 4.0f}, {2.1f, 10.9f, 4.0f}}),
+          grid, mode, "on a face");
       // At 45 degrees to two axes.
-      compareScene(test::sceneFromTriangles({{1.0f, 1.0f, 1.0f}, {14.0f, 1.0f, 14.0f}, {1.0f, 14.0f, 1.0f}}),
-                   grid, mode, "45 degrees");
+      compareScene(
+          test::sceneFromTriangles({{1.0f, 1.0f, 1.0f}, {14.0f, 1.0f, 14.0f}, {1.0f, 14.0f, 1.0f}}),
+          grid, mode, "45 degrees");
       // A general orientation.
-      compareScene(test::sceneFromTriangles({{0.3f, 2.2f, 9.1f}, {13.9f, 5.4f, 1.7f}, {6.6f, 14.8f, 12.2f}}),
-                   grid, mode, "oblique");
+      compareScene(
+          test::sceneFromTriangles({{0.3f, 2.2f, 9.1f}, {13.9f, 5.4f, 1.7f}, {6.6f, 14.8f, 12.2f}}),
+          grid, mode, "oblique");
     }
   }
 }
@@ -136,7 +140,8 @@ TEST_CASE("GPU thin voxelization leaves no 6-connected hole in closed meshes", "
       test::icosphere(3, glm::vec3(16.1f, 15.7f, 16.3f), 10.3f),
       test::torus(9.0f, 4.0f, 48, 24, glm::vec3(16.2f, 16.1f, 15.8f))};
   for (const auto& mesh : meshes) {
-    const test::GpuVoxels gpu = test::voxelizeOnGpu(test::sceneFromTriangles(mesh), grid, VoxelMode::Thin);
+    const test::GpuVoxels gpu =
+        test::voxelizeOnGpu(test::sceneFromTriangles(mesh), grid, VoxelMode::Thin);
     const DenseOccupancy occupancy(grid.resolution(), distinctPositions(gpu.fragments));
     const std::size_t enclosed = countEnclosedEmpty6(occupancy);
     std::printf("[voxelize thin closed mesh] %zu voxels, %zu enclosed empty cells\n",
@@ -153,11 +158,14 @@ TEST_CASE("GPU thin voxelization leaves no 6-connected hole in closed meshes", "
     open.insert(open.end(), {sphere[t], sphere[t + 1], sphere[t + 2]});
   }
   REQUIRE(open.size() < sphere.size());
-  const test::GpuVoxels leaky = test::voxelizeOnGpu(test::sceneFromTriangles(open), grid, VoxelMode::Thin);
-  CHECK(countEnclosedEmpty6(DenseOccupancy(grid.resolution(), distinctPositions(leaky.fragments))) == 0);
+  const test::GpuVoxels leaky =
+      test::voxelizeOnGpu(test::sceneFromTriangles(open), grid, VoxelMode::Thin);
+  CHECK(countEnclosedEmpty6(
+            DenseOccupancy(grid.resolution(), distinctPositions(leaky.fragments))) == 0);
 }
 
-TEST_CASE("voxel fragments carry the material's albedo, emission and the normal", "[gl][voxelize]") {
+TEST_CASE("voxel fragments carry the material's albedo, emission and the normal",
+          "[gl][voxelize]") {
   const Grid grid = test::identityGrid(4);
   Material m;
   m.albedo = glm::vec3(0.2f, 0.4f, 0.6f);
@@ -194,8 +202,8 @@ TEST_CASE("the fragment list is sized by the counting pass", "[gl][voxelize]") {
   CHECK(gpu.counted > 1000);
   // Nothing outside the grid is written even when geometry pokes out of it.
   std::vector<glm::vec3> big{{-5.0f, -5.0f, 8.2f}, {70.0f, -3.0f, 8.4f}, {-2.0f, 75.0f, 8.1f}};
-  const test::GpuVoxels clipped = test::voxelizeOnGpu(test::sceneFromTriangles(big),
-                                                      test::identityGrid(5), VoxelMode::Conservative);
+  const test::GpuVoxels clipped = test::voxelizeOnGpu(
+      test::sceneFromTriangles(big), test::identityGrid(5), VoxelMode::Conservative);
   CHECK(clipped.counted == clipped.fragments.size());
   for (const auto& f : clipped.fragments) {
     CHECK(glm::all(glm::lessThan(shared::svoUnpackPosition(f.position), glm::uvec3(32))));

@@ -44,14 +44,14 @@ int runBenchVoxelize(const BenchVoxelizeArgs& args) {
   VoxelizePass pass(shaders);
   nlohmann::json results = nlohmann::json::array();
 
-  std::printf("%-22s %5s %6s %11s %10s %12s %10s %12s %8s\n", "scene", "depth", "mode",
-              "fragments", "gpu ms", "gpu frag/s", "cpu ms", "cpu frag/s", "gpu/cpu");
+  std::printf("%-22s %5s %6s %11s %10s %12s %10s %12s %8s\n", "scene", "depth", "mode", "fragments",
+              "gpu ms", "gpu frag/s", "cpu ms", "cpu frag/s", "gpu/cpu");
   for (const std::string& path : scenes) {
     const Scene scene = loadSceneOrDefault(path);
     const TriangleSoup soup = flatten(scene);
     const GpuGeometry geometry(scene, soup);
-    const std::string name = path.empty() ? "cornell-box (default)"
-                                          : std::filesystem::path(path).filename().string();
+    const std::string name =
+        path.empty() ? "cornell-box (default)" : std::filesystem::path(path).filename().string();
     for (int depth : args.depths) {
       const Grid grid = makeGrid(scene, depth);
       for (VoxelMode mode : {VoxelMode::Conservative, VoxelMode::Thin}) {
@@ -75,7 +75,8 @@ int runBenchVoxelize(const BenchVoxelizeArgs& args) {
           ro.mode = mode;
           const auto t0 = std::chrono::steady_clock::now();
           const ReferenceResult ref = voxelizeReference(tris, grid.resolution(), ro);
-          c = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+          c = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                  .count();
           cpuFragments = ref.fragments.size();
         }
         const char* modeName = mode == VoxelMode::Conservative ? "cons" : "thin";
@@ -100,8 +101,9 @@ int runBenchVoxelize(const BenchVoxelizeArgs& args) {
               context.info().renderer.c_str(), args.repeat,
               context.info().timerQueries ? "GL timer queries" : "CPU time after glFinish");
   if (!args.json.empty()) {
-    writeFileAtomic(args.json, nlohmann::json{{"renderer", context.info().renderer},
-                                              {"results", results}}.dump(2) + "\n");
+    writeFileAtomic(
+        args.json,
+        nlohmann::json{{"renderer", context.info().renderer}, {"results", results}}.dump(2) + "\n");
   }
   return 0;
 }

@@ -13,7 +13,7 @@ struct VoxelizeArgs {
   int depth = 0;      // 0: the scene's voxel depth
   VoxelMode mode = VoxelMode::Conservative;
   std::string image = "out/voxels.png";
-  std::string json;   // empty: no JSON stats
+  std::string json;  // empty: no JSON stats
   int width = 512;
   int height = 512;
   bool reference = false;  // also run the CPU reference and compare

@@ -14,10 +14,12 @@ Scene loadSceneOrDefault(const std::string& path) {
                scene.source.c_str(), scene.meshes.size(), scene.triangleCount(),
                scene.materials.size(), scene.lights.size());
   if (scene.stats.degenerateTrianglesSkipped > 0) {
-    std::fprintf(stderr, ", %zu zero-area triangles skipped", scene.stats.degenerateTrianglesSkipped);
+    std::fprintf(stderr, ", %zu zero-area triangles skipped",
+                 scene.stats.degenerateTrianglesSkipped);
   }
   std::fprintf(stderr, "\n");
-  for (const std::string& w : scene.stats.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+  for (const std::string& w : scene.stats.warnings)
+    std::fprintf(stderr, "warning: %s\n", w.c_str());
   return scene;
 }
 

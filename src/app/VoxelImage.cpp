@@ -107,7 +107,8 @@ glm::vec3 trace(const VoxelMap& map, glm::vec3 o, glm::vec3 d, bool& hit) {
       glm::vec3 n = c.normal;
       const glm::vec3 view = -glm::normalize(d);
       if (glm::dot(n, view) < 0.0f) n = -n;
-      const float key = std::max(0.0f, glm::dot(n, glm::normalize(view + glm::vec3(0.3f, 0.8f, 0.2f))));
+      const float key =
+          std::max(0.0f, glm::dot(n, glm::normalize(view + glm::vec3(0.3f, 0.8f, 0.2f))));
       const float head = std::max(0.0f, glm::dot(n, view));
       const float face = axis == 1 ? 1.0f : 0.85f;
       return c.albedo * (0.15f + 0.5f * key + 0.35f * head) * face + c.emission;

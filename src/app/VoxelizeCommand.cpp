@@ -43,8 +43,8 @@ int runVoxelize(const VoxelizeArgs& args) {
   FragmentList list = pass.run(*geometry, grid, args.mode, profiler);
   const std::vector<shared::VoxelFragment> fragments = list.download();
   const std::size_t voxels = distinctPositions(fragments).size();
-  const double gpuMs = profiler.find("voxelize.count")->milliseconds +
-                       profiler.find("voxelize.write")->milliseconds;
+  const double gpuMs =
+      profiler.find("voxelize.count")->milliseconds + profiler.find("voxelize.write")->milliseconds;
 
   std::printf("triangles        %zu\n", soup.size());
   std::printf("voxel fragments  %u (%.2f MiB)\n", list.count, double(list.bytes()) / 1048576.0);
@@ -86,14 +86,17 @@ int runVoxelize(const VoxelizeArgs& args) {
                           {"boundary_only_cpu", cmp.boundaryOnlyCpu},
                           {"unexplained", cmp.unexplained.size()}};
     if (!cmp.exactUpToBoundary()) {
-      std::fprintf(stderr, "svo: error: %zu voxels differ from the reference beyond the boundary "
-                           "tolerance\n", cmp.unexplained.size());
+      std::fprintf(stderr,
+                   "svo: error: %zu voxels differ from the reference beyond the boundary "
+                   "tolerance\n",
+                   cmp.unexplained.size());
       return 2;
     }
   }
 
   if (!args.image.empty()) {
-    const VoxelImage image = renderVoxels(fragments, grid, cameraFor(scene), args.width, args.height);
+    const VoxelImage image =
+        renderVoxels(fragments, grid, cameraFor(scene), args.width, args.height);
     writePng(args.image, image.width, image.height, 3, image.rgb);
     std::printf("wrote            %s (%dx%d)\n", args.image.c_str(), image.width, image.height);
   }

@@ -13,24 +13,29 @@ int main(int argc, char** argv) {
   CLI::App cli{"svo: a sparse voxel octree renderer with voxel cone tracing (OpenGL 4.5)"};
   cli.require_subcommand(1);
   const std::map<std::string, VoxelMode> modes{{"conservative", VoxelMode::Conservative},
-                                                {"thin", VoxelMode::Thin}};
+                                               {"thin", VoxelMode::Thin}};
 
   app::VoxelizeArgs vox;
   CLI::App* voxelize = cli.add_subcommand(
       "voxelize", "Voxelize a scene on the GPU, print counts and timings, write a picture");
-  voxelize->add_option("scene", vox.scene, "Scene file (.json, .obj, .gltf, .glb); default: the "
-                                           "embedded Cornell box")
+  voxelize
+      ->add_option("scene", vox.scene,
+                   "Scene file (.json, .obj, .gltf, .glb); default: the "
+                   "embedded Cornell box")
       ->check(CLI::ExistingFile);
-  voxelize->add_option("-d,--depth", vox.depth, "Octree depth D: 2^D voxels per axis (default: "
-                                                "the scene's)")
+  voxelize
+      ->add_option("-d,--depth", vox.depth,
+                   "Octree depth D: 2^D voxels per axis (default: "
+                   "the scene's)")
       ->check(CLI::Range(kMinDepth, kMaxDepth));
   voxelize->add_option("-m,--mode", vox.mode, "conservative (26-separating) or thin (6-separating)")
       ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case));
-  voxelize->add_option("-o,--image", vox.image, "PNG picture of the voxels")
+  voxelize->add_option("-o,--image", vox.image, "PNG picture of the voxels")->capture_default_str();
+  voxelize->add_option("--width", vox.width, "Picture width")
+      ->check(CLI::Range(16, 8192))
       ->capture_default_str();
-  voxelize->add_option("--width", vox.width, "Picture width")->check(CLI::Range(16, 8192))
-      ->capture_default_str();
-  voxelize->add_option("--height", vox.height, "Picture height")->check(CLI::Range(16, 8192))
+  voxelize->add_option("--height", vox.height, "Picture height")
+      ->check(CLI::Range(16, 8192))
       ->capture_default_str();
   voxelize->add_option("--json", vox.json, "Write the counts and timings as JSON here");
   voxelize->add_flag("--reference", vox.reference,
@@ -40,13 +45,18 @@ int main(int argc, char** argv) {
   app::BenchVoxelizeArgs bench;
   CLI::App* benchCmd = cli.add_subcommand(
       "bench-voxelize", "Voxel fragments per second of the GPU pass and the CPU reference");
-  benchCmd->add_option("--scene", bench.scenes, "Scenes to measure (default: the Cornell box and "
-                                                "the Stanford bunny)")
+  benchCmd
+      ->add_option("--scene", bench.scenes,
+                   "Scenes to measure (default: the Cornell box and "
+                   "the Stanford bunny)")
       ->check(CLI::ExistingFile);
   benchCmd->add_option("--depths", bench.depths, "Depths to measure")
-      ->check(CLI::Range(kMinDepth, kMaxDepth))->delimiter(',')->capture_default_str();
+      ->check(CLI::Range(kMinDepth, kMaxDepth))
+      ->delimiter(',')
+      ->capture_default_str();
   benchCmd->add_option("--repeat", bench.repeat, "Timed repetitions per case (median is kept)")
-      ->check(CLI::Range(1, 100))->capture_default_str();
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   benchCmd->add_flag("!--no-cpu", bench.cpu, "Skip the CPU reference");
   benchCmd->add_option("--json", bench.json, "Write the results as JSON here");
 

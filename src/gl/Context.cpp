@@ -54,7 +54,8 @@ bool probeTimerQueries(const std::string& renderer) {
   glEndQuery(GL_TIME_ELAPSED);
   GLuint64 ns = 0;
   glGetQueryObjectui64v(q, GL_QUERY_RESULT, &ns);
-  const double cpuNs = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+  const double cpuNs =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
   glDeleteBuffers(1, &buf);
   glDeleteQueries(1, &q);
   while (glGetError() != GL_NO_ERROR) {
@@ -113,11 +114,14 @@ EGLContext createEglContext(EGLDisplay display, bool debug, std::string& why) {
       return EGL_NO_CONTEXT;
     }
   }
-  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION, 4,
-                                   EGL_CONTEXT_MINOR_VERSION, 5,
+  const EGLint contextAttribs[] = {EGL_CONTEXT_MAJOR_VERSION,
+                                   4,
+                                   EGL_CONTEXT_MINOR_VERSION,
+                                   5,
                                    EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                    EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT,
-                                   EGL_CONTEXT_OPENGL_DEBUG, debug ? EGL_TRUE : EGL_FALSE,
+                                   EGL_CONTEXT_OPENGL_DEBUG,
+                                   debug ? EGL_TRUE : EGL_FALSE,
                                    EGL_NONE};
   EGLContext ctx = eglCreateContext(display, config, EGL_NO_CONTEXT, contextAttribs);
   if (ctx == EGL_NO_CONTEXT) {
@@ -133,8 +137,9 @@ EGLContext createEglContext(EGLDisplay display, bool debug, std::string& why) {
 HeadlessContext::HeadlessContext(const ContextOptions& options) : impl_(std::make_unique<Impl>()) {
   const char* clientExt = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
   if (clientExt == nullptr) {
-    throw ContextError("EGL client extensions are unavailable: EGL 1.5 or EGL_EXT_client_extensions "
-                       "is required (install libegl1 and a driver such as libegl-mesa0)");
+    throw ContextError(
+        "EGL client extensions are unavailable: EGL 1.5 or EGL_EXT_client_extensions "
+        "is required (install libegl1 and a driver such as libegl-mesa0)");
   }
   auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
       eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -274,8 +279,12 @@ WindowContext::~WindowContext() {
   }
 }
 
-bool WindowContext::shouldClose() const { return glfwWindowShouldClose(window_) != 0; }
+bool WindowContext::shouldClose() const {
+  return glfwWindowShouldClose(window_) != 0;
+}
 
-void WindowContext::swapBuffers() { glfwSwapBuffers(window_); }
+void WindowContext::swapBuffers() {
+  glfwSwapBuffers(window_);
+}
 
 }  // namespace svo::gl

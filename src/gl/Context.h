@@ -26,8 +26,8 @@ struct ContextInfo {
 };
 
 struct ContextOptions {
-  bool debug = false;    // KHR_debug context; messages go to stderr
-  bool verbose = true;   // print the renderer string at start-up
+  bool debug = false;   // KHR_debug context; messages go to stderr
+  bool verbose = true;  // print the renderer string at start-up
 };
 
 // A surfaceless EGL context: EGL_EXT_platform_device first (GPU drivers), then
@@ -51,7 +51,8 @@ class HeadlessContext {
 // A GLFW window with a 4.5 core context, current on the creating thread.
 class WindowContext {
  public:
-  WindowContext(int width, int height, const std::string& title, const ContextOptions& options = {});
+  WindowContext(int width, int height, const std::string& title,
+                const ContextOptions& options = {});
   ~WindowContext();
   WindowContext(const WindowContext&) = delete;
   WindowContext& operator=(const WindowContext&) = delete;

@@ -27,17 +27,21 @@ class Handle {
   GLuint id_ = 0;
 };
 
-#define SVO_GL_MOVE_ASSIGN(Type)              \
-  Type& operator=(Type&& other) noexcept {    \
-    if (this != &other) {                     \
-      reset();                                \
-      id_ = std::exchange(other.id_, 0);      \
-      moveExtra(other);                       \
-    }                                         \
-    return *this;                             \
-  }                                           \
-  Type(Type&& other) noexcept : Handle(std::move(other)) { moveExtra(other); } \
-  ~Type() { reset(); }
+#define SVO_GL_MOVE_ASSIGN(Type)                           \
+  Type& operator=(Type&& other) noexcept {                 \
+    if (this != &other) {                                  \
+      reset();                                             \
+      id_ = std::exchange(other.id_, 0);                   \
+      moveExtra(other);                                    \
+    }                                                      \
+    return *this;                                          \
+  }                                                        \
+  Type(Type&& other) noexcept : Handle(std::move(other)) { \
+    moveExtra(other);                                      \
+  }                                                        \
+  ~Type() {                                                \
+    reset();                                               \
+  }
 
 class Buffer : public Handle {
  public:

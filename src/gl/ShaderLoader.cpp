@@ -45,8 +45,8 @@ struct Resolver {
     fs::path canonical = fs::weakly_canonical(path);
     for (const auto& s : stack) {
       if (s == canonical) {
-        throw ShaderError(includer + ":" + std::to_string(includerLine) + ": include cycle through " +
-                          path.string());
+        throw ShaderError(includer + ":" + std::to_string(includerLine) +
+                          ": include cycle through " + path.string());
       }
     }
     if (included.count(canonical)) return;

@@ -53,7 +53,8 @@ std::string Profiler::table() const {
   char line[256];
   for (const PassTiming& p : passes_) {
     std::snprintf(line, sizeof line, "  %-28s %10.3f ms  (%d call%s, %s)\n", p.name.c_str(),
-                  p.milliseconds, p.calls, p.calls == 1 ? "" : "s", p.gpuTimer ? "GPU timer" : "CPU+glFinish");
+                  p.milliseconds, p.calls, p.calls == 1 ? "" : "s",
+                  p.gpuTimer ? "GPU timer" : "CPU+glFinish");
     out += line;
   }
   return out;

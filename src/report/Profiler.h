@@ -15,7 +15,7 @@ struct PassTiming {
   double milliseconds = 0.0;  // the last measurement
   double totalMs = 0.0;       // summed over all calls
   int calls = 0;
-  bool gpuTimer = false;      // measured with a GL timer query
+  bool gpuTimer = false;  // measured with a GL timer query
 };
 
 class Profiler {

@@ -38,7 +38,8 @@ GpuGeometry::GpuGeometry(const Scene& scene, const TriangleSoup& soup)
   std::vector<GpuVertex> data;
   data.reserve(soup.size() * 3);
   for (std::uint32_t t : order) {
-    const std::uint32_t m = std::min<std::uint32_t>(soup.materials[t], std::uint32_t(materials_.size() - 1));
+    const std::uint32_t m =
+        std::min<std::uint32_t>(soup.materials[t], std::uint32_t(materials_.size() - 1));
     if (ranges_.empty() || ranges_.back().material != m) {
       ranges_.push_back(DrawRange{m, std::uint32_t(data.size()), 0});
     }
@@ -66,7 +67,8 @@ GpuGeometry::GpuGeometry(const Scene& scene, const TriangleSoup& soup)
   glTextureSubImage2D(white_.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
   for (std::size_t i = 0; i < scene.textures.size(); ++i) {
     const Texture& t = scene.textures[i];
-    if (t.width > 0 && t.height > 0 && t.rgba.size() == std::size_t(t.width) * std::size_t(t.height) * 4) {
+    if (t.width > 0 && t.height > 0 &&
+        t.rgba.size() == std::size_t(t.width) * std::size_t(t.height) * 4) {
       textures_.push_back(makeTexture(t, "texture." + std::to_string(i)));
     } else {
       textures_.emplace_back();

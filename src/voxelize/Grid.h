@@ -24,7 +24,9 @@ struct Grid {
   [[nodiscard]] float voxelSize() const { return extent / float(resolution()); }
   // World to grid space; the GPU pass computes exactly (p - origin) * scale() as well.
   [[nodiscard]] float scale() const { return float(resolution()) / extent; }
-  [[nodiscard]] glm::vec3 toGrid(const glm::vec3& world) const { return (world - origin) * scale(); }
+  [[nodiscard]] glm::vec3 toGrid(const glm::vec3& world) const {
+    return (world - origin) * scale();
+  }
   [[nodiscard]] glm::vec3 toWorld(const glm::vec3& grid) const { return origin + grid / scale(); }
 };
 

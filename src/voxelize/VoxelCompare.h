@@ -23,8 +23,8 @@ struct VoxelComparison {
   std::size_t both = 0;
   std::size_t onlyGpu = 0;
   std::size_t onlyCpu = 0;
-  std::size_t boundaryOnlyGpu = 0;   // of onlyGpu, the boundary cases
-  std::size_t boundaryOnlyCpu = 0;   // of onlyCpu, the boundary cases
+  std::size_t boundaryOnlyGpu = 0;         // of onlyGpu, the boundary cases
+  std::size_t boundaryOnlyCpu = 0;         // of onlyCpu, the boundary cases
   std::vector<std::uint32_t> unexplained;  // differing voxels that are not boundary cases
 
   [[nodiscard]] bool exactUpToBoundary() const { return unexplained.empty(); }

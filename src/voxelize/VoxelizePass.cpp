@@ -82,7 +82,8 @@ FragmentList VoxelizePass::run(const GpuGeometry& geometry, const Grid& grid, Vo
   if (list.counted == 0xFFFFFFFFu || bytes > std::uint64_t(maxSsbo)) {
     throw std::runtime_error("voxelize: the fragment list needs " + std::to_string(bytes) +
                              " bytes (" + std::to_string(list.counted) + " fragments), over the " +
-                             std::to_string(maxSsbo) + "-byte shader storage limit; use a smaller depth");
+                             std::to_string(maxSsbo) +
+                             "-byte shader storage limit; use a smaller depth");
   }
   list.buffer = gl::Buffer("voxelize.fragments", std::size_t(bytes));
   if (glGetError() == GL_OUT_OF_MEMORY) {

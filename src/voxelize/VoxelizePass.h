@@ -24,7 +24,9 @@ struct FragmentList {
   Grid grid;
   VoxelMode mode = VoxelMode::Conservative;
 
-  [[nodiscard]] std::size_t bytes() const { return std::size_t(count) * sizeof(shared::VoxelFragment); }
+  [[nodiscard]] std::size_t bytes() const {
+    return std::size_t(count) * sizeof(shared::VoxelFragment);
+  }
   [[nodiscard]] std::vector<shared::VoxelFragment> download() const;
 };
 
@@ -35,7 +37,8 @@ class VoxelizePass {
   // Voxelizes `geometry` into a new fragment list sized to it. Throws GlError naming the
   // pass on a GL error, and std::runtime_error naming the bytes when the list cannot be
   // allocated.
-  FragmentList run(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode, Profiler& profiler);
+  FragmentList run(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode,
+                   Profiler& profiler);
 
  private:
   void draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode, std::uint32_t capacity,
