@@ -10,6 +10,16 @@
 //
 // `lo` and `size` describe the box tested for voxel p: [p + lo, p + lo + size]. The normal
 // test uses lo = 0, size = 1; the tolerance checks of the tests grow or shrink it.
+//
+// svoTriBoxOverlap is exact for any p: besides the plane test and the nine 2D edge tests it
+// checks the box against the triangle's bounding box (the three box-normal axes). Without
+// that check a voxel beyond a sharp vertex, outside the bounding box, passes every edge test.
+//
+// Rounding: everything is computed relative to `origin`, the integer corner at or below the
+// triangle's bounding box. Both shifts (vertex - origin and p - origin, for coordinates >= 0)
+// are exact, and the offsets that cancel against n . p stay as small as the triangle, so a
+// decision errs by about 1e-7 of the triangle's size, not 1e-7 of the grid coordinates
+// (6e-5 voxel at 1024: more than the 1e-5 tolerance the GPU/CPU comparison allows).
 #ifndef SVO_TRI_BOX_OVERLAP_H
 #define SVO_TRI_BOX_OVERLAP_H
 #include "shared/common.h"
@@ -29,6 +39,9 @@ struct TriBoxSetup {
   float dYZ[3];
   vec2 nZX[3];
   float dZX[3];
+  vec3 pMin;         // bounding-box test: overlap needs pMin <= p - origin <= pMax
+  vec3 pMax;
+  vec3 origin;       // integer-valued frame origin: floor of the (shifted) vertices' minimum
   uint mode;
 };
 
@@ -48,12 +61,18 @@ SVO_INLINE TriBoxSetup svoTriBoxSetup(vec3 a, vec3 b, vec3 c, float lo, float si
   v[0] = a - vec3(lo);
   v[1] = b - vec3(lo);
   v[2] = c - vec3(lo);
+  s.origin = floor(min(v[0], min(v[1], v[2])));
+  v[0] -= s.origin;
+  v[1] -= s.origin;
+  v[2] -= s.origin;
   vec3 e[3];
   e[0] = v[1] - v[0];
   e[1] = v[2] - v[1];
   e[2] = v[0] - v[2];
   s.n = cross(e[0], e[1]);
   s.mode = mode;
+  s.pMin = min(v[0], min(v[1], v[2])) - vec3(size);
+  s.pMax = max(v[0], max(v[1], v[2]));
   if (mode == SVO_MODE_CONSERVATIVE) {
     vec3 crit = vec3(s.n.x > 0.0f ? size : 0.0f, s.n.y > 0.0f ? size : 0.0f,
                      s.n.z > 0.0f ? size : 0.0f);
@@ -78,8 +97,11 @@ SVO_INLINE TriBoxSetup svoTriBoxSetup(vec3 a, vec3 b, vec3 c, float lo, float si
   return s;
 }
 
-// p: integer voxel coordinates as floats (the box's minimum corner before `lo`).
-SVO_INLINE uint svoTriBoxOverlap(TriBoxSetup s, vec3 p) {
+// voxel: integer voxel coordinates as floats (the box's minimum corner before `lo`).
+SVO_INLINE uint svoTriBoxOverlap(TriBoxSetup s, vec3 voxel) {
+  vec3 p = voxel - s.origin;
+  if (p.x < s.pMin.x || p.y < s.pMin.y || p.z < s.pMin.z) return 0u;
+  if (p.x > s.pMax.x || p.y > s.pMax.y || p.z > s.pMax.z) return 0u;
   float np = dot(s.n, p);
   if (s.mode == SVO_MODE_CONSERVATIVE) {
     float a = np + s.planeA;
