@@ -6,17 +6,9 @@
 #include "shared/tri_box_overlap.h"
 #include "shared/voxel_fragment.h"
 
-flat in vec3 gV0;
-flat in vec3 gV1;
-flat in vec3 gV2;
-flat in vec3 gN0;
-flat in vec3 gN1;
-flat in vec3 gN2;
-flat in vec2 gUv0;
-flat in vec2 gUv1;
-flat in vec2 gUv2;
 flat in vec4 gClipBox;
 flat in uint gAxis;
+flat in uint gTriangle;
 
 layout(binding = 0) uniform atomic_uint fragmentCounter;
 layout(std430, binding = 0) writeonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
@@ -38,6 +30,10 @@ void main() {
   vec2 c = gl_FragCoord.xy;
   if (any(lessThan(c, gClipBox.xy)) || any(greaterThan(c, gClipBox.zw))) discard;
 
+  uint v0 = 3u * gTriangle;
+  vec3 gV0 = toGridSpace(vertexPosition(v0));
+  vec3 gV1 = toGridSpace(vertexPosition(v0 + 1u));
+  vec3 gV2 = toGridSpace(vertexPosition(v0 + 2u));
   TriBoxSetup s = svoTriBoxSetup(gV0, gV1, gV2, 0.0f, 1.0f, params.mode);
   vec3 sn = swizzleToDominant(s.n, gAxis);
   vec3 sv = swizzleToDominant(gV0, gAxis);
@@ -51,8 +47,10 @@ void main() {
   float zMin = z00 + min(dx, 0.0) + min(dy, 0.0);
   float zMax = z00 + max(dx, 0.0) + max(dy, 0.0);
   int R = int(params.resolution);
-  int zLo = max(0, int(ceil(zMin - 1.0e-3)) - 1);
-  int zHi = min(R - 1, int(floor(zMax + 1.0e-3)));
+  // Widened by more than the rounding of the plane at this coordinate; the exact test decides.
+  float margin = 1.0e-2 + 1.0e-5 * float(R);
+  int zLo = max(0, int(ceil(zMin - margin)) - 1);
+  int zHi = min(R - 1, int(floor(zMax + margin)));
   if (px.x < 0.0 || px.y < 0.0 || px.x >= float(R) || px.y >= float(R)) return;
 
   for (int z = zLo; z <= zHi; ++z) {
@@ -65,10 +63,11 @@ void main() {
     vec3 bc = barycentric(centre, gV0, gV1, gV2);
     vec3 albedo = params.albedo.rgb;
     if (params.albedo.a > 0.5) {
-      vec2 uv = bc.x * gUv0 + bc.y * gUv1 + bc.z * gUv2;
+      vec2 uv = bc.x * vertexUv(v0) + bc.y * vertexUv(v0 + 1u) + bc.z * vertexUv(v0 + 2u);
       albedo *= textureLod(albedoTexture, uv, 0.0).rgb;
     }
-    vec3 normal = bc.x * gN0 + bc.y * gN1 + bc.z * gN2;
+    vec3 normal = bc.x * vertexNormal(v0) + bc.y * vertexNormal(v0 + 1u) +
+                  bc.z * vertexNormal(v0 + 2u);
     float len = length(normal);
     normal = len > 1.0e-6 ? normal / len : normalize(s.n);
 

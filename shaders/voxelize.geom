@@ -4,29 +4,18 @@
 // and the seed thesis). Conservative mode grows each edge by the pixel's half-diagonal in the
 // edge's normal direction (the pixel square); thin mode by the pixel's inner diamond, the 2D
 // form of the 6-separating test. The fragment stage clips against the enlarged bounding box
-// and makes the exact per-voxel decision.
+// and makes the exact per-voxel decision, reading the triangle itself from the vertex buffer,
+// so that only a few values pass between the stages.
 #include "lib/voxelize_common.glsl"
 
 layout(triangles) in;
 layout(triangle_strip, max_vertices = 4) out;
 
-in VertexData {
-  vec3 gridPosition;
-  vec3 normal;
-  vec2 uv;
-} vIn[];
+in VertexData { vec3 gridPosition; } vIn[];
 
-flat out vec3 gV0;
-flat out vec3 gV1;
-flat out vec3 gV2;
-flat out vec3 gN0;
-flat out vec3 gN1;
-flat out vec3 gN2;
-flat out vec2 gUv0;
-flat out vec2 gUv1;
-flat out vec2 gUv2;
 flat out vec4 gClipBox;  // pixel-centre bounds in viewport pixels: xy min, zw max
-flat out uint gAxis;
+flat out uint gAxis;     // dominant axis: 0 x, 1 y, 2 z
+flat out uint gTriangle; // index of the triangle in the vertex buffer
 
 void main() {
   vec3 p0 = vIn[0].gridPosition;
@@ -86,18 +75,11 @@ void main() {
   }
 
   float invR = 1.0 / float(params.resolution);
+  uint triangle = params.firstTriangle + uint(gl_PrimitiveIDIn);
   for (int i = 0; i < count; ++i) {
-    gV0 = p0;
-    gV1 = p1;
-    gV2 = p2;
-    gN0 = vIn[0].normal;
-    gN1 = vIn[1].normal;
-    gN2 = vIn[2].normal;
-    gUv0 = vIn[0].uv;
-    gUv1 = vIn[1].uv;
-    gUv2 = vIn[2].uv;
     gClipBox = clipBox;
     gAxis = axis;
+    gTriangle = triangle;
     gl_Position = vec4(corner[i] * (2.0 * invR) - 1.0, 0.0, 1.0);
     EmitVertex();
   }

@@ -119,7 +119,7 @@ TEST_CASE("obj: shapes, MTL materials, textures, normals and uvs", "[cpu][scene]
   CHECK(soup.normals[0] == glm::vec3(0.0f, 0.0f, 1.0f));  // the file's (0, 0, 2), normalised
   CHECK(soup.uvs[0] == glm::vec2(0.0f));                  // no uvs
   CHECK(soup.normals[3] == glm::vec3(0.0f, 0.0f, 1.0f));  // face normal of the quad
-  CHECK(soup.uvs[4] == glm::vec2(1.0f, 0.0f));
+  CHECK(soup.uvs[4] == glm::vec2(1.0f, 1.0f));  // vt 1 0, v flipped to the top-row convention
 }
 
 TEST_CASE("obj: a missing texture is a warning and the material keeps its albedo", "[cpu][scene]") {

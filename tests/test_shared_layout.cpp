@@ -60,6 +60,7 @@ TEST_CASE("VoxelizeParams has the same std140 layout in C++ and GLSL", "[gl][lay
       {"params.mode", offsetof(VoxelizeParams, mode)},
       {"params.capacity", offsetof(VoxelizeParams, capacity)},
       {"params.writeFragments", offsetof(VoxelizeParams, writeFragments)},
+      {"params.firstTriangle", offsetof(VoxelizeParams, firstTriangle)},
   };
   for (const auto& m : members) {
     INFO(m.name);

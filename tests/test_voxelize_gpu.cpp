@@ -35,11 +35,11 @@ VoxelComparison compareScene(const Scene& scene, const Grid& grid, VoxelMode mod
   CHECK(gpu.counted == gpu.fragments.size());
   CHECK(cmp.unexplained.empty());
   if (mode == VoxelMode::Conservative) CHECK(cmp.gpuVoxels > 0);
-  // Every (triangle, voxel) pair is emitted once, from the one pixel column it lies in.
-  const std::size_t boundary = cmp.boundaryOnlyCpu + cmp.boundaryOnlyGpu;
-  if (boundary == 0) {
-    CHECK(cmp.gpuFragments == cmp.cpuFragments);
-  }
+  // Every (triangle, voxel) pair is emitted once, from the one pixel column it lies in: the
+  // fragment counts agree up to the pairs that only touch within the tolerance.
+  const std::size_t slack = cmp.boundaryPairsCpu + cmp.boundaryOnlyGpu;
+  CHECK(cmp.gpuFragments + slack >= cmp.cpuFragments);
+  CHECK(cmp.gpuFragments <= cmp.cpuFragments + slack);
   return cmp;
 }
 

@@ -12,3 +12,23 @@ vec3 swizzleToDominant(vec3 p, uint axis) {
 vec3 swizzleFromDominant(vec3 p, uint axis) {
   return axis == 0u ? p.zxy : (axis == 1u ? p.yzx : p);
 }
+
+vec3 toGridSpace(vec3 world) {
+  return (world - params.gridOriginScale.xyz) * params.gridOriginScale.w;
+}
+
+// The scene's vertex buffer read as storage: GpuVertex is 8 floats (position, normal, uv).
+layout(std430, binding = 1) readonly restrict buffer SceneVertices { float sceneVertices[]; };
+
+vec3 vertexPosition(uint v) {
+  uint o = v * 8u;
+  return vec3(sceneVertices[o], sceneVertices[o + 1u], sceneVertices[o + 2u]);
+}
+vec3 vertexNormal(uint v) {
+  uint o = v * 8u + 3u;
+  return vec3(sceneVertices[o], sceneVertices[o + 1u], sceneVertices[o + 2u]);
+}
+vec2 vertexUv(uint v) {
+  uint o = v * 8u + 6u;
+  return vec2(sceneVertices[o], sceneVertices[o + 1u]);
+}

@@ -13,13 +13,18 @@ struct VoxelizeParams {
   uint mode;             // SVO_MODE_CONSERVATIVE or SVO_MODE_THIN
   uint capacity;         // fragments the list can hold (writing pass)
   uint writeFragments;   // 0: counting pass, 1: writing pass
+  uint firstTriangle;    // index of this draw's first triangle in the vertex buffer
+  uint pad0;
+  uint pad1;
+  uint pad2;
 };
 
 SVO_NAMESPACE_END
 
 #ifdef __cplusplus
-static_assert(sizeof(svo::shared::VoxelizeParams) == 64, "VoxelizeParams is 64 bytes in std140");
+static_assert(sizeof(svo::shared::VoxelizeParams) == 80, "VoxelizeParams is 80 bytes in std140");
 static_assert(offsetof(svo::shared::VoxelizeParams, resolution) == 48, "std140 offset");
+static_assert(offsetof(svo::shared::VoxelizeParams, firstTriangle) == 64, "std140 offset");
 #endif
 
 #endif

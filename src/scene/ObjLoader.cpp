@@ -225,7 +225,8 @@ Mesh convertShape(const tinyobj::shape_t& shape, std::size_t shapeIndex,
           glm::vec2 uv(0.0f);
           if (c.texcoord_index >= 0) {
             const auto i = static_cast<std::size_t>(c.texcoord_index);
-            uv = glm::vec2(attrib.texcoords[2 * i], attrib.texcoords[2 * i + 1]);
+            // OBJ puts v = 0 at the image's bottom; svo uses the glTF convention (top).
+            uv = glm::vec2(attrib.texcoords[2 * i], 1.0f - attrib.texcoords[2 * i + 1]);
           }
           mesh.uvs.push_back(uv);
         }

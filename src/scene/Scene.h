@@ -54,7 +54,8 @@ struct Mesh {
   std::string name;
   std::vector<glm::vec3> positions;     // object space
   std::vector<glm::vec3> normals;       // per vertex, empty when the file has none
-  std::vector<glm::vec2> uvs;           // per vertex, empty when the file has none
+  std::vector<glm::vec2> uvs;           // per vertex, empty when the file has none; v = 0 is
+                                        // the texture's top row (glTF; OBJ's v is flipped)
   std::vector<std::uint32_t> indices;   // three per triangle
   std::vector<std::uint32_t> materials; // one material index per triangle
   glm::mat4 transform{1.0f};            // object to world

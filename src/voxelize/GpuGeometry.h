@@ -31,6 +31,8 @@ class GpuGeometry {
   GpuGeometry(const Scene& scene, const TriangleSoup& soup);
 
   [[nodiscard]] const gl::VertexArray& vertexArray() const { return vao_; }
+  // GpuVertex[3 * triangles], also read as a shader storage buffer (8 floats per vertex).
+  [[nodiscard]] const gl::Buffer& vertexBuffer() const { return vertices_; }
   [[nodiscard]] const std::vector<DrawRange>& ranges() const { return ranges_; }
   [[nodiscard]] const std::vector<Material>& materials() const { return materials_; }
   // The albedo texture of a material (a 1x1 white texture when it has none).

@@ -11,9 +11,10 @@ std::string VoxelComparison::summary() const {
   char buf[512];
   std::snprintf(buf, sizeof buf,
                 "fragments gpu %zu cpu %zu | voxels gpu %zu cpu %zu both %zu | only gpu %zu "
-                "(boundary %zu) only cpu %zu (boundary %zu) | unexplained %zu",
+                "(boundary %zu) only cpu %zu (boundary %zu) | unexplained %zu | boundary pairs "
+                "cpu %zu",
                 gpuFragments, cpuFragments, gpuVoxels, cpuVoxels, both, onlyGpu, boundaryOnlyGpu,
-                onlyCpu, boundaryOnlyCpu, unexplained.size());
+                onlyCpu, boundaryOnlyCpu, unexplained.size(), boundaryPairsCpu);
   return buf;
 }
 
@@ -69,6 +70,15 @@ VoxelComparison compareWithReference(const std::vector<shared::VoxelFragment>& g
       ++c.boundaryOnlyCpu;
     } else {
       c.unexplained.push_back(key);
+    }
+  }
+  // Reference pairs that only touch within epsilon: the GPU may decide those either way.
+  for (const ReferenceFragment& f : cpu.fragments) {
+    const std::size_t t = std::size_t(f.triangle) * 3;
+    const glm::ivec3 v(shared::svoUnpackPosition(f.position));
+    if (!triangleTouchesVoxel(gridTriangles[t], gridTriangles[t + 1], gridTriangles[t + 2], v, mode,
+                              -epsilon)) {
+      ++c.boundaryPairsCpu;
     }
   }
   return c;

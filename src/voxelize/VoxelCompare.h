@@ -25,6 +25,7 @@ struct VoxelComparison {
   std::size_t onlyCpu = 0;
   std::size_t boundaryOnlyGpu = 0;         // of onlyGpu, the boundary cases
   std::size_t boundaryOnlyCpu = 0;         // of onlyCpu, the boundary cases
+  std::size_t boundaryPairsCpu = 0;  // reference (triangle, voxel) pairs that are boundary cases
   std::vector<std::uint32_t> unexplained;  // differing voxels that are not boundary cases
 
   [[nodiscard]] bool exactUpToBoundary() const { return unexplained.empty(); }

@@ -35,6 +35,7 @@ void VoxelizePass::draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode
   glBindVertexArray(geometry.vertexArray().id());
   glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, geometry.vertexBuffer().id());
   for (const DrawRange& r : geometry.ranges()) {
     const Material& m = geometry.materials()[r.material];
     shared::VoxelizeParams p{};
@@ -45,6 +46,7 @@ void VoxelizePass::draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode
     p.mode = std::uint32_t(mode);
     p.capacity = capacity;
     p.writeFragments = write ? 1u : 0u;
+    p.firstTriangle = r.firstVertex / 3;
     params_.upload(&p, sizeof p);
     glBindTextureUnit(0, geometry.albedoTexture(r.material).id());
     glDrawArrays(GL_TRIANGLES, GLint(r.firstVertex), GLsizei(r.vertexCount));
