@@ -1,0 +1,90 @@
+// The CPU reference octree: the topology the GPU top-down build (Crassin & Green 2012) must
+// produce from a list of voxel fragments, and the exact mean of the fragments in each leaf.
+// It sorts packed keys level by level instead of filling a dense grid, so depth 10 (1024^3
+// leaves) fits in memory. See docs/octree-layout.md for the rules.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "shared/octree.h"
+#include "shared/voxel_fragment.h"
+
+namespace svo {
+
+// One node of the tree (the implicit root excluded).
+struct NodeRecord {
+  std::uint8_t level = 0;      // 1..D
+  std::uint32_t position = 0;  // packed like svoPackPosition, in cells of the level (2^(D-l))
+  std::uint32_t flags = 0;     // SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF bits only
+
+  friend bool operator==(const NodeRecord&, const NodeRecord&) = default;
+};
+
+// Order by (level, position): the order of ReferenceOctree::nodes() and enumerateNodePool.
+inline bool nodeRecordLess(const NodeRecord& a, const NodeRecord& b) {
+  return a.level != b.level ? a.level < b.level : a.position < b.position;
+}
+
+class ReferenceOctree {
+ public:
+  static constexpr int kMinDepth = 4;
+  static constexpr int kMaxDepth = 10;
+
+  // The mean of the fragments of one leaf voxel (finest level).
+  struct LeafValue {
+    std::uint32_t position = 0;   // packed leaf voxel position
+    glm::vec3 albedo{0.0f};       // mean of unpackUnorm4x8(albedo).rgb
+    float opacity = 0.0f;         // mean of unpackUnorm4x8(albedo).a
+    glm::vec3 normal{0.0f};       // mean of unpackSnorm4x8(normal).xyz, normalised;
+                                  // zero when the mean (nearly) cancels
+    glm::vec3 emission{0.0f};     // mean of svoUnpackRgb9e5(emission)
+    std::uint32_t fragments = 0;  // how many fragments fell in this voxel
+  };
+
+  // Throws std::invalid_argument for a depth outside [kMinDepth, kMaxDepth] or a fragment with
+  // a coordinate >= 2^depth.
+  ReferenceOctree(const std::vector<shared::VoxelFragment>& fragments, int depth);
+
+  [[nodiscard]] int depth() const { return depth_; }
+  // Resolution of the leaf level per axis: 2^depth.
+  [[nodiscard]] std::uint32_t resolution() const { return 1u << depth_; }
+
+  // Every node of levels 1..D, sorted by (level, position). Level 1 always has its 8 nodes
+  // (tile 0 exists even for an empty fragment list; the root is implicit).
+  [[nodiscard]] const std::vector<NodeRecord>& nodes() const { return nodes_; }
+
+  // Nodes at `level`: 1 for level 0 (the implicit root), 0 outside [0, D].
+  [[nodiscard]] std::size_t nodeCount(int level) const;
+  // Nodes at `level` whose cell holds at least one fragment (level 0: 1 if any fragment).
+  // These are the subdivided nodes for level < D and the leaves for level D.
+  [[nodiscard]] std::size_t occupiedCount(int level) const;
+  // Sorted packed positions of the occupied cells of `level` (0..D), empty outside.
+  [[nodiscard]] const std::vector<std::uint32_t>& occupied(int level) const;
+
+  // Tiles of 8 nodes in a pool holding exactly this tree: 1 + sum_{l=1}^{D-1} occupied(l).
+  [[nodiscard]] std::size_t tileCount() const;
+  // Element i: the tiles holding the nodes of level i + 1 (size D; element 0 is tile 0,
+  // element i > 0 is occupied(i)). Sums to tileCount().
+  [[nodiscard]] std::vector<std::size_t> tilesPerLevel() const;
+
+  // One per occupied leaf voxel, sorted by position.
+  [[nodiscard]] const std::vector<LeafValue>& leaves() const { return leaves_; }
+  // The leaf at a packed position, or nullptr.
+  [[nodiscard]] const LeafValue* findLeaf(std::uint32_t position) const;
+
+  [[nodiscard]] std::size_t fragmentCount() const { return fragmentCount_; }
+
+ private:
+  int depth_;
+  std::size_t fragmentCount_ = 0;
+  std::vector<std::vector<std::uint32_t>> occupied_;  // [0..D]
+  std::vector<std::size_t> nodeCounts_;               // [0..D]
+  std::vector<NodeRecord> nodes_;
+  std::vector<LeafValue> leaves_;
+};
+
+}  // namespace svo
