@@ -1,0 +1,24 @@
+// Bindings shared by the octree build passes.
+#include "shared/octree.h"
+#include "shared/octree_build.h"
+#include "shared/voxel_fragment.h"
+
+layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
+layout(std430, binding = 1) restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = 2) restrict buffer BuildState { OctreeBuildState state; };
+
+uniform uint fragmentCount;
+uniform uint depth;  // D: leaves are at level D
+uniform uint level;  // the level this pass works on
+
+// The node at `targetLevel` (>= 1) that holds leaf position p, following child pointers from
+// the root tile. Returns 0xFFFFFFFF if a pointer on the way is missing or out of the pool.
+uint descend(uvec3 p, uint targetLevel) {
+  uint node = svoChildIndex(p, depth, 0u);
+  for (uint l = 1u; l < targetLevel; ++l) {
+    uint tile = nodes[node].child & SVO_NODE_CHILD_MASK;
+    if (tile == 0u || tile >= state.tileCapacity) return 0xFFFFFFFFu;
+    node = tile * 8u + svoChildIndex(p, depth, l);
+  }
+  return node;
+}

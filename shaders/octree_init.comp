@@ -1,0 +1,13 @@
+// Octree build, initialise step: one thread per node of the tiles just allocated clears it.
+#include "lib/octree_build_common.glsl"
+
+layout(local_size_x = 64) in;
+
+void main() {
+  uint count = (state.levelEnd[level] - state.levelStart[level]) * 8u;
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= count) return;
+  uint node = state.levelStart[level] * 8u + i;
+  nodes[node].child = 0u;
+  nodes[node].brick = 0u;
+}

@@ -1,0 +1,30 @@
+// State of the top-down octree build, kept on the GPU between passes so that the level loop
+// needs no CPU readback: the tile counter, where each level's tiles start and end, and the
+// indirect dispatch arguments that the prepare pass writes for the next pass.
+#ifndef SVO_OCTREE_BUILD_H
+#define SVO_OCTREE_BUILD_H
+#include "shared/common.h"
+
+#define SVO_OCTREE_MAX_LEVELS 16
+#define SVO_OCTREE_GROUP 64
+
+SVO_NAMESPACE_BEGIN
+
+struct OctreeBuildState {
+  uvec4 dispatchArgs;  // xyz: indirect compute dispatch (num_groups), w unused
+  uint tileCounter;    // tiles allocated so far (tile 0, the root's children, included)
+  uint tileCapacity;   // tiles the node pool holds
+  uint overflow;       // set to 1 when an allocation found the pool full
+  uint pad0;
+  uint levelStart[SVO_OCTREE_MAX_LEVELS];  // first tile of each level (level 1 = tile 0)
+  uint levelEnd[SVO_OCTREE_MAX_LEVELS];    // one past the last tile of each level
+};
+
+SVO_NAMESPACE_END
+
+#ifdef __cplusplus
+static_assert(sizeof(svo::shared::OctreeBuildState) == 32 + 2 * 4 * SVO_OCTREE_MAX_LEVELS,
+              "OctreeBuildState std430 size");
+#endif
+
+#endif

@@ -1,0 +1,37 @@
+// The sparse voxel octree on the GPU: the node pool (tiles of 2x2x2 nodes, see
+// shaders/shared/octree.h) and the counts that sized it.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gl/Handles.h"
+#include "shared/octree.h"
+#include "voxelize/Grid.h"
+
+namespace svo {
+
+struct Octree {
+  Grid grid;
+  gl::Buffer nodePool;                    // OctreeNode[8 * tileCapacity]
+  std::uint32_t tileCapacity = 0;         // tiles the pool holds
+  std::uint32_t tilesUsed = 0;            // tiles the build allocated (read after the build)
+  std::vector<std::uint32_t> occupied;    // occupied cells per level, [0] = root
+  std::vector<std::uint32_t> levelTiles;  // tiles per level, [1] = the root's children
+
+  [[nodiscard]] int depth() const { return grid.depth; }
+  [[nodiscard]] std::size_t nodePoolBytes() const {
+    return std::size_t(tileCapacity) * 8 * sizeof(shared::OctreeNode);
+  }
+  [[nodiscard]] std::size_t nodePoolUsedBytes() const {
+    return std::size_t(tilesUsed) * 8 * sizeof(shared::OctreeNode);
+  }
+  [[nodiscard]] double nodePoolUtilization() const {
+    return tileCapacity == 0 ? 0.0 : double(tilesUsed) / double(tileCapacity);
+  }
+  [[nodiscard]] std::vector<shared::OctreeNode> downloadNodes() const {
+    return nodePool.read<shared::OctreeNode>(std::size_t(tileCapacity) * 8);
+  }
+};
+
+}  // namespace svo

@@ -1,0 +1,157 @@
+#include "octree/OctreeBuilder.h"
+
+#include <string>
+#include <vector>
+
+#include "gl/GlError.h"
+#include "shared/octree_build.h"
+
+namespace svo {
+namespace {
+
+GLuint groups(std::uint64_t threads) {
+  return GLuint((threads + SVO_OCTREE_GROUP - 1) / SVO_OCTREE_GROUP);
+}
+
+void setCommonUniforms(const gl::Program& p, std::uint32_t fragments, int depth, int level) {
+  p.use();
+  glUniform1ui(p.uniform("fragmentCount"), fragments);
+  glUniform1ui(p.uniform("depth"), GLuint(depth));
+  glUniform1ui(p.uniform("level"), GLuint(level));
+}
+
+}  // namespace
+
+OctreeBuilder::OctreeBuilder(const gl::ShaderLibrary& shaders)
+    : count_(shaders.build("octree.count", {"octree_count.comp"})),
+      flag_(shaders.build("octree.flag", {"octree_flag.comp"})),
+      allocate_(shaders.build("octree.allocate", {"octree_allocate.comp"})),
+      init_(shaders.build("octree.init", {"octree_init.comp"})),
+      prepare_(shaders.build("octree.prepare", {"octree_prepare.comp"})) {}
+
+Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
+                            const OctreeBuildOptions& options) {
+  const int D = list.grid.depth;
+  Octree octree;
+  octree.grid = list.grid;
+  octree.occupied.assign(std::size_t(D) + 1, 0);
+  octree.occupied[0] = list.count > 0 ? 1 : 0;
+
+  // Counting step: occupied cells of levels 1..D-1, one bit per cell.
+  {
+    auto scope = profiler.scope("octree.count");
+    std::vector<GLuint> bitOffset(16, 0);
+    std::uint64_t bits = 0;
+    for (int l = 1; l < D; ++l) {
+      bitOffset[std::size_t(l)] = GLuint(bits);
+      bits += std::uint64_t(1) << (3 * l);
+    }
+    gl::Buffer occupancy("octree.count.bits", std::size_t((bits + 31) / 32) * 4);
+    occupancy.clearToZero();
+    gl::Buffer counts("octree.count.levels", 16 * sizeof(std::uint32_t));
+    counts.clearToZero();
+    if (list.count > 0 && D > 1) {
+      setCommonUniforms(count_, list.count, D, 0);
+      glUniform1uiv(count_.uniform("levelBitOffset"), 16, bitOffset.data());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, occupancy.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, counts.id());
+      glDispatchCompute(groups(list.count), 1, 1);
+      glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    }
+    const std::vector<std::uint32_t> c = counts.read<std::uint32_t>(16);
+    for (int l = 1; l < D; ++l) octree.occupied[std::size_t(l)] = c[std::size_t(l)];
+  }
+  gl::checkErrors("octree.count");
+
+  // The pool, sized exactly: tile 0 for the root's children, one tile per occupied cell of
+  // levels 1..D-1.
+  std::uint64_t tiles = 1;
+  for (int l = 1; l < D; ++l) tiles += octree.occupied[std::size_t(l)];
+  const std::uint64_t bytes = tiles * 8 * sizeof(shared::OctreeNode);
+  GLint64 maxSsbo = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxSsbo);
+  const std::uint64_t limit =
+      options.nodePoolLimitBytes > 0 ? options.nodePoolLimitBytes : std::uint64_t(maxSsbo);
+  if (bytes > limit || tiles > SVO_NODE_CHILD_MASK) {
+    // The deepest level whose pool would fit: pools of shallower trees need the counts of
+    // the levels above it only.
+    std::uint64_t t = 1;
+    int deepest = 0;
+    for (int l = 1; l <= D; ++l) {
+      if (t * 8 * sizeof(shared::OctreeNode) > limit) break;
+      deepest = l;
+      if (l < D) t += octree.occupied[std::size_t(l)];
+    }
+    throw OctreeAllocationError("octree: the node pool needs " + std::to_string(bytes) +
+                                " bytes (" + std::to_string(tiles) + " tiles) but " +
+                                std::to_string(limit) +
+                                " bytes are available; the deepest "
+                                "level that fits is " +
+                                std::to_string(deepest));
+  }
+  octree.tileCapacity = std::uint32_t(tiles);
+  octree.nodePool = gl::Buffer("octree.nodes", std::size_t(bytes));
+  if (glGetError() == GL_OUT_OF_MEMORY) {
+    throw OctreeAllocationError("octree: out of GPU memory allocating the node pool of " +
+                                std::to_string(bytes) + " bytes");
+  }
+
+  shared::OctreeBuildState initial{};
+  initial.tileCounter = 1;
+  initial.tileCapacity = octree.tileCapacity;
+  initial.levelStart[1] = 0;
+  initial.levelEnd[1] = 1;
+  gl::Buffer state("octree.build.state", sizeof initial, &initial);
+
+  {
+    auto scope = profiler.scope("octree.build");
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, state.id());
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, state.id());
+    // Tile 0 (the root's children) is cleared by the initialise step like any other.
+    setCommonUniforms(init_, list.count, D, 1);
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    const GLuint flagGroups = groups(list.count);
+    for (int l = 1; l <= D && list.count > 0; ++l) {
+      setCommonUniforms(flag_, list.count, D, l);
+      glDispatchCompute(flagGroups, 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      if (l == D) break;
+      setCommonUniforms(prepare_, list.count, D, l);
+      glUniform1ui(prepare_.uniform("mode"), 0u);
+      glDispatchCompute(1, 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+      setCommonUniforms(allocate_, list.count, D, l);
+      glDispatchComputeIndirect(0);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+      setCommonUniforms(prepare_, list.count, D, l);
+      glUniform1ui(prepare_.uniform("mode"), 1u);
+      glDispatchCompute(1, 1, 1);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+      setCommonUniforms(init_, list.count, D, l + 1);
+      glDispatchComputeIndirect(0);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+  }
+  gl::checkErrors("octree.build");
+
+  // One readback after the loop, for the report.
+  shared::OctreeBuildState final{};
+  state.download(&final, sizeof final);
+  if (final.overflow != 0) {
+    throw OctreeAllocationError("octree: the node pool of " + std::to_string(octree.tileCapacity) +
+                                " tiles overflowed; the counting step and the build disagree");
+  }
+  octree.tilesUsed = final.tileCounter;
+  octree.levelTiles.assign(std::size_t(D) + 1, 0);
+  for (int l = 1; l <= D; ++l) {
+    octree.levelTiles[std::size_t(l)] = final.levelEnd[l] - final.levelStart[l];
+  }
+  return octree;
+}
+
+}  // namespace svo

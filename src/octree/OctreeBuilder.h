@@ -1,0 +1,46 @@
+// Builds the octree's node pool top-down from a voxel fragment list (Crassin & Green 2012):
+// a counting step sizes the pool exactly, then for each level a flag step marks the nodes
+// that hold fragments, an allocate step gives each marked node a child tile, and an
+// initialise step clears the new tiles. Thread counts of the allocate and initialise steps
+// come from counters on the GPU (indirect dispatch); the level loop reads nothing back.
+#pragma once
+
+#include <cstdint>
+#include <stdexcept>
+
+#include "gl/Handles.h"
+#include "gl/ShaderLoader.h"
+#include "octree/Octree.h"
+#include "report/Profiler.h"
+#include "voxelize/VoxelizePass.h"
+
+namespace svo {
+
+// Thrown when the pools cannot be allocated: what() names the bytes needed and the deepest
+// level that would fit.
+class OctreeAllocationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct OctreeBuildOptions {
+  // Bytes the node pool may take; 0 means the driver's shader storage limit.
+  std::uint64_t nodePoolLimitBytes = 0;
+};
+
+class OctreeBuilder {
+ public:
+  explicit OctreeBuilder(const gl::ShaderLibrary& shaders);
+
+  Octree build(const FragmentList& fragments, Profiler& profiler,
+               const OctreeBuildOptions& options = {});
+
+ private:
+  gl::Program count_;
+  gl::Program flag_;
+  gl::Program allocate_;
+  gl::Program init_;
+  gl::Program prepare_;
+};
+
+}  // namespace svo
