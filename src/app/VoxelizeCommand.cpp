@@ -14,6 +14,7 @@
 #include "scene/TriangleSoup.h"
 #include "voxelize/GpuGeometry.h"
 #include "voxelize/VoxelCompare.h"
+#include "octree/OctreeBuilder.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo::app {
@@ -46,10 +47,16 @@ int runVoxelize(const VoxelizeArgs& args) {
   const double gpuMs =
       profiler.find("voxelize.count")->milliseconds + profiler.find("voxelize.write")->milliseconds;
 
+  OctreeBuilder builder(shaders);
+  const Octree octree = builder.build(list, profiler);
+
   std::printf("triangles        %zu\n", soup.size());
   std::printf("voxel fragments  %u (%.2f MiB)\n", list.count, double(list.bytes()) / 1048576.0);
   std::printf("distinct voxels  %zu (%.3f%% of %d^3)\n", voxels,
               100.0 * double(voxels) / std::pow(double(grid.resolution()), 3.0), grid.resolution());
+  std::printf("octree nodes     %u tiles x 8 = %u nodes, node pool %.2f MiB, %.1f%% in use\n",
+              octree.tilesUsed, octree.tilesUsed * 8, double(octree.nodePoolBytes()) / 1048576.0,
+              100.0 * octree.nodePoolUtilization());
   std::printf("timings:\n%s", profiler.table().c_str());
   std::printf("fragments/s      %.3g (counting + writing pass)\n",
               double(list.count) / (gpuMs * 1e-3));
@@ -63,7 +70,10 @@ int runVoxelize(const VoxelizeArgs& args) {
                           {"degenerate_triangles_skipped", scene.stats.degenerateTrianglesSkipped},
                           {"fragments", list.count},
                           {"fragment_list_bytes", list.bytes()},
-                          {"voxels", voxels}};
+                          {"voxels", voxels},
+                          {"octree_tiles", octree.tilesUsed},
+                          {"node_pool_bytes", octree.nodePoolBytes()},
+                          {"node_pool_utilization", octree.nodePoolUtilization()}};
   for (const PassTiming& p : profiler.passes()) stats["timings_ms"][p.name] = p.milliseconds;
 
   if (args.reference) {
