@@ -2,6 +2,8 @@
 // of bad input, each reported with the file and the object path.
 #include <catch2/catch.hpp>
 
+#include "SceneTestUtil.h"
+
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -15,21 +17,10 @@ using Catch::Matchers::Equals;
 
 namespace {
 
-const std::filesystem::path kData = std::filesystem::path(SVO_TEST_DATA_DIR) / "scene";
+using svo::test::errorOf;
+using svo::test::near;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const svo::SceneError& e) {
-    return e.what();
-  }
-  FAIL("no SceneError was thrown");
-  return {};
-}
-
-bool near(const glm::vec3& a, const glm::vec3& b) {
-  return glm::length(a - b) < 1e-5f;
-}
+const std::filesystem::path& kData = svo::test::kSceneData;
 
 // A valid scene with one inline triangle; `extra` is spliced in as further top-level keys
 // and `meshExtra` into the mesh object.

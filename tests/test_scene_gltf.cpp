@@ -2,6 +2,8 @@
 // embedded buffers (tests/data/scene/make_gltf.py), and bad input.
 #include <catch2/catch.hpp>
 
+#include "SceneTestUtil.h"
+
 #include <filesystem>
 #include <functional>
 #include <string>
@@ -15,22 +17,11 @@ using Catch::Matchers::Equals;
 
 namespace {
 
-const std::filesystem::path kData = std::filesystem::path(SVO_TEST_DATA_DIR) / "scene";
-const std::filesystem::path kShared = SVO_SHARED_SCENES_DIR;
+using svo::test::errorOf;
+using svo::test::near;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const svo::SceneError& e) {
-    return e.what();
-  }
-  FAIL("no SceneError was thrown");
-  return {};
-}
-
-bool near(const glm::vec3& a, const glm::vec3& b) {
-  return glm::length(a - b) < 1e-5f;
-}
+const std::filesystem::path& kData = svo::test::kSceneData;
+const std::filesystem::path& kShared = svo::test::kSharedScenes;
 
 }  // namespace
 

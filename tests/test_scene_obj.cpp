@@ -1,6 +1,8 @@
 // OBJ/MTL loading: the shared Cornell box and bunny, hand-made files, and bad input.
 #include <catch2/catch.hpp>
 
+#include "SceneTestUtil.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -16,18 +18,11 @@ using Catch::Matchers::Equals;
 
 namespace {
 
-const std::filesystem::path kData = std::filesystem::path(SVO_TEST_DATA_DIR) / "scene";
-const std::filesystem::path kShared = SVO_SHARED_SCENES_DIR;
+using svo::test::errorOf;
+using svo::test::near;
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const svo::SceneError& e) {
-    return e.what();
-  }
-  FAIL("no SceneError was thrown");
-  return {};
-}
+const std::filesystem::path& kData = svo::test::kSceneData;
+const std::filesystem::path& kShared = svo::test::kSharedScenes;
 
 const svo::Material* findMaterial(const svo::Scene& scene, const std::string& name) {
   for (const svo::Material& m : scene.materials) {
