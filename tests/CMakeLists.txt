@@ -24,3 +24,26 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo_tests> "[window]")
   set_tests_properties("window: GLFW context under Xvfb" PROPERTIES LABELS "gl;window" TIMEOUT 300)
 endif()
+
+# The command-line program: a good run writes its outputs; bad flags and paths give clear
+# errors and a non-zero exit, with no partial output.
+set(SVO_CLI_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
+set(SVO_CLI_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/cli_expect.sh)
+function(svo_cli_test name labels want regex)
+  add_test(NAME "cli: ${name}" COMMAND bash ${SVO_CLI_EXPECT} ${want} ${regex} ${ARGN})
+  set_tests_properties("cli: ${name}" PROPERTIES LABELS "${labels}" TIMEOUT 300)
+endfunction()
+svo_cli_test("voxelize writes the picture and JSON" "gl;cli" ok "wrote +.*v[.]json" --
+  $<TARGET_FILE:svo> voxelize -d 5 --reference -o ${SVO_CLI_OUT}/v.png --json ${SVO_CLI_OUT}/v.json
+  --width 64 --height 64)
+svo_cli_test("depth out of range is rejected" "cpu;cli" fail "depth.*3 not in range 4 to 10" --
+  $<TARGET_FILE:svo> voxelize -d 3)
+svo_cli_test("unknown mode is rejected" "cpu;cli" fail "fuzzy" --
+  $<TARGET_FILE:svo> voxelize -m fuzzy)
+svo_cli_test("a missing scene file is rejected" "cpu;cli" fail "no-such-scene[.]json" --
+  $<TARGET_FILE:svo> voxelize ${SVO_CLI_OUT}/no-such-scene.json)
+svo_cli_test("a malformed scene file is an error" "cpu;cli" fail "malformed[.]obj: line" --
+  $<TARGET_FILE:svo> voxelize ${CMAKE_CURRENT_SOURCE_DIR}/data/scene/malformed.obj)
+svo_cli_test("an unwritable output path is an error" "gl;cli" fail
+  "error: /proc/svo-cannot-write/v[.]png: cannot write" --absent /proc/svo-cannot-write/v.png --
+  $<TARGET_FILE:svo> voxelize -d 4 -o /proc/svo-cannot-write/v.png)
