@@ -3,11 +3,13 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <set>
 
 #include "GlTestContext.h"
 #include "gl/GlError.h"
 #include "octree/NodePool.h"
 #include "octree/OctreeBuilder.h"
+#include "octree/OctreeNeighbours.h"
 #include "octree/ReferenceOctree.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
@@ -34,6 +36,32 @@ Built buildOnGpu(const Scene& scene, int depth, const OctreeBuildOptions& option
   b.fragments = b.list.download();
   b.octree = builder.build(b.list, profiler, options);
   return b;
+}
+
+// Level and position of every node reached from the root tile, by node index.
+struct Location {
+  int level = -1;
+  glm::ivec3 position{0};
+};
+std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {
+  std::vector<Location> where(pool.size());
+  std::vector<std::uint32_t> queue;
+  for (std::uint32_t c = 0; c < 8; ++c) {
+    where[c] = {1, glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1)};
+    queue.push_back(c);
+  }
+  for (std::size_t q = 0; q < queue.size(); ++q) {
+    const std::uint32_t n = queue[q];
+    if ((pool[n].child & SVO_NODE_SUBDIVIDE) == 0) continue;
+    const std::uint32_t tile = pool[n].child & SVO_NODE_CHILD_MASK;
+    for (std::uint32_t c = 0; c < 8; ++c) {
+      const std::uint32_t m = tile * 8 + c;
+      where[m] = {where[n].level + 1,
+                  where[n].position * 2 + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1)};
+      queue.push_back(m);
+    }
+  }
+  return where;
 }
 
 void checkTopology(const Scene& scene, int depth, const char* name) {
@@ -91,4 +119,55 @@ TEST_CASE("a node pool that does not fit names the bytes and the deepest level t
     CHECK_THAT(e.what(), Catch::Contains("bytes") && Catch::Contains("deepest level that fits is"));
   }
   CHECK_NOTHROW(gl::checkErrors("after the failed build"));
+}
+
+TEST_CASE("neighbour pointers point to the same-level node next door, symmetrically",
+          "[gl][octree]") {
+  static OctreeNeighbours neighbours(test::shaderLibrary());
+  const Scene bunny =
+      loadScene(std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj");
+  for (const auto& [scene, depth] :
+       {std::pair<const Scene*, int>{&bunny, 6}, std::pair<const Scene*, int>{nullptr, 6}}) {
+    const Scene cornell = loadDefaultScene();
+    Built b = buildOnGpu(scene ? *scene : cornell, depth);
+    Profiler profiler(false);
+    neighbours.run(b.octree, profiler);
+    CHECK(b.octree.neighbourPoolBytes() == b.octree.nodeCount() * 6 * 4);
+    const auto pool = b.octree.downloadNodes();
+    const auto nb = b.octree.neighbourPool.read<std::uint32_t>(pool.size() * 6);
+    const std::vector<Location> where = locateNodes(pool);
+    const ReferenceOctree reference(b.fragments, depth);
+    std::set<std::pair<int, std::uint32_t>> exists;
+    for (const NodeRecord& r : reference.nodes()) exists.insert({r.level, r.position});
+    const glm::ivec3 step[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+    std::size_t wrong = 0, asymmetric = 0, links = 0;
+    for (std::size_t n = 0; n < pool.size(); ++n) {
+      if (where[n].level < 0) continue;
+      for (int d = 0; d < 6; ++d) {
+        const glm::ivec3 q = where[n].position + step[d];
+        const int side = 1 << where[n].level;
+        const bool inside = glm::all(glm::greaterThanEqual(q, glm::ivec3(0))) &&
+                            glm::all(glm::lessThan(q, glm::ivec3(side)));
+        const bool expected =
+            inside && exists.count({where[n].level, shared::svoPackPosition(glm::uvec3(q))}) > 0;
+        const std::uint32_t m = nb[n * 6 + std::size_t(d)];
+        if (!expected) {
+          wrong += m != SVO_NO_NEIGHBOUR;
+          continue;
+        }
+        ++links;
+        if (m >= pool.size() || where[m].level != where[n].level || where[m].position != q) {
+          ++wrong;
+          continue;
+        }
+        asymmetric += nb[std::size_t(m) * 6 + std::size_t(d ^ 1)] != n;
+      }
+    }
+    std::printf("[octree neighbours %s %d^3] %zu links, %zu wrong, %zu asymmetric\n",
+                scene ? "bunny" : "cornell-box (default)", 1 << depth, links, wrong, asymmetric);
+    CHECK(links > 1000);
+    CHECK(wrong == 0);
+    CHECK(asymmetric == 0);
+  }
 }

@@ -18,6 +18,15 @@
 #define SVO_NODE_SUBDIVIDE 0x80000000u
 #define SVO_NODE_LEAF 0x40000000u
 #define SVO_NODE_CHILD_MASK 0x3FFFFFFFu
+#define SVO_NO_NEIGHBOUR 0xFFFFFFFFu
+
+// Neighbour pool: six node indices per node, in this order (SVO_NO_NEIGHBOUR where none).
+#define SVO_NEIGHBOUR_XP 0u
+#define SVO_NEIGHBOUR_XN 1u
+#define SVO_NEIGHBOUR_YP 2u
+#define SVO_NEIGHBOUR_YN 3u
+#define SVO_NEIGHBOUR_ZP 4u
+#define SVO_NEIGHBOUR_ZN 5u
 
 SVO_NAMESPACE_BEGIN
 

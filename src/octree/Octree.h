@@ -14,10 +14,12 @@ namespace svo {
 struct Octree {
   Grid grid;
   gl::Buffer nodePool;                    // OctreeNode[8 * tileCapacity]
+  gl::Buffer neighbourPool;  // uint[6 * nodes]: X+, X-, Y+, Y-, Z+, Z- (OctreeNeighbours)
   std::uint32_t tileCapacity = 0;         // tiles the pool holds
   std::uint32_t tilesUsed = 0;            // tiles the build allocated (read after the build)
   std::vector<std::uint32_t> occupied;    // occupied cells per level, [0] = root
   std::vector<std::uint32_t> levelTiles;  // tiles per level, [1] = the root's children
+  std::vector<std::uint32_t> levelStart;  // first tile of each level (tiles are level-ordered)
 
   [[nodiscard]] int depth() const { return grid.depth; }
   [[nodiscard]] std::size_t nodePoolBytes() const {
@@ -29,6 +31,8 @@ struct Octree {
   [[nodiscard]] double nodePoolUtilization() const {
     return tileCapacity == 0 ? 0.0 : double(tilesUsed) / double(tileCapacity);
   }
+  [[nodiscard]] std::size_t nodeCount() const { return std::size_t(tileCapacity) * 8; }
+  [[nodiscard]] std::size_t neighbourPoolBytes() const { return neighbourPool.size(); }
   [[nodiscard]] std::vector<shared::OctreeNode> downloadNodes() const {
     return nodePool.read<shared::OctreeNode>(std::size_t(tileCapacity) * 8);
   }

@@ -148,7 +148,9 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   }
   octree.tilesUsed = final.tileCounter;
   octree.levelTiles.assign(std::size_t(D) + 1, 0);
+  octree.levelStart.assign(std::size_t(D) + 1, 0);
   for (int l = 1; l <= D; ++l) {
+    octree.levelStart[std::size_t(l)] = final.levelStart[l];
     octree.levelTiles[std::size_t(l)] = final.levelEnd[l] - final.levelStart[l];
   }
   return octree;
