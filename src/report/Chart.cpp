@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <string>
 
 #include "report/OutputFiles.h"
 
@@ -65,7 +66,7 @@ constexpr std::uint8_t kGlyphs[][7] = {
     {0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x1F},  // _
     {0x0E, 0x11, 0x01, 0x02, 0x04, 0x00, 0x04},  // ?
 };
-static_assert(sizeof(kGlyphs) / sizeof(kGlyphs[0]) == 51);
+static_assert(sizeof(kGlyphs) / sizeof(kGlyphs[0]) == std::char_traits<char>::length(kGlyphChars));
 
 const std::uint8_t* glyph(char c) {
   const char upper = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
@@ -223,8 +224,8 @@ RgbImage renderBarChart(const BarChart& chart) {
       const ChartBar& bar = group.bars[s];
       if (!(bar.value > 0.0) || !std::isfinite(bar.value)) continue;
       const int x0 = int(std::lround(groupX + groupWidth * 0.1 + barWidth * double(s)));
-      const int x1 = std::max(int(std::lround(groupX + groupWidth * 0.1 + barWidth * double(s + 1))) - 1,
-                              x0 + 1);
+      const int x1 = std::max(
+          int(std::lround(groupX + groupWidth * 0.1 + barWidth * double(s + 1))) - 1, x0 + 1);
       const int y0 = std::min(yOf(std::log10(bar.value)), bottom - 1);
       if (bar.hatched) {
         hatchedRect(image, x0, y0, x1, bottom, chart.series[s].colour);

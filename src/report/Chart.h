@@ -29,7 +29,7 @@ struct ChartGroup {
 
 struct BarChart {
   std::string title;
-  std::string yLabel;  // unit of the y axis, printed above it
+  std::string yLabel;    // unit of the y axis, printed above it
   std::string footnote;  // printed under the legend, e.g. what hatching means
   std::vector<ChartSeries> series;
   std::vector<ChartGroup> groups;

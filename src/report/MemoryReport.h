@@ -11,7 +11,7 @@ namespace svo {
 
 // One GPU storage area of the sparse structure.
 struct PoolFigure {
-  std::string name;                 // "fragment list", "node pool", "brick pool albedo", ...
+  std::string name;                  // "fragment list", "node pool", "brick pool albedo", ...
   std::uint64_t allocatedBytes = 0;  // GPU storage reserved
   std::uint64_t usedBytes = 0;       // the part holding live fragments / nodes / bricks
 };
