@@ -11,5 +11,9 @@ void main() {
   uvec3 p = svoUnpackPosition(fragments[i].position);
   uint node = descend(p, level);
   if (node == 0xFFFFFFFFu) return;
-  atomicOr(nodes[node].child, level < depth ? SVO_NODE_SUBDIVIDE : SVO_NODE_LEAF);
+  if (level < depth) {
+    atomicOr(nodes[node].child, SVO_NODE_SUBDIVIDE);
+  } else if ((atomicOr(nodes[node].child, SVO_NODE_LEAF) & SVO_NODE_LEAF) == 0u) {
+    atomicAdd(state.leafCount, 1u);  // counts each leaf once: the brick pool's size
+  }
 }

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "GlTestContext.h"
+#include "OctreeTestUtil.h"
 #include "gl/GlError.h"
 #include "octree/NodePool.h"
 #include "octree/OctreeBuilder.h"
@@ -16,53 +17,12 @@
 #include "voxelize/GpuGeometry.h"
 
 using namespace svo;
+using svo::test::buildOnGpu;
+using svo::test::Built;
+using svo::test::locateNodes;
+using svo::test::Location;
 
 namespace {
-
-struct Built {
-  FragmentList list;
-  std::vector<shared::VoxelFragment> fragments;
-  Octree octree;
-};
-
-Built buildOnGpu(const Scene& scene, int depth, const OctreeBuildOptions& options = {}) {
-  static VoxelizePass voxelize(test::shaderLibrary());
-  static OctreeBuilder builder(test::shaderLibrary());
-  const TriangleSoup soup = flatten(scene);
-  const GpuGeometry geometry(scene, soup);
-  Profiler profiler(test::glContext().info().timerQueries);
-  Built b;
-  b.list = voxelize.run(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
-  b.fragments = b.list.download();
-  b.octree = builder.build(b.list, profiler, options);
-  return b;
-}
-
-// Level and position of every node reached from the root tile, by node index.
-struct Location {
-  int level = -1;
-  glm::ivec3 position{0};
-};
-std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {
-  std::vector<Location> where(pool.size());
-  std::vector<std::uint32_t> queue;
-  for (std::uint32_t c = 0; c < 8; ++c) {
-    where[c] = {1, glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1)};
-    queue.push_back(c);
-  }
-  for (std::size_t q = 0; q < queue.size(); ++q) {
-    const std::uint32_t n = queue[q];
-    if ((pool[n].child & SVO_NODE_SUBDIVIDE) == 0) continue;
-    const std::uint32_t tile = pool[n].child & SVO_NODE_CHILD_MASK;
-    for (std::uint32_t c = 0; c < 8; ++c) {
-      const std::uint32_t m = tile * 8 + c;
-      where[m] = {where[n].level + 1,
-                  where[n].position * 2 + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1)};
-      queue.push_back(m);
-    }
-  }
-  return where;
-}
 
 void checkTopology(const Scene& scene, int depth, const char* name) {
   const Built b = buildOnGpu(scene, depth);

@@ -15,7 +15,7 @@ struct OctreeBuildState {
   uint tileCounter;    // tiles allocated so far (tile 0, the root's children, included)
   uint tileCapacity;   // tiles the node pool holds
   uint overflow;       // set to 1 when an allocation found the pool full
-  uint pad0;
+  uint leafCount;      // distinct leaves flagged at level D
   uint levelStart[SVO_OCTREE_MAX_LEVELS];  // first tile of each level (level 1 = tile 0)
   uint levelEnd[SVO_OCTREE_MAX_LEVELS];    // one past the last tile of each level
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "gl/Handles.h"
+#include "octree/BrickPool.h"
 #include "shared/octree.h"
 #include "voxelize/Grid.h"
 
@@ -14,6 +15,8 @@ namespace svo {
 struct Octree {
   Grid grid;
   gl::Buffer nodePool;                    // OctreeNode[8 * tileCapacity]
+  BrickPool bricks;         // one 3x3x3 brick per non-empty node (BrickAllocator)
+  gl::Buffer leafAccumulators;  // the leaf write's sums, SVO_ACCUMULATOR_WORDS per brick
   gl::Buffer neighbourPool;  // uint[6 * nodes]: X+, X-, Y+, Y-, Z+, Z- (OctreeNeighbours)
   std::uint32_t tileCapacity = 0;         // tiles the pool holds
   std::uint32_t tilesUsed = 0;            // tiles the build allocated (read after the build)

@@ -147,6 +147,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
                                 " tiles overflowed; the counting step and the build disagree");
   }
   octree.tilesUsed = final.tileCounter;
+  octree.occupied[std::size_t(D)] = final.leafCount;
   octree.levelTiles.assign(std::size_t(D) + 1, 0);
   octree.levelStart.assign(std::size_t(D) + 1, 0);
   for (int l = 1; l <= D; ++l) {

@@ -1,0 +1,25 @@
+// Brick allocation: one thread per node gives every non-empty node (subdivided, or a leaf
+// holding fragments) a brick from the pool through an atomic counter, and stores the
+// brick's grid coordinates in the node's brick word. Empty nodes keep no brick.
+#include "shared/brick.h"
+#include "shared/octree.h"
+
+layout(local_size_x = 64) in;
+
+layout(std430, binding = 1) restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = 6) restrict buffer BrickCounter { uint brickCounter; uint brickOverflow; };
+
+uniform uint nodeCount;
+uniform uvec3 brickGrid;
+
+void main() {
+  uint n = gl_GlobalInvocationID.x;
+  if (n >= nodeCount) return;
+  if ((nodes[n].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) == 0u) return;
+  uint b = atomicAdd(brickCounter, 1u);
+  if (b >= brickGrid.x * brickGrid.y * brickGrid.z) {
+    atomicExchange(brickOverflow, 1u);
+    return;
+  }
+  nodes[n].brick = svoPackBrick(svoBrickCoord(b, brickGrid));
+}

@@ -1,0 +1,106 @@
+#include "octree/BrickPool.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "gl/GlError.h"
+#include "octree/Octree.h"
+#include "octree/OctreeBuilder.h"
+
+namespace svo {
+
+glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis) {
+  if (count == 0) return glm::uvec3(1);
+  glm::uvec3 best(0);
+  std::uint64_t bestWaste = ~std::uint64_t(0);
+  std::uint32_t bestSide = ~0u;
+  const auto side = std::uint32_t(std::ceil(std::cbrt(double(count))));
+  for (std::uint32_t z = 1; z <= maxPerAxis; ++z) {
+    for (std::uint32_t y = z; y <= maxPerAxis; ++y) {
+      const std::uint64_t plane = std::uint64_t(y) * z;
+      const std::uint64_t x = (count + plane - 1) / plane;
+      if (x > maxPerAxis) continue;
+      if (x < y) break;  // x >= y >= z: each shape once; larger y only shrinks x further
+      const std::uint64_t waste = x * plane - count;
+      const std::uint32_t longest = std::uint32_t(x);
+      if (waste < bestWaste || (waste == bestWaste && longest < bestSide)) {
+        best = glm::uvec3(std::uint32_t(x), y, z);
+        bestWaste = waste;
+        bestSide = longest;
+      }
+      if (waste == 0 && longest <= side) return best;
+    }
+  }
+  return best;
+}
+
+BrickAllocator::BrickAllocator(const gl::ShaderLibrary& shaders)
+    : program_(shaders.build("brick.allocate", {"brick_allocate.comp"})) {}
+
+namespace {
+
+gl::Texture makePoolTexture(const char* label, GLenum format, glm::uvec3 size) {
+  gl::Texture t(label, GL_TEXTURE_3D);
+  glTextureStorage3D(t.id(), 1, format, GLsizei(size.x), GLsizei(size.y), GLsizei(size.z));
+  glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+    glTextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
+  }
+  const float zero[4] = {0, 0, 0, 0};
+  glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
+  return t;
+}
+
+}  // namespace
+
+void BrickAllocator::run(Octree& octree, Profiler& profiler) {
+  std::uint64_t count = 0;
+  for (std::size_t l = 1; l < octree.occupied.size(); ++l) count += octree.occupied[l];
+  GLint max3d = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+  const std::uint32_t maxPerAxis = std::min<std::uint32_t>(1023, std::uint32_t(max3d) / 3);
+  const glm::uvec3 grid =
+      count > 0xFFFFFFFFull ? glm::uvec3(0) : brickGridFor(std::uint32_t(count), maxPerAxis);
+  if (grid.x == 0) {
+    throw OctreeAllocationError("octree: the brick pool needs " + std::to_string(count) +
+                                " bricks (" + std::to_string(count * 27 * 16) +
+                                " bytes in its three textures) but a 3D texture holds "
+                                "at most " +
+                                std::to_string(maxPerAxis) + "^3 bricks; use a smaller depth");
+  }
+  BrickPool& pool = octree.bricks;
+  pool.grid = grid;
+  pool.albedo = makePoolTexture("bricks.albedo", GL_RGBA8, pool.texels());
+  pool.normal = makePoolTexture("bricks.normal", GL_RGBA8, pool.texels());
+  pool.emission = makePoolTexture("bricks.emission", GL_RGBA16F, pool.texels());
+  if (glGetError() == GL_OUT_OF_MEMORY) {
+    throw OctreeAllocationError(
+        "octree: out of GPU memory allocating the brick pool of " +
+        std::to_string(pool.albedoBytes() + pool.normalBytes() + pool.emissionBytes()) + " bytes");
+  }
+  const std::uint32_t zero[2] = {0, 0};
+  gl::Buffer counter("bricks.counter", sizeof zero, zero);
+  {
+    auto scope = profiler.scope("brick.allocate");
+    program_.use();
+    glUniform1ui(program_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+    glUniform3ui(program_.uniform("brickGrid"), grid.x, grid.y, grid.z);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, counter.id());
+    glDispatchCompute(GLuint((octree.nodeCount() + 63) / 64), 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  }
+  gl::checkErrors("brick.allocate");
+  std::uint32_t result[2] = {0, 0};
+  counter.download(result, sizeof result);
+  if (result[1] != 0 || result[0] != count) {
+    throw OctreeAllocationError("octree: " + std::to_string(result[0]) +
+                                " nodes asked for bricks but the counts promised " +
+                                std::to_string(count));
+  }
+  pool.used = result[0];
+}
+
+}  // namespace svo

@@ -1,0 +1,56 @@
+// The brick pool: 3D textures holding one 3x3x3 brick per non-empty node (see
+// shaders/shared/brick.h), sized to the octree's count of non-empty nodes, and the pass that
+// hands the bricks out (shaders/brick_allocate.comp).
+#pragma once
+
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "gl/Handles.h"
+#include "gl/ShaderLoader.h"
+#include "report/Profiler.h"
+
+namespace svo {
+
+struct Octree;
+
+struct BrickPool {
+  glm::uvec3 grid{0};      // bricks per axis
+  std::uint32_t used = 0;  // bricks handed out
+  gl::Texture albedo;      // RGBA8: albedo * opacity, opacity
+  gl::Texture normal;      // RGBA8: normal * 0.5 + 0.5 (times opacity), opacity
+  gl::Texture emission;    // RGBA16F: emitted radiance * opacity, opacity
+  // Radiance (six directions at interior levels) joins with light injection.
+
+  [[nodiscard]] std::uint32_t capacity() const { return grid.x * grid.y * grid.z; }
+  [[nodiscard]] glm::uvec3 texels() const { return grid * 3u; }
+  [[nodiscard]] std::uint64_t texelCount() const { return std::uint64_t(capacity()) * 27; }
+  // Bytes of each texture: allocated (whole grid) and used (bricks handed out).
+  [[nodiscard]] std::uint64_t albedoBytes() const { return texelCount() * 4; }
+  [[nodiscard]] std::uint64_t normalBytes() const { return texelCount() * 4; }
+  [[nodiscard]] std::uint64_t emissionBytes() const { return texelCount() * 8; }
+  [[nodiscard]] std::uint64_t usedTexels() const { return std::uint64_t(used) * 27; }
+  [[nodiscard]] double utilization() const {
+    return capacity() == 0 ? 0.0 : double(used) / double(capacity());
+  }
+};
+
+// The smallest brick grid (each side at most `maxPerAxis`) that holds `count` bricks:
+// fewest wasted bricks, then the most cubic. Returns (0,0,0) when none fits.
+glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis);
+
+class BrickAllocator {
+ public:
+  explicit BrickAllocator(const gl::ShaderLibrary& shaders);
+
+  // Sizes the pool to the octree's non-empty nodes (occupied cells of every level), makes
+  // the textures and fills every non-empty node's brick word. Throws OctreeAllocationError
+  // naming the bytes when the pool does not fit the driver's 3D texture size.
+  void run(Octree& octree, Profiler& profiler);
+
+ private:
+  gl::Program program_;
+};
+
+}  // namespace svo

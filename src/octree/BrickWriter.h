@@ -1,0 +1,26 @@
+// The leaf write (shaders/brick_writer_accumulate.comp): every voxel fragment adds its
+// albedo, opacity, normal and emission into its leaf's accumulator with integer atomics.
+// Fixed-point integer sums make the mean exact to the fragments' own encodings and
+// independent of fragment order. BorderTransfer then writes the bricks from these means.
+#pragma once
+
+#include "gl/ShaderLoader.h"
+#include "octree/Octree.h"
+#include "report/Profiler.h"
+#include "voxelize/VoxelizePass.h"
+
+namespace svo {
+
+class BrickWriter {
+ public:
+  explicit BrickWriter(const gl::ShaderLibrary& shaders);
+
+  // Needs the node pool and the bricks allocated; fills octree.leafAccumulators
+  // (SVO_ACCUMULATOR_WORDS ints per brick).
+  void run(Octree& octree, const FragmentList& fragments, Profiler& profiler);
+
+ private:
+  gl::Program program_;
+};
+
+}  // namespace svo

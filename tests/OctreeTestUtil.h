@@ -1,0 +1,36 @@
+// Helpers for the GPU octree tests: build a scene's octree on the GPU, and find where each
+// node of a downloaded pool sits.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "octree/Octree.h"
+#include "octree/OctreeBuilder.h"
+#include "scene/Scene.h"
+#include "voxelize/VoxelizePass.h"
+
+namespace svo::test {
+
+struct Built {
+  FragmentList list;
+  std::vector<shared::VoxelFragment> fragments;
+  Octree octree;
+};
+
+// Voxelizes (conservative) and builds the node pool.
+Built buildOnGpu(const Scene& scene, int depth, const OctreeBuildOptions& options = {});
+
+// Then neighbours, bricks, the leaf write and the border transfer.
+void buildBricksOnGpu(Built& built);
+
+// Level and position of every node reached from the root tile, by node index (level -1 for
+// nodes not reached).
+struct Location {
+  int level = -1;
+  glm::ivec3 position{0};
+};
+std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool);
+
+}  // namespace svo::test

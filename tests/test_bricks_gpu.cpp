@@ -1,0 +1,228 @@
+// The brick pool: allocation sized to the scene, the leaf write against the exact mean, and
+// the border transfer against a CPU computation of every sample.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <random>
+
+#include <glm/gtc/packing.hpp>
+
+#include "GlTestContext.h"
+#include "OctreeTestUtil.h"
+#include "octree/BrickPool.h"
+#include "octree/ReferenceOctree.h"
+#include "scene/SceneLoader.h"
+#include "shared/brick.h"
+
+using namespace svo;
+
+namespace {
+
+struct BrickTextures {
+  glm::uvec3 size{0};
+  std::vector<std::uint8_t> albedo;  // RGBA8
+  std::vector<std::uint8_t> normal;  // RGBA8
+  std::vector<float> emission;       // RGBA (from RGBA16F)
+
+  [[nodiscard]] std::size_t texel(glm::uvec3 t) const {
+    return (std::size_t(t.z) * size.y + t.y) * size.x + t.x;
+  }
+};
+
+BrickTextures readBricks(const BrickPool& pool) {
+  BrickTextures t;
+  t.size = pool.texels();
+  const std::size_t n = std::size_t(t.size.x) * t.size.y * t.size.z;
+  t.albedo.resize(n * 4);
+  t.normal.resize(n * 4);
+  t.emission.resize(n * 4);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glGetTextureImage(pool.albedo.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(t.albedo.size()),
+                    t.albedo.data());
+  glGetTextureImage(pool.normal.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(t.normal.size()),
+                    t.normal.data());
+  glGetTextureImage(pool.emission.id(), 0, GL_RGBA, GL_FLOAT,
+                    GLsizei(t.emission.size() * sizeof(float)), t.emission.data());
+  return t;
+}
+
+// The value the border transfer must give sample `o` (offsets -1..1) of the leaf at p: the
+// average over the 2^k leaves sharing that point, absent ones counting 0.
+struct Expected {
+  glm::vec4 albedo{0.0f};
+  glm::vec4 emission{0.0f};
+};
+Expected expectedSample(const ReferenceOctree& ref, glm::ivec3 p, glm::ivec3 o) {
+  Expected e;
+  int members = 0;
+  const int side = 1 << ref.depth();
+  for (int g = 0; g < 8; ++g) {
+    const glm::ivec3 beta(g & 1, (g >> 1) & 1, (g >> 2) & 1);
+    if (glm::any(glm::greaterThan(beta, glm::abs(o)))) continue;
+    ++members;
+    const glm::ivec3 q = p + beta * o;
+    if (glm::any(glm::lessThan(q, glm::ivec3(0))) ||
+        glm::any(glm::greaterThanEqual(q, glm::ivec3(side)))) {
+      continue;
+    }
+    const auto* leaf = ref.findLeaf(shared::svoPackPosition(glm::uvec3(q)));
+    if (leaf == nullptr) continue;
+    e.albedo += glm::vec4(leaf->albedo * leaf->opacity, leaf->opacity);
+    e.emission += glm::vec4(leaf->emission * leaf->opacity, leaf->opacity);
+  }
+  e.albedo /= float(members);
+  e.emission /= float(members);
+  return e;
+}
+
+// Crassin & Green's RGBA8 moving average, applied in the given fragment order: the
+// order-dependent alternative the integer accumulators replace.
+glm::vec3 movingAverage(const std::vector<glm::vec3>& values) {
+  glm::vec4 v(0.0f);  // rgb, count
+  for (const glm::vec3& c : values) {
+    const float n = v.w + 1.0f;
+    glm::vec3 rgb = (glm::vec3(v) * v.w + c) / n;
+    rgb = glm::round(rgb * 255.0f) / 255.0f;  // stored in RGBA8 after every step
+    v = glm::vec4(rgb, n);
+  }
+  return glm::vec3(v);
+}
+
+void checkBricks(const Scene& scene, int depth, const char* name) {
+  test::Built b = test::buildOnGpu(scene, depth);
+  test::buildBricksOnGpu(b);
+  const BrickPool& pool = b.octree.bricks;
+  const ReferenceOctree ref(b.fragments, depth);
+
+  // Pool sized to the non-empty nodes.
+  std::size_t nonEmpty = 0;
+  for (int l = 1; l <= depth; ++l) nonEmpty += ref.occupiedCount(l);
+  CHECK(pool.used == nonEmpty);
+  CHECK(pool.utilization() >= 0.95);
+
+  const auto nodes = b.octree.downloadNodes();
+  const auto where = test::locateNodes(nodes);
+  const BrickTextures tex = readBricks(pool);
+  std::size_t leaves = 0, mismatched = 0, duplicatesChecked = 0, duplicatesDiffer = 0;
+  double albedoErr = 0.0, normalErr = 0.0, emissionErr = 0.0, borderErr = 0.0;
+  std::map<std::uint32_t, std::uint32_t> leafBrick;  // packed position -> brick word
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (where[n].level != depth || (nodes[n].child & SVO_NODE_LEAF) == 0) continue;
+    leafBrick[shared::svoPackPosition(glm::uvec3(where[n].position))] = nodes[n].brick;
+  }
+  for (const auto& [key, brick] : leafBrick) {
+    ++leaves;
+    const ReferenceOctree::LeafValue* leaf = ref.findLeaf(key);
+    if (leaf == nullptr) {
+      ++mismatched;
+      continue;
+    }
+    const glm::uvec3 origin = shared::svoUnpackBrick(brick) * 3u;
+    const std::size_t c = tex.texel(origin + 1u) * 4;
+    // Centre sample: the leaf's own mean.
+    for (int k = 0; k < 3; ++k) {
+      albedoErr = std::max(albedoErr, std::abs(tex.albedo[c + k] / 255.0 - leaf->albedo[k]));
+      emissionErr =
+          std::max(emissionErr, std::abs(double(tex.emission[c + k]) - leaf->emission[k]) /
+                                    std::max(1.0, double(leaf->emission[k])));
+    }
+    const glm::vec3 n =
+        glm::vec3(tex.normal[c], tex.normal[c + 1], tex.normal[c + 2]) / 255.0f * 2.0f - 1.0f;
+    if (glm::length(leaf->normal) > 0.5f) {
+      normalErr = std::max(normalErr, double(glm::length(n - leaf->normal)));
+    }
+    // Every sample against the CPU's border transfer.
+    const glm::ivec3 p(shared::svoUnpackPosition(key));
+    for (int s = 0; s < 27; ++s) {
+      const glm::ivec3 o = glm::ivec3(s % 3, (s / 3) % 3, s / 9) - 1;
+      const Expected e = expectedSample(ref, p, o);
+      const std::size_t t = tex.texel(origin + glm::uvec3(o + 1)) * 4;
+      for (int k = 0; k < 4; ++k) {
+        borderErr = std::max(borderErr, std::abs(tex.albedo[t + k] / 255.0 - e.albedo[k]));
+      }
+    }
+    // Duplicated samples on the +x, +y, +z faces equal the neighbour's -x, -y, -z faces.
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::ivec3 q = p;
+      q[axis] += 1;
+      auto it = leafBrick.find(shared::svoPackPosition(glm::uvec3(q)));
+      if (it == leafBrick.end()) continue;
+      const glm::uvec3 other = shared::svoUnpackBrick(it->second) * 3u;
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          glm::uvec3 a(0), bb(0);
+          a[axis] = 2;
+          a[(axis + 1) % 3] = std::uint32_t(i);
+          a[(axis + 2) % 3] = std::uint32_t(j);
+          bb = a;
+          bb[axis] = 0;
+          const std::size_t ta = tex.texel(origin + a) * 4, tb = tex.texel(other + bb) * 4;
+          ++duplicatesChecked;
+          for (int k = 0; k < 4; ++k) {
+            duplicatesDiffer += tex.albedo[ta + k] != tex.albedo[tb + k] ||
+                                tex.normal[ta + k] != tex.normal[tb + k] ||
+                                tex.emission[ta + k] != tex.emission[tb + k];
+          }
+        }
+      }
+    }
+  }
+  // The moving average's error on the same leaves, in the fragments' list order.
+  std::map<std::uint32_t, std::vector<glm::vec3>> byLeaf;
+  for (const auto& f : b.fragments) {
+    byLeaf[f.position].push_back(glm::vec3(glm::unpackUnorm4x8(f.albedo)));
+  }
+  double movingErr = 0.0;
+  for (const auto& [key, values] : byLeaf) {
+    const auto* leaf = ref.findLeaf(key);
+    const glm::vec3 m = movingAverage(values);
+    for (int k = 0; k < 3; ++k)
+      movingErr = std::max(movingErr, double(std::abs(m[k] - leaf->albedo[k])));
+  }
+  std::printf(
+      "[bricks %s %d^3] %u bricks in a %ux%ux%u grid (%.1f%% used), %zu leaves; max error vs "
+      "exact mean: albedo %.5f (moving average %.5f), normal %.4f, emission %.5f (rel); "
+      "border samples vs CPU %.5f; duplicates %zu checked, %zu differ\n",
+      name, 1 << depth, pool.used, pool.grid.x, pool.grid.y, pool.grid.z,
+      100.0 * pool.utilization(), leaves, albedoErr, movingErr, normalErr, emissionErr, borderErr,
+      duplicatesChecked, duplicatesDiffer);
+  CHECK(leaves == ref.occupiedCount(depth));
+  CHECK(mismatched == 0);
+  CHECK(albedoErr <= 0.5 / 255.0 + 1e-6);   // one RGBA8 rounding of the exact mean
+  CHECK(normalErr <= 0.02);                 // RGBA8 encoding of a unit vector
+  CHECK(emissionErr <= 1.0 / 64.0 + 1e-3);  // 1/64 fixed point, then half float
+  CHECK(borderErr <= 0.5 / 255.0 + 1e-5);   // the same average, rounded once to RGBA8
+  CHECK(duplicatesChecked > 100);
+  CHECK(duplicatesDiffer == 0);
+}
+
+}  // namespace
+
+TEST_CASE("brick grids hold the bricks with little waste", "[cpu][bricks]") {
+  for (std::uint32_t count : {1u, 7u, 8u, 952u, 1001u, 12345u, 287000u, 1000000u}) {
+    const glm::uvec3 g = brickGridFor(count, 682);
+    INFO(count);
+    REQUIRE(g.x > 0);
+    const std::uint64_t cap = std::uint64_t(g.x) * g.y * g.z;
+    CHECK(cap >= count);
+    CHECK(double(count) / double(cap) >= 0.95);
+    CHECK(glm::all(glm::lessThanEqual(g, glm::uvec3(682))));
+  }
+  CHECK(brickGridFor(683u * 683u * 683u, 682) == glm::uvec3(0));
+}
+
+TEST_CASE("leaf bricks hold the exact mean and equal duplicated borders: Cornell box 64^3",
+          "[gl][bricks]") {
+  checkBricks(loadDefaultScene(), 6, "cornell-box (default)");
+}
+
+TEST_CASE("leaf bricks hold the exact mean and equal duplicated borders: bunny 128^3",
+          "[gl][bricks]") {
+  checkBricks(
+      loadScene(std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj"), 7,
+      "bunny");
+}
