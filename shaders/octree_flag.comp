@@ -11,6 +11,7 @@ void main() {
   uvec3 p = svoUnpackPosition(fragments[i].position);
   uint node = descend(p, level);
   if (node == 0xFFFFFFFFu) return;
+  positions[node] = svoPackPosition(p >> (depth - level));  // every writer stores the same value
   if (level < depth) {
     atomicOr(nodes[node].child, SVO_NODE_SUBDIVIDE);
   } else if ((atomicOr(nodes[node].child, SVO_NODE_LEAF) & SVO_NODE_LEAF) == 0u) {

@@ -3,6 +3,7 @@
 #include "GlTestContext.h"
 #include "octree/BorderTransfer.h"
 #include "octree/BrickWriter.h"
+#include "octree/Mipmapper.h"
 #include "octree/OctreeNeighbours.h"
 #include "scene/TriangleSoup.h"
 #include "voxelize/GpuGeometry.h"
@@ -27,11 +28,13 @@ void buildBricksOnGpu(Built& b) {
   static BrickAllocator bricks(shaderLibrary());
   static BrickWriter writer(shaderLibrary());
   static BorderTransfer border(shaderLibrary());
+  static Mipmapper mipmapper(shaderLibrary());
   Profiler profiler(glContext().info().timerQueries);
   neighbours.run(b.octree, profiler);
   bricks.run(b.octree, profiler);
   writer.run(b.octree, b.list, profiler);
-  border.run(b.octree, profiler);
+  border.run(b.octree, b.octree.depth(), profiler);
+  mipmapper.run(b.octree, border, profiler);
 }
 
 std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {

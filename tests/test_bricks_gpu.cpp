@@ -41,11 +41,11 @@ BrickTextures readBricks(const BrickPool& pool) {
   t.normal.resize(n * 4);
   t.emission.resize(n * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glGetTextureImage(pool.albedo.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(t.albedo.size()),
-                    t.albedo.data());
-  glGetTextureImage(pool.normal.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE, GLsizei(t.normal.size()),
-                    t.normal.data());
-  glGetTextureImage(pool.emission.id(), 0, GL_RGBA, GL_FLOAT,
+  glGetTextureImage(pool.textures.albedo.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    GLsizei(t.albedo.size()), t.albedo.data());
+  glGetTextureImage(pool.textures.normal.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                    GLsizei(t.normal.size()), t.normal.data());
+  glGetTextureImage(pool.textures.emission.id(), 0, GL_RGBA, GL_FLOAT,
                     GLsizei(t.emission.size() * sizeof(float)), t.emission.data());
   return t;
 }
@@ -195,7 +195,8 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
   CHECK(albedoErr <= 0.5 / 255.0 + 1e-6);   // one RGBA8 rounding of the exact mean
   CHECK(normalErr <= 0.02);                 // RGBA8 encoding of a unit vector
   CHECK(emissionErr <= 1.0 / 64.0 + 1e-3);  // 1/64 fixed point, then half float
-  CHECK(borderErr <= 0.5 / 255.0 + 1e-5);   // the same average, rounded once to RGBA8
+  // The staged leaf mean is rounded to RGBA8, then the average is rounded again.
+  CHECK(borderErr <= 1.0 / 255.0 + 1e-5);
   CHECK(duplicatesChecked > 100);
   CHECK(duplicatesDiffer == 0);
 }

@@ -6,6 +6,8 @@
 layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
 layout(std430, binding = 1) restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 2) restrict buffer BuildState { OctreeBuildState state; };
+// Build-only: each non-empty node's position at its level (packed like voxel positions).
+layout(std430, binding = 8) writeonly restrict buffer NodePositions { uint positions[]; };
 
 uniform uint fragmentCount;
 uniform uint depth;  // D: leaves are at level D

@@ -25,6 +25,12 @@ SVO_INLINE uvec3 svoUnpackBrick(uint w) { return uvec3(w & 1023u, (w >> 10u) & 1
 SVO_INLINE uvec3 svoBrickCoord(uint b, uvec3 g) { return uvec3(b % g.x, (b / g.x) % g.y, b / (g.x * g.y)); }
 SVO_INLINE uint svoBrickIndex(uvec3 c, uvec3 g) { return c.x + g.x * (c.y + g.y * c.z); }
 
+// Rounds to the nearest RGBA8 value before an image store: GL lets the store's own
+// float-to-unorm conversion truncate (llvmpipe does), which would bias every level down.
+SVO_INLINE vec4 svoQuantizeUnorm8(vec4 v) {
+  return floor(clamp(v, vec4(0.0f), vec4(1.0f)) * 255.0f + vec4(0.5f)) / 255.0f;
+}
+
 SVO_NAMESPACE_END
 
 #endif

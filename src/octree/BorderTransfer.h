@@ -1,7 +1,8 @@
-// Writes the leaf bricks (shaders/border_transfer.comp): each leaf's centre sample is its
-// own mean, and each boundary sample, duplicated in the bricks of the nodes that share it,
-// is the average over those nodes (2 on a face, 4 on an edge, 8 at a corner, empty ones
-// counting 0), found along the neighbour pointers. Every duplicate gets the same value.
+// The border transfer of one level (shaders/border_transfer.comp): reads the level's staged
+// bricks (each node's own values) and writes the pool, where every boundary sample, which
+// the bricks of the nodes sharing that point duplicate, holds the average over those nodes
+// (2 on a face, 4 on an edge, 8 at a corner; nodes without a brick count as 0). The nodes are
+// found along the neighbour pointers. Every duplicate gets exactly the same value.
 #pragma once
 
 #include "gl/ShaderLoader.h"
@@ -14,8 +15,8 @@ class BorderTransfer {
  public:
   explicit BorderTransfer(const gl::ShaderLibrary& shaders);
 
-  // Needs the neighbour pool and the leaf accumulators (BrickWriter).
-  void run(Octree& octree, Profiler& profiler);
+  // Needs the neighbour pool, the node positions and the level's staged bricks.
+  void run(Octree& octree, int level, Profiler& profiler);
 
  private:
   gl::Program program_;

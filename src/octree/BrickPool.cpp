@@ -53,7 +53,30 @@ gl::Texture makePoolTexture(const char* label, GLenum format, glm::uvec3 size) {
   return t;
 }
 
+BrickTextures makeTextures(const std::string& prefix, glm::uvec3 size) {
+  BrickTextures t;
+  t.albedo = makePoolTexture((prefix + ".albedo").c_str(), GL_RGBA8, size);
+  t.normal = makePoolTexture((prefix + ".normal").c_str(), GL_RGBA8, size);
+  t.emission = makePoolTexture((prefix + ".emission").c_str(), GL_RGBA16F, size);
+  t.opacity = makePoolTexture((prefix + ".opacity").c_str(), GL_RGBA8, size);
+  return t;
+}
+
 }  // namespace
+
+void BrickTextures::bindSamplers(GLuint firstUnit) const {
+  glBindTextureUnit(firstUnit + 0, albedo.id());
+  glBindTextureUnit(firstUnit + 1, normal.id());
+  glBindTextureUnit(firstUnit + 2, emission.id());
+  glBindTextureUnit(firstUnit + 3, opacity.id());
+}
+
+void BrickTextures::bindImages(GLuint firstUnit, GLenum access) const {
+  glBindImageTexture(firstUnit + 0, albedo.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
+  glBindImageTexture(firstUnit + 1, normal.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
+  glBindImageTexture(firstUnit + 2, emission.id(), 0, GL_TRUE, 0, access, GL_RGBA16F);
+  glBindImageTexture(firstUnit + 3, opacity.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
+}
 
 void BrickAllocator::run(Octree& octree, Profiler& profiler) {
   std::uint64_t count = 0;
@@ -65,20 +88,20 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler) {
       count > 0xFFFFFFFFull ? glm::uvec3(0) : brickGridFor(std::uint32_t(count), maxPerAxis);
   if (grid.x == 0) {
     throw OctreeAllocationError("octree: the brick pool needs " + std::to_string(count) +
-                                " bricks (" + std::to_string(count * 27 * 16) +
-                                " bytes in its three textures) but a 3D texture holds "
+                                " bricks (" + std::to_string(count * 27 * 20) +
+                                " bytes in its four textures) but a 3D texture holds "
                                 "at most " +
                                 std::to_string(maxPerAxis) + "^3 bricks; use a smaller depth");
   }
   BrickPool& pool = octree.bricks;
   pool.grid = grid;
-  pool.albedo = makePoolTexture("bricks.albedo", GL_RGBA8, pool.texels());
-  pool.normal = makePoolTexture("bricks.normal", GL_RGBA8, pool.texels());
-  pool.emission = makePoolTexture("bricks.emission", GL_RGBA16F, pool.texels());
+  pool.textures = makeTextures("bricks", pool.texels());
+  pool.staging = makeTextures("bricks.staging", pool.texels());
   if (glGetError() == GL_OUT_OF_MEMORY) {
-    throw OctreeAllocationError(
-        "octree: out of GPU memory allocating the brick pool of " +
-        std::to_string(pool.albedoBytes() + pool.normalBytes() + pool.emissionBytes()) + " bytes");
+    throw OctreeAllocationError("octree: out of GPU memory allocating the brick pool of " +
+                                std::to_string(2 * (pool.albedoBytes() + pool.normalBytes() +
+                                                    pool.emissionBytes() + pool.opacityBytes())) +
+                                " bytes (pool and build-time staging)");
   }
   const std::uint32_t zero[2] = {0, 0};
   gl::Buffer counter("bricks.counter", sizeof zero, zero);

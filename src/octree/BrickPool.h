@@ -15,13 +15,23 @@ namespace svo {
 
 struct Octree;
 
+// One set of brick textures, all of the same size (3 texels per brick per axis).
+struct BrickTextures {
+  gl::Texture albedo;    // RGBA8: albedo * opacity, opacity
+  gl::Texture normal;    // RGBA8: (normal * 0.5 + 0.5) * opacity, opacity
+  gl::Texture emission;  // RGBA16F: emitted radiance * opacity, opacity
+  gl::Texture opacity;   // RGBA8: directional opacity along x, y, z; isotropic opacity
+  // Radiance (six directions at interior levels) joins with light injection.
+
+  void bindSamplers(GLuint firstUnit) const;  // units firstUnit .. firstUnit + 3
+  void bindImages(GLuint firstUnit, GLenum access) const;
+};
+
 struct BrickPool {
   glm::uvec3 grid{0};      // bricks per axis
   std::uint32_t used = 0;  // bricks handed out
-  gl::Texture albedo;      // RGBA8: albedo * opacity, opacity
-  gl::Texture normal;      // RGBA8: normal * 0.5 + 0.5 (times opacity), opacity
-  gl::Texture emission;    // RGBA16F: emitted radiance * opacity, opacity
-  // Radiance (six directions at interior levels) joins with light injection.
+  BrickTextures textures;  // the pool the cone tracer samples
+  BrickTextures staging;   // build only: each level's own values before its border transfer
 
   [[nodiscard]] std::uint32_t capacity() const { return grid.x * grid.y * grid.z; }
   [[nodiscard]] glm::uvec3 texels() const { return grid * 3u; }
@@ -30,10 +40,12 @@ struct BrickPool {
   [[nodiscard]] std::uint64_t albedoBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t normalBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t emissionBytes() const { return texelCount() * 8; }
+  [[nodiscard]] std::uint64_t opacityBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t usedTexels() const { return std::uint64_t(used) * 27; }
   [[nodiscard]] double utilization() const {
     return capacity() == 0 ? 0.0 : double(used) / double(capacity());
   }
+  void releaseStaging() { staging = BrickTextures{}; }
 };
 
 // The smallest brick grid (each side at most `maxPerAxis`) that holds `count` bricks:

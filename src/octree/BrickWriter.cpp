@@ -6,7 +6,8 @@
 namespace svo {
 
 BrickWriter::BrickWriter(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("brick.write", {"brick_writer_accumulate.comp"})) {}
+    : accumulate_(shaders.build("brick.write.accumulate", {"brick_writer_accumulate.comp"})),
+      resolve_(shaders.build("brick.write.resolve", {"brick_writer_resolve.comp"})) {}
 
 void BrickWriter::run(Octree& octree, const FragmentList& list, Profiler& profiler) {
   const BrickPool& pool = octree.bricks;
@@ -15,16 +16,25 @@ void BrickWriter::run(Octree& octree, const FragmentList& list, Profiler& profil
   octree.leafAccumulators.clearToZero();
   {
     auto scope = profiler.scope("brick.write");
-    program_.use();
-    glUniform1ui(program_.uniform("fragmentCount"), list.count);
-    glUniform1ui(program_.uniform("depth"), GLuint(octree.depth()));
-    glUniform1ui(program_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-    glUniform3ui(program_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
+    accumulate_.use();
+    glUniform1ui(accumulate_.uniform("fragmentCount"), list.count);
+    glUniform1ui(accumulate_.uniform("depth"), GLuint(octree.depth()));
+    glUniform1ui(accumulate_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+    glUniform3ui(accumulate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
     if (list.count > 0) glDispatchCompute((list.count + 63) / 64, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    const int D = octree.depth();
+    const GLuint leafNodes = octree.levelTiles[std::size_t(D)] * 8u;
+    resolve_.use();
+    glUniform1ui(resolve_.uniform("levelStart"), octree.levelStart[std::size_t(D)]);
+    glUniform1ui(resolve_.uniform("levelNodes"), leafNodes);
+    glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
+    pool.staging.bindImages(0, GL_WRITE_ONLY);
+    if (leafNodes > 0) glDispatchCompute((leafNodes + 63) / 64, 1, 1);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");
 }

@@ -1,7 +1,9 @@
 // The leaf write (shaders/brick_writer_accumulate.comp): every voxel fragment adds its
 // albedo, opacity, normal and emission into its leaf's accumulator with integer atomics.
 // Fixed-point integer sums make the mean exact to the fragments' own encodings and
-// independent of fragment order. BorderTransfer then writes the bricks from these means.
+// independent of fragment order. A second step (shaders/brick_writer_resolve.comp) writes
+// each leaf's mean into its brick in the staging textures; BorderTransfer then writes the
+// pool.
 #pragma once
 
 #include "gl/ShaderLoader.h"
@@ -16,11 +18,12 @@ class BrickWriter {
   explicit BrickWriter(const gl::ShaderLibrary& shaders);
 
   // Needs the node pool and the bricks allocated; fills octree.leafAccumulators
-  // (SVO_ACCUMULATOR_WORDS ints per brick).
+  // (SVO_ACCUMULATOR_WORDS ints per brick) and the leaf bricks of the staging textures.
   void run(Octree& octree, const FragmentList& fragments, Profiler& profiler);
 
  private:
-  gl::Program program_;
+  gl::Program accumulate_;
+  gl::Program resolve_;
 };
 
 }  // namespace svo

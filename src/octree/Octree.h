@@ -14,12 +14,13 @@ namespace svo {
 
 struct Octree {
   Grid grid;
-  gl::Buffer nodePool;                    // OctreeNode[8 * tileCapacity]
-  BrickPool bricks;         // one 3x3x3 brick per non-empty node (BrickAllocator)
-  gl::Buffer leafAccumulators;  // the leaf write's sums, SVO_ACCUMULATOR_WORDS per brick
-  gl::Buffer neighbourPool;  // uint[6 * nodes]: X+, X-, Y+, Y-, Z+, Z- (OctreeNeighbours)
-  std::uint32_t tileCapacity = 0;         // tiles the pool holds
-  std::uint32_t tilesUsed = 0;            // tiles the build allocated (read after the build)
+  gl::Buffer nodePool;             // OctreeNode[8 * tileCapacity]
+  BrickPool bricks;                // one 3x3x3 brick per non-empty node (BrickAllocator)
+  gl::Buffer nodePositions;        // build only: packed position of each non-empty node
+  gl::Buffer leafAccumulators;     // the leaf write's sums, SVO_ACCUMULATOR_WORDS per brick
+  gl::Buffer neighbourPool;        // uint[6 * nodes]: X+, X-, Y+, Y-, Z+, Z- (OctreeNeighbours)
+  std::uint32_t tileCapacity = 0;  // tiles the pool holds
+  std::uint32_t tilesUsed = 0;     // tiles the build allocated (read after the build)
   std::vector<std::uint32_t> occupied;    // occupied cells per level, [0] = root
   std::vector<std::uint32_t> levelTiles;  // tiles per level, [1] = the root's children
   std::vector<std::uint32_t> levelStart;  // first tile of each level (tiles are level-ordered)

@@ -97,6 +97,9 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
                                 std::to_string(bytes) + " bytes");
   }
 
+  octree.nodePositions =
+      gl::Buffer("octree.positions", std::size_t(tiles) * 8 * sizeof(std::uint32_t));
+
   shared::OctreeBuildState initial{};
   initial.tileCounter = 1;
   initial.tileCapacity = octree.tileCapacity;
@@ -109,6 +112,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, state.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
     glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, state.id());
     // Tile 0 (the root's children) is cleared by the initialise step like any other.
     setCommonUniforms(init_, list.count, D, 1);

@@ -1,0 +1,31 @@
+// Leaf write, step 2: one thread per leaf node turns its accumulator into the exact mean
+// and writes it to every sample of its brick in the staging textures. The border transfer
+// then makes the duplicated samples agree with the neighbours'.
+#include "lib/brick_leaf.glsl"
+
+layout(local_size_x = 64) in;
+
+layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
+layout(rgba8, binding = 0) writeonly restrict uniform image3D albedoOut;
+layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
+layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
+layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
+
+uniform uint levelStart;  // first tile of the leaf level
+uniform uint levelNodes;
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= levelNodes) return;
+  uint node = levelStart * 8u + i;
+  if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
+  LeafValue v = leafMean(nodes[node].brick);
+  ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
+  for (int s = 0; s < 27; ++s) {
+    ivec3 t = origin + ivec3(s % 3, (s / 3) % 3, s / 9);
+    imageStore(albedoOut, t, svoQuantizeUnorm8(v.albedo));
+    imageStore(normalOut, t, svoQuantizeUnorm8(v.normal));
+    imageStore(emissionOut, t, v.emission);
+    imageStore(opacityOut, t, svoQuantizeUnorm8(vec4(v.albedo.a)));
+  }
+}

@@ -1,0 +1,106 @@
+// Mipmapping, one level, bottom-up (Crassin & Green 2012). One thread per subdivided node
+// filters its brick from the 5x5x5 lattice its eight children's bricks form (shared lattice
+// points hold equal values after the children's border transfer; points of children without
+// a brick are 0). Parent sample (i, j, k) sits on lattice point (2i, 2j, 2k) and takes the
+// separable [1 2 1]/4 Gaussian of its 3x3x3 lattice neighbourhood, normalised over the points
+// inside the lattice. The directional opacity along each axis first composes, front to back,
+// the two half-steps of each lattice row through the sample (seed thesis eq. 3.2:
+// a' = a1 + (1 - a1) a2), then takes the Gaussian across the row. The results go to the
+// staging textures; the border transfer of this level then writes the pool.
+#include "lib/octree_neighbours.glsl"
+#include "shared/brick.h"
+
+layout(local_size_x = 64) in;
+
+layout(binding = 0) uniform sampler3D albedoPool;
+layout(binding = 1) uniform sampler3D normalPool;
+layout(binding = 2) uniform sampler3D emissionPool;
+layout(binding = 3) uniform sampler3D opacityPool;
+layout(rgba8, binding = 0) writeonly restrict uniform image3D albedoOut;
+layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
+layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
+layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
+
+uniform uint levelStart;  // first tile of the level being filtered
+uniform uint levelNodes;
+
+uint childTile;
+
+// Texel of lattice point a (0..4 per axis) in the first child, in (x, y, z) order of the
+// candidates, that has a brick; (-1, -1, -1) if none does (empty: value 0).
+ivec3 latticeTexel(ivec3 a) {
+  // Candidates per axis: lattice 0-1 lie in child 0, 3-4 in child 1, 2 on both.
+  ivec3 lo = ivec3(greaterThanEqual(a, ivec3(3)));
+  ivec3 hi = ivec3(greaterThanEqual(a, ivec3(2)));
+  for (int cz = lo.z; cz <= hi.z; ++cz) {
+    for (int cy = lo.y; cy <= hi.y; ++cy) {
+      for (int cx = lo.x; cx <= hi.x; ++cx) {
+        uint child = childTile * 8u + uint(cx | (cy << 1) | (cz << 2));
+        if (!hasBrick(child)) continue;
+        return ivec3(svoUnpackBrick(nodes[child].brick) * SVO_BRICK_SIZE) + a -
+               2 * ivec3(cx, cy, cz);
+      }
+    }
+  }
+  return ivec3(-1);
+}
+
+vec4 fetch(sampler3D s, ivec3 t) { return t.x < 0 ? vec4(0.0) : texelFetch(s, t, 0); }
+
+float weight(int d) { return d == 0 ? 0.5 : 0.25; }
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= levelNodes) return;
+  uint node = levelStart * 8u + i;
+  uint word = nodes[node].child;
+  if ((word & SVO_NODE_SUBDIVIDE) == 0u) return;
+  childTile = word & SVO_NODE_CHILD_MASK;
+  ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
+
+  for (int s = 0; s < 27; ++s) {
+    ivec3 centre = 2 * ivec3(s % 3, (s / 3) % 3, s / 9);
+    vec4 albedo = vec4(0.0), normal = vec4(0.0), emission = vec4(0.0);
+    float opacity = 0.0, total = 0.0;
+    vec3 directional = vec3(0.0), directionalTotal = vec3(0.0);
+    for (int n = 0; n < 27; ++n) {
+      ivec3 d = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
+      ivec3 a = centre + d;
+      if (any(lessThan(a, ivec3(0))) || any(greaterThan(a, ivec3(4)))) continue;
+      float w = weight(d.x) * weight(d.y) * weight(d.z);
+      ivec3 t = latticeTexel(a);
+      albedo += w * fetch(albedoPool, t);
+      normal += w * fetch(normalPool, t);
+      emission += w * fetch(emissionPool, t);
+      opacity += w * fetch(opacityPool, t).w;
+      total += w;
+    }
+    // Directional opacity: per axis, compose each row through the sample front to back.
+    for (int axis = 0; axis < 3; ++axis) {
+      int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      for (int du = -1; du <= 1; ++du) {
+        for (int dv = -1; dv <= 1; ++dv) {
+          ivec3 base = centre;
+          base[u] += du;
+          base[v] += dv;
+          if (any(lessThan(base, ivec3(0))) || any(greaterThan(base, ivec3(4)))) continue;
+          float r0 = fetch(opacityPool, latticeTexel(base))[axis];
+          ivec3 below = base, above = base;
+          below[axis] -= 1;
+          above[axis] += 1;
+          float rm = below[axis] >= 0 ? fetch(opacityPool, latticeTexel(below))[axis] : r0;
+          float rp = above[axis] <= 4 ? fetch(opacityPool, latticeTexel(above))[axis] : r0;
+          float a1 = 0.5 * (rm + r0), a2 = 0.5 * (r0 + rp);
+          float w = weight(du) * weight(dv);
+          directional[axis] += w * (a1 + (1.0 - a1) * a2);
+          directionalTotal[axis] += w;
+        }
+      }
+    }
+    ivec3 t = origin + centre / 2;
+    imageStore(albedoOut, t, svoQuantizeUnorm8(albedo / total));
+    imageStore(normalOut, t, svoQuantizeUnorm8(normal / total));
+    imageStore(emissionOut, t, emission / total);
+    imageStore(opacityOut, t, svoQuantizeUnorm8(vec4(directional / directionalTotal, opacity / total)));
+  }
+}

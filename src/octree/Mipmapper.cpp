@@ -1,0 +1,36 @@
+#include "octree/Mipmapper.h"
+
+#include <string>
+
+#include "gl/GlError.h"
+
+namespace svo {
+
+Mipmapper::Mipmapper(const gl::ShaderLibrary& shaders)
+    : program_(shaders.build("mipmap", {"mipmap.comp"})) {}
+
+void Mipmapper::run(Octree& octree, BorderTransfer& border, Profiler& profiler) {
+  const BrickPool& pool = octree.bricks;
+  for (int level = octree.depth() - 1; level >= 1; --level) {
+    const GLuint nodes = octree.levelTiles[std::size_t(level)] * 8u;
+    {
+      auto scope = profiler.scope("mipmap.level" + std::to_string(level));
+      program_.use();
+      glUniform1ui(program_.uniform("levelStart"), octree.levelStart[std::size_t(level)]);
+      glUniform1ui(program_.uniform("levelNodes"), nodes);
+      glUniform1ui(program_.uniform("depth"), GLuint(octree.depth()));
+      glUniform1ui(program_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+      pool.textures.bindSamplers(0);
+      pool.staging.bindImages(0, GL_WRITE_ONLY);
+      if (nodes > 0) glDispatchCompute((nodes + 63) / 64, 1, 1);
+      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    }
+    gl::checkErrors("mipmap");
+    border.run(octree, level, profiler);
+  }
+}
+
+}  // namespace svo

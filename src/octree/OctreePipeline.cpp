@@ -1,0 +1,46 @@
+#include "octree/OctreePipeline.h"
+
+namespace svo {
+
+OctreePipeline::OctreePipeline(const gl::ShaderLibrary& shaders)
+    : voxelize_(shaders),
+      builder_(shaders),
+      neighbours_(shaders),
+      bricks_(shaders),
+      writer_(shaders),
+      border_(shaders),
+      mipmapper_(shaders) {}
+
+SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode,
+                                   Profiler& profiler, const OctreeBuildOptions& options) {
+  SparseVoxels v;
+  v.fragments = voxelize_.run(geometry, grid, mode, profiler);
+  v.octree = builder_.build(v.fragments, profiler, options);
+  neighbours_.run(v.octree, profiler);
+  bricks_.run(v.octree, profiler);
+  writer_.run(v.octree, v.fragments, profiler);
+  border_.run(v.octree, v.octree.depth(), profiler);
+  mipmapper_.run(v.octree, border_, profiler);
+  // Only the build needs these.
+  v.octree.leafAccumulators.reset();
+  v.octree.nodePositions.reset();
+  v.octree.bricks.releaseStaging();
+  return v;
+}
+
+std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
+  const Octree& o = v.octree;
+  const BrickPool& b = o.bricks;
+  std::vector<PoolFigure> pools;
+  pools.push_back({"fragment list", v.fragments.bytes(), v.fragments.bytes()});
+  pools.push_back({"node pool", o.nodePoolBytes(), o.nodePoolUsedBytes()});
+  pools.push_back({"neighbour pool", o.neighbourPoolBytes(),
+                   std::uint64_t(o.tilesUsed) * 8 * 6 * sizeof(std::uint32_t)});
+  pools.push_back({"brick albedo", b.albedoBytes(), b.usedTexels() * 4});
+  pools.push_back({"brick normal", b.normalBytes(), b.usedTexels() * 4});
+  pools.push_back({"brick emission", b.emissionBytes(), b.usedTexels() * 8});
+  pools.push_back({"brick opacity", b.opacityBytes(), b.usedTexels() * 4});
+  return pools;
+}
+
+}  // namespace svo

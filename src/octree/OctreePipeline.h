@@ -1,0 +1,46 @@
+// The octree's build from a scene's geometry, in order: voxelization, the node pool
+// (OctreeBuilder), neighbours, brick allocation, the leaf write, the border transfer and
+// the mipmap. One object holds the compiled passes; each build returns new pools.
+#pragma once
+
+#include <vector>
+
+#include "gl/ShaderLoader.h"
+#include "octree/BorderTransfer.h"
+#include "octree/BrickWriter.h"
+#include "octree/Mipmapper.h"
+#include "octree/OctreeBuilder.h"
+#include "octree/OctreeNeighbours.h"
+#include "report/MemoryReport.h"
+#include "report/Profiler.h"
+#include "voxelize/GpuGeometry.h"
+#include "voxelize/VoxelizePass.h"
+
+namespace svo {
+
+struct SparseVoxels {
+  FragmentList fragments;
+  Octree octree;
+};
+
+class OctreePipeline {
+ public:
+  explicit OctreePipeline(const gl::ShaderLibrary& shaders);
+
+  SparseVoxels build(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode,
+                     Profiler& profiler, const OctreeBuildOptions& options = {});
+
+ private:
+  VoxelizePass voxelize_;
+  OctreeBuilder builder_;
+  OctreeNeighbours neighbours_;
+  BrickAllocator bricks_;
+  BrickWriter writer_;
+  BorderTransfer border_;
+  Mipmapper mipmapper_;
+};
+
+// Allocated and used bytes of every pool that stays after the build.
+std::vector<PoolFigure> poolFigures(const SparseVoxels& voxels);
+
+}  // namespace svo
