@@ -47,3 +47,7 @@ svo_cli_test("a malformed scene file is an error" "cpu;cli" fail "malformed[.]ob
 svo_cli_test("an unwritable output path is an error" "gl;cli" fail
   "error: /proc/svo-cannot-write/v[.]png: cannot write" --absent /proc/svo-cannot-write/v.png --
   $<TARGET_FILE:svo> voxelize -d 4 -o /proc/svo-cannot-write/v.png)
+svo_cli_test("memory writes the table, JSON and chart" "gl;cli" ok "wrote .*memory[.]json and .*memory[.]png" --
+  $<TARGET_FILE:svo> memory --depths 4,5 --out-dir ${SVO_CLI_OUT}/memory)
+svo_cli_test("memory marks rows whose bricks do not fit" "gl;cli" ok "deepest level that fits is" --
+  $<TARGET_FILE:svo> memory --depths 6 --budget-mib 16 --out-dir ${SVO_CLI_OUT}/memory-small)

@@ -14,6 +14,8 @@
 #include "GlTestContext.h"
 #include "OctreeTestUtil.h"
 #include "octree/BrickPool.h"
+#include "octree/OctreeBuilder.h"
+#include "octree/OctreeNeighbours.h"
 #include "octree/ReferenceOctree.h"
 #include "scene/SceneLoader.h"
 #include "shared/brick.h"
@@ -226,4 +228,29 @@ TEST_CASE("leaf bricks hold the exact mean and equal duplicated borders: bunny 1
   checkBricks(
       loadScene(std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj"), 7,
       "bunny");
+}
+
+TEST_CASE("a brick pool over its limit names the bytes and the deepest level that fits",
+          "[gl][bricks]") {
+  test::Built b = test::buildOnGpu(loadDefaultScene(), 6);
+  static OctreeNeighbours neighbours(test::shaderLibrary());
+  static BrickAllocator bricks(test::shaderLibrary());
+  Profiler profiler(false);
+  neighbours.run(b.octree, profiler);
+  const std::uint64_t limit = 1 << 20;
+  std::uint64_t sum = 0;
+  int deepest = 0;
+  for (int l = 1; l <= 6; ++l) {
+    sum += b.octree.occupied[std::size_t(l)];
+    if (sum * BrickAllocator::kBytesPerBrick <= limit) deepest = l;
+  }
+  REQUIRE(deepest < 6);
+  try {
+    bricks.run(b.octree, profiler, limit);
+    FAIL("no exception");
+  } catch (const OctreeAllocationError& e) {
+    CHECK_THAT(e.what(), Catch::Contains("bytes") && Catch::Contains("deepest level that fits is " +
+                                                                     std::to_string(deepest)));
+  }
+  CHECK(b.octree.bricks.capacity() == 0);  // nothing was allocated
 }

@@ -30,6 +30,15 @@ struct BenchVoxelizeArgs {
 };
 int runBenchVoxelize(const BenchVoxelizeArgs& args);
 
+struct MemoryArgs {
+  std::vector<std::string> scenes;  // in addition to the default scene and the bunny
+  std::vector<int> depths{6, 7, 8, 9, 10};
+  std::string outDir = "out/memory";
+  int budgetMiB = 2048;  // brick textures beyond this are not built; dense sizes beyond it
+                         // are marked as computed
+};
+int runMemory(const MemoryArgs& args);
+
 int runInfo(bool debug);
 
 }  // namespace svo::app

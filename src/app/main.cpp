@@ -60,6 +60,25 @@ int main(int argc, char** argv) {
   benchCmd->add_flag("!--no-cpu", bench.cpu, "Skip the CPU reference");
   benchCmd->add_option("--json", bench.json, "Write the results as JSON here");
 
+  app::MemoryArgs memory;
+  CLI::App* memoryCmd = cli.add_subcommand(
+      "memory", "Measured octree pool sizes against a dense grid: table, JSON and PNG chart");
+  memoryCmd
+      ->add_option("scenes", memory.scenes, "More scenes, after the default scene and the bunny")
+      ->check(CLI::ExistingFile);
+  memoryCmd->add_option("--depths", memory.depths, "Depths to measure")
+      ->check(CLI::Range(kMinDepth, kMaxDepth))
+      ->delimiter(',')
+      ->capture_default_str();
+  memoryCmd->add_option("--out-dir", memory.outDir, "Folder for memory.json and memory.png")
+      ->capture_default_str();
+  memoryCmd
+      ->add_option("--budget-mib", memory.budgetMiB,
+                   "Brick textures larger than this are not built; dense grids larger are "
+                   "computed by formula only")
+      ->check(CLI::Range(16, 1 << 20))
+      ->capture_default_str();
+
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
@@ -68,6 +87,7 @@ int main(int argc, char** argv) {
   try {
     if (*voxelize) return app::runVoxelize(vox);
     if (*benchCmd) return app::runBenchVoxelize(bench);
+    if (*memoryCmd) return app::runMemory(memory);
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());

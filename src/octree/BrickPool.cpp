@@ -78,9 +78,26 @@ void BrickTextures::bindImages(GLuint firstUnit, GLenum access) const {
   glBindImageTexture(firstUnit + 3, opacity.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
 }
 
-void BrickAllocator::run(Octree& octree, Profiler& profiler) {
+void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes) {
   std::uint64_t count = 0;
   for (std::size_t l = 1; l < octree.occupied.size(); ++l) count += octree.occupied[l];
+  if (limitBytes > 0 && count * kBytesPerBrick > limitBytes) {
+    // Shallower trees keep the same levels above, so their brick counts are partial sums.
+    std::uint64_t partial = 0;
+    int deepest = 0;
+    for (std::size_t l = 1; l < octree.occupied.size(); ++l) {
+      partial += octree.occupied[l];
+      if (partial * kBytesPerBrick > limitBytes) break;
+      deepest = int(l);
+    }
+    throw OctreeAllocationError(
+        "octree: the brick pool needs " + std::to_string(count * kBytesPerBrick) + " bytes (" +
+        std::to_string(count) +
+        " bricks, with the build's staging copy) "
+        "but the limit is " +
+        std::to_string(limitBytes) + " bytes; the deepest level that fits is " +
+        std::to_string(deepest));
+  }
   GLint max3d = 0;
   glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
   const std::uint32_t maxPerAxis = std::min<std::uint32_t>(1023, std::uint32_t(max3d) / 3);

@@ -59,7 +59,10 @@ class BrickAllocator {
   // Sizes the pool to the octree's non-empty nodes (occupied cells of every level), makes
   // the textures and fills every non-empty node's brick word. Throws OctreeAllocationError
   // naming the bytes when the pool does not fit the driver's 3D texture size.
-  void run(Octree& octree, Profiler& profiler);
+  void run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes = 0);
+
+  // Bytes of one brick in all textures, pool and staging together.
+  static constexpr std::uint64_t kBytesPerBrick = 27 * (4 + 4 + 8 + 4) * 2;
 
  private:
   gl::Program program_;

@@ -17,7 +17,7 @@ SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid
   v.fragments = voxelize_.run(geometry, grid, mode, profiler);
   v.octree = builder_.build(v.fragments, profiler, options);
   neighbours_.run(v.octree, profiler);
-  bricks_.run(v.octree, profiler);
+  bricks_.run(v.octree, profiler, options.brickPoolLimitBytes);
   writer_.run(v.octree, v.fragments, profiler);
   border_.run(v.octree, v.octree.depth(), profiler);
   mipmapper_.run(v.octree, border_, profiler);

@@ -1,0 +1,72 @@
+// `svo memory`: measured pool sizes of the sparse voxel octree against a dense grid at the
+// same resolution, as a table, JSON and a PNG chart.
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/Commands.h"
+#include "app/SceneSetup.h"
+#include "gl/Context.h"
+#include "octree/OctreePipeline.h"
+#include "report/MemoryReport.h"
+#include "report/OutputFiles.h"
+#include "scene/TriangleSoup.h"
+
+namespace svo::app {
+
+std::vector<std::string> defaultScenes() {
+  std::vector<std::string> scenes{""};  // the embedded Cornell box
+  const std::filesystem::path bunny =
+      std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj";
+  if (std::filesystem::exists(bunny)) scenes.push_back(bunny.string());
+  return scenes;
+}
+
+int runMemory(const MemoryArgs& args) {
+  std::vector<std::string> scenes = defaultScenes();
+  scenes.insert(scenes.end(), args.scenes.begin(), args.scenes.end());
+  gl::HeadlessContext context;
+  gl::ShaderLibrary shaders;
+  OctreePipeline pipeline(shaders);
+  const std::uint64_t budget = std::uint64_t(args.budgetMiB) << 20;
+  OctreeBuildOptions options;
+  options.brickPoolLimitBytes = budget;
+
+  std::vector<MemoryRow> rows;
+  for (const std::string& path : scenes) {
+    const Scene scene = loadSceneOrDefault(path);
+    const TriangleSoup soup = flatten(scene);
+    const GpuGeometry geometry(scene, soup);
+    const std::string name =
+        path.empty() ? "cornell-box (default)" : std::filesystem::path(path).filename().string();
+    for (int depth : args.depths) {
+      MemoryRow row;
+      row.scene = name;
+      row.depth = depth;
+      const auto t0 = std::chrono::steady_clock::now();
+      try {
+        Profiler profiler(context.info().timerQueries);
+        const SparseVoxels voxels = pipeline.build(geometry, makeGrid(scene, depth),
+                                                   VoxelMode::Conservative, profiler, options);
+        row.pools = poolFigures(voxels);
+      } catch (const std::exception& e) {
+        row.measured = false;
+        row.note = e.what();
+        glGetError();  // the failed allocation's error, reported above
+      }
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "memory: %s at %d^3: %s (%.1f s)\n", name.c_str(), 1 << depth,
+                   row.measured ? "built" : row.note.c_str(), s);
+      rows.push_back(std::move(row));
+    }
+  }
+  std::printf("%s", memoryTable(rows, budget).c_str());
+  const std::filesystem::path dir = args.outDir;
+  writeFileAtomic(dir / "memory.json", memoryJson(rows, budget));
+  writeMemoryChart(dir / "memory.png", rows, budget);
+  std::printf("wrote %s and %s\n", (dir / "memory.json").string().c_str(),
+              (dir / "memory.png").string().c_str());
+  return 0;
+}
+
+}  // namespace svo::app
