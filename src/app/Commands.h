@@ -39,6 +39,16 @@ struct MemoryArgs {
 };
 int runMemory(const MemoryArgs& args);
 
+struct BenchOctreeArgs {
+  std::vector<std::string> scenes;  // empty: the default scene and the bunny
+  std::vector<int> depths{6, 7, 8, 9};
+  std::string json;
+};
+int runBenchOctree(const BenchOctreeArgs& args);
+
+// The embedded default scene ("") and the shared bunny, where it exists.
+std::vector<std::string> defaultScenes();
+
 int runInfo(bool debug);
 
 }  // namespace svo::app

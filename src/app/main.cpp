@@ -60,6 +60,18 @@ int main(int argc, char** argv) {
   benchCmd->add_flag("!--no-cpu", bench.cpu, "Skip the CPU reference");
   benchCmd->add_option("--json", bench.json, "Write the results as JSON here");
 
+  app::BenchOctreeArgs benchOctree;
+  CLI::App* benchOctreeCmd =
+      cli.add_subcommand("bench-octree", "Octree build time per stage and per level");
+  benchOctreeCmd
+      ->add_option("--scene", benchOctree.scenes, "Scenes (default: the Cornell box and the bunny)")
+      ->check(CLI::ExistingFile);
+  benchOctreeCmd->add_option("--depths", benchOctree.depths, "Depths to measure")
+      ->check(CLI::Range(kMinDepth, kMaxDepth))
+      ->delimiter(',')
+      ->capture_default_str();
+  benchOctreeCmd->add_option("--json", benchOctree.json, "Write the results as JSON here");
+
   app::MemoryArgs memory;
   CLI::App* memoryCmd = cli.add_subcommand(
       "memory", "Measured octree pool sizes against a dense grid: table, JSON and PNG chart");
@@ -88,6 +100,7 @@ int main(int argc, char** argv) {
     if (*voxelize) return app::runVoxelize(vox);
     if (*benchCmd) return app::runBenchVoxelize(bench);
     if (*memoryCmd) return app::runMemory(memory);
+    if (*benchOctreeCmd) return app::runBenchOctree(benchOctree);
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());

@@ -120,6 +120,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     const GLuint flagGroups = groups(list.count);
     for (int l = 1; l <= D && list.count > 0; ++l) {
+      auto levelScope = profiler.scope("octree.level" + std::to_string(l));
       setCommonUniforms(flag_, list.count, D, l);
       glDispatchCompute(flagGroups, 1, 1);
       glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

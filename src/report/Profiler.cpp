@@ -7,8 +7,10 @@ namespace svo {
 Profiler::Scope::Scope(Profiler& profiler, std::string name)
     : profiler_(profiler), name_(std::move(name)) {
   if (profiler_.gpuTimers_) {
-    query_ = gl::Query(name_, GL_TIME_ELAPSED);
-    glBeginQuery(GL_TIME_ELAPSED, query_.id());
+    // Timestamps rather than GL_TIME_ELAPSED, so that scopes may nest.
+    begin_ = gl::Query(name_ + ".begin", GL_TIMESTAMP);
+    end_ = gl::Query(name_ + ".end", GL_TIMESTAMP);
+    glQueryCounter(begin_.id(), GL_TIMESTAMP);
   } else {
     glFinish();
   }
@@ -17,10 +19,11 @@ Profiler::Scope::Scope(Profiler& profiler, std::string name)
 
 Profiler::Scope::~Scope() {
   if (profiler_.gpuTimers_) {
-    glEndQuery(GL_TIME_ELAPSED);
-    GLuint64 ns = 0;
-    glGetQueryObjectui64v(query_.id(), GL_QUERY_RESULT, &ns);
-    profiler_.record(name_, double(ns) * 1e-6, true);
+    glQueryCounter(end_.id(), GL_TIMESTAMP);
+    GLuint64 t0 = 0, t1 = 0;
+    glGetQueryObjectui64v(begin_.id(), GL_QUERY_RESULT, &t0);
+    glGetQueryObjectui64v(end_.id(), GL_QUERY_RESULT, &t1);
+    profiler_.record(name_, double(t1 - t0) * 1e-6, true);
   } else {
     glFinish();
     const auto end = std::chrono::steady_clock::now();

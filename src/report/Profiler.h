@@ -33,11 +33,12 @@ class Profiler {
    private:
     Profiler& profiler_;
     std::string name_;
-    gl::Query query_;
+    gl::Query begin_;
+    gl::Query end_;
     std::chrono::steady_clock::time_point start_;
   };
 
-  // Times from construction to destruction of the returned scope.
+  // Times from construction to destruction of the returned scope. Scopes may nest.
   [[nodiscard]] Scope scope(std::string name) { return Scope(*this, std::move(name)); }
 
   [[nodiscard]] const std::vector<PassTiming>& passes() const { return passes_; }
