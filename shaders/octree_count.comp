@@ -12,6 +12,7 @@ layout(std430, binding = 4) restrict buffer LevelCounts { uint occupied[]; };
 uniform uint fragmentCount;
 uniform uint depth;
 uniform uint levelBitOffset[16];  // first bit of each level's grid
+uniform uint clearBits;           // 1: clear the fragments' bits again instead of counting
 
 void main() {
   uint i = gl_GlobalInvocationID.x;
@@ -22,6 +23,10 @@ void main() {
     uint side = 1u << l;
     uint bit = levelBitOffset[l] + (c.z * side + c.y) * side + c.x;
     uint mask = 1u << (bit & 31u);
+    if (clearBits == 1u) {
+      atomicAnd(bits[bit >> 5u], ~mask);
+      continue;
+    }
     uint old = atomicOr(bits[bit >> 5u], mask);
     if ((old & mask) == 0u) atomicAdd(occupied[l], 1u);
   }

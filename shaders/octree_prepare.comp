@@ -1,9 +1,9 @@
 // Octree build, prepare step: one thread writes the indirect dispatch arguments for the
 // next pass from the counters on the GPU, so the level loop needs no CPU readback.
-//   mode 0: before allocating level `level`: the next level's tiles start at the counter;
-//           dispatch one thread per node of `level`.
-//   mode 1: after allocating: close the range of level `level` + 1 and dispatch one thread
-//           per node of its new tiles.
+//   mode 0: before allocating: the next level's new tiles start at the tile counter;
+//           dispatch one thread per newly flagged node.
+//   mode 1: after allocating: close the range of the new tiles of level `level` + 1, empty
+//           the flagged list, and dispatch one thread per node of the new tiles.
 #include "lib/octree_build_common.glsl"
 
 layout(local_size_x = 1) in;
@@ -11,12 +11,14 @@ layout(local_size_x = 1) in;
 uniform uint mode;
 
 void main() {
-  uint target = mode == 0u ? level : level + 1u;
+  uint threads;
   if (mode == 0u) {
     state.levelStart[level + 1u] = min(state.tileCounter, state.tileCapacity);
+    threads = min(state.flaggedCount, state.flaggedCapacity);
   } else {
     state.levelEnd[level + 1u] = min(state.tileCounter, state.tileCapacity);
+    state.flaggedCount = 0u;
+    threads = (state.levelEnd[level + 1u] - state.levelStart[level + 1u]) * 8u;
   }
-  uint nodeCount = (state.levelEnd[target] - state.levelStart[target]) * 8u;
-  state.dispatchArgs = uvec4((nodeCount + SVO_OCTREE_GROUP - 1u) / SVO_OCTREE_GROUP, 1u, 1u, 0u);
+  state.dispatchArgs = uvec4((threads + SVO_OCTREE_GROUP - 1u) / SVO_OCTREE_GROUP, 1u, 1u, 0u);
 }

@@ -9,7 +9,13 @@ layout(std430, binding = 2) restrict buffer BuildState { OctreeBuildState state;
 // Build-only: each non-empty node's position at its level (packed like voxel positions).
 layout(std430, binding = 8) writeonly restrict buffer NodePositions { uint positions[]; };
 
+// Nodes the flag step newly marked for subdivision: the allocate step's work list.
+layout(std430, binding = 9) restrict buffer FlaggedNodes { uint flagged[]; };
+// Dynamic updates: nodes below the static watermark they changed, restored next frame.
+layout(std430, binding = 10) writeonly restrict buffer TouchedNodes { uint touched[]; };
+
 uniform uint fragmentCount;
+uniform uint staticNodeCount;  // nodes below the static watermark (0 for the static build)
 uniform uint depth;  // D: leaves are at level D
 uniform uint level;  // the level this pass works on
 

@@ -15,7 +15,11 @@ struct OctreeBuildState {
   uint tileCounter;    // tiles allocated so far (tile 0, the root's children, included)
   uint tileCapacity;   // tiles the node pool holds
   uint overflow;       // set to 1 when an allocation found the pool full
-  uint leafCount;      // distinct leaves flagged at level D
+  uint leafCount;      // distinct leaves newly flagged at level D
+  uint flaggedCount;     // nodes of the current level newly flagged for subdivision
+  uint flaggedCapacity;  // entries the flagged list holds
+  uint touchedCount;     // nodes below the static watermark that a dynamic update changed
+  uint touchedCapacity;  // entries the touched list holds
   uint levelStart[SVO_OCTREE_MAX_LEVELS];  // first tile of each level (level 1 = tile 0)
   uint levelEnd[SVO_OCTREE_MAX_LEVELS];    // one past the last tile of each level
 };
@@ -23,7 +27,7 @@ struct OctreeBuildState {
 SVO_NAMESPACE_END
 
 #ifdef __cplusplus
-static_assert(sizeof(svo::shared::OctreeBuildState) == 32 + 2 * 4 * SVO_OCTREE_MAX_LEVELS,
+static_assert(sizeof(svo::shared::OctreeBuildState) == 48 + 2 * 4 * SVO_OCTREE_MAX_LEVELS,
               "OctreeBuildState std430 size");
 #endif
 

@@ -1,5 +1,6 @@
 #include "octree/OctreeBuilder.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,90 @@ void setCommonUniforms(const gl::Program& p, std::uint32_t fragments, int depth,
 
 }  // namespace
 
+std::vector<std::uint32_t> OctreeBuilder::countCells(const FragmentList& list,
+                                                     gl::Buffer* keepBits) {
+  const int D = list.grid.depth;
+  std::vector<GLuint> bitOffset(16, 0);
+  std::uint64_t bits = 0;
+  for (int l = 1; l < D; ++l) {
+    bitOffset[std::size_t(l)] = GLuint(bits);
+    bits += std::uint64_t(1) << (3 * l);
+  }
+  gl::Buffer local;
+  gl::Buffer& occupancy = keepBits != nullptr ? *keepBits : local;
+  if (occupancy.size() < std::size_t((bits + 31) / 32) * 4) {
+    occupancy = gl::Buffer("octree.count.bits", std::size_t((bits + 31) / 32) * 4);
+    occupancy.clearToZero();
+  }
+  gl::Buffer counts("octree.count.levels", 16 * sizeof(std::uint32_t));
+  counts.clearToZero();
+  if (list.count > 0 && D > 1) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, occupancy.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, counts.id());
+    for (GLuint clear : {0u, 1u}) {
+      // A kept bit grid is cleared again by the same fragments, so reuse costs what they do.
+      if (clear == 1u && keepBits == nullptr) break;
+      setCommonUniforms(count_, list.count, D, 0);
+      glUniform1uiv(count_.uniform("levelBitOffset"), 16, bitOffset.data());
+      glUniform1ui(count_.uniform("clearBits"), clear);
+      if (clear == 1u) {
+        const std::vector<std::uint32_t> c = counts.read<std::uint32_t>(16);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        glDispatchCompute(groups(list.count), 1, 1);
+        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+        return c;
+      }
+      glDispatchCompute(groups(list.count), 1, 1);
+      glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
+    }
+  }
+  return counts.read<std::uint32_t>(16);
+}
+
+void OctreeBuilder::bindLevelBuffers(const FragmentList& list, Octree& octree,
+                                     const gl::Buffer& state, const gl::Buffer& flagged,
+                                     const gl::Buffer& touched) {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, state.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, flagged.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, touched.id());
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, state.id());
+}
+
+void OctreeBuilder::runLevels(const FragmentList& list, int D, std::uint32_t staticNodes,
+                              Profiler& profiler) {
+  const GLuint flagGroups = groups(list.count);
+  auto uniforms = [&](const gl::Program& p, int level) {
+    setCommonUniforms(p, list.count, D, level);
+    glUniform1ui(p.uniform("staticNodeCount"), staticNodes);
+  };
+  for (int l = 1; l <= D && list.count > 0; ++l) {
+    auto levelScope = profiler.scope("octree.level" + std::to_string(l));
+    uniforms(flag_, l);
+    glDispatchCompute(flagGroups, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    if (l == D) break;
+    uniforms(prepare_, l);
+    glUniform1ui(prepare_.uniform("mode"), 0u);
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    uniforms(allocate_, l);
+    glDispatchComputeIndirect(0);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    uniforms(prepare_, l);
+    glUniform1ui(prepare_.uniform("mode"), 1u);
+    glDispatchCompute(1, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
+    uniforms(init_, l + 1);
+    glDispatchComputeIndirect(0);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+  }
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+}
+
 OctreeBuilder::OctreeBuilder(const gl::ShaderLibrary& shaders)
     : count_(shaders.build("octree.count", {"octree_count.comp"})),
       flag_(shaders.build("octree.flag", {"octree_flag.comp"})),
@@ -40,26 +125,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   // Counting step: occupied cells of levels 1..D-1, one bit per cell.
   {
     auto scope = profiler.scope("octree.count");
-    std::vector<GLuint> bitOffset(16, 0);
-    std::uint64_t bits = 0;
-    for (int l = 1; l < D; ++l) {
-      bitOffset[std::size_t(l)] = GLuint(bits);
-      bits += std::uint64_t(1) << (3 * l);
-    }
-    gl::Buffer occupancy("octree.count.bits", std::size_t((bits + 31) / 32) * 4);
-    occupancy.clearToZero();
-    gl::Buffer counts("octree.count.levels", 16 * sizeof(std::uint32_t));
-    counts.clearToZero();
-    if (list.count > 0 && D > 1) {
-      setCommonUniforms(count_, list.count, D, 0);
-      glUniform1uiv(count_.uniform("levelBitOffset"), 16, bitOffset.data());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, occupancy.id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, counts.id());
-      glDispatchCompute(groups(list.count), 1, 1);
-      glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-    }
-    const std::vector<std::uint32_t> c = counts.read<std::uint32_t>(16);
+    const std::vector<std::uint32_t> c = countCells(list, nullptr);
     for (int l = 1; l < D; ++l) octree.occupied[std::size_t(l)] = c[std::size_t(l)];
   }
   gl::checkErrors("octree.count");
@@ -100,47 +166,25 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   octree.nodePositions =
       gl::Buffer("octree.positions", std::size_t(tiles) * 8 * sizeof(std::uint32_t));
 
+  std::uint32_t widest = 1;
+  for (int l = 1; l < D; ++l) widest = std::max(widest, octree.occupied[std::size_t(l)]);
   shared::OctreeBuildState initial{};
   initial.tileCounter = 1;
   initial.tileCapacity = octree.tileCapacity;
+  initial.flaggedCapacity = widest;
   initial.levelStart[1] = 0;
   initial.levelEnd[1] = 1;
   gl::Buffer state("octree.build.state", sizeof initial, &initial);
-
+  gl::Buffer flagged("octree.build.flagged", std::size_t(widest) * sizeof(std::uint32_t));
+  gl::Buffer touched("octree.build.touched", sizeof(std::uint32_t));
   {
     auto scope = profiler.scope("octree.build");
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, state.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, state.id());
     // Tile 0 (the root's children) is cleared by the initialise step like any other.
+    bindLevelBuffers(list, octree, state, flagged, touched);
     setCommonUniforms(init_, list.count, D, 1);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    const GLuint flagGroups = groups(list.count);
-    for (int l = 1; l <= D && list.count > 0; ++l) {
-      auto levelScope = profiler.scope("octree.level" + std::to_string(l));
-      setCommonUniforms(flag_, list.count, D, l);
-      glDispatchCompute(flagGroups, 1, 1);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-      if (l == D) break;
-      setCommonUniforms(prepare_, list.count, D, l);
-      glUniform1ui(prepare_.uniform("mode"), 0u);
-      glDispatchCompute(1, 1, 1);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
-      setCommonUniforms(allocate_, list.count, D, l);
-      glDispatchComputeIndirect(0);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-      setCommonUniforms(prepare_, list.count, D, l);
-      glUniform1ui(prepare_.uniform("mode"), 1u);
-      glDispatchCompute(1, 1, 1);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
-      setCommonUniforms(init_, list.count, D, l + 1);
-      glDispatchComputeIndirect(0);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    }
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    runLevels(list, D, 0, profiler);
   }
   gl::checkErrors("octree.build");
 

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <vector>
 
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
@@ -39,6 +40,16 @@ class OctreeBuilder {
                const OctreeBuildOptions& options = {});
 
  private:
+  friend class DynamicOctree;
+  // Occupied cells per level (index 1..D-1) of a fragment list. With `keepBits`, the bit
+  // grid is kept between calls (and cleared again by the same fragments before returning).
+  std::vector<std::uint32_t> countCells(const FragmentList& list, gl::Buffer* keepBits);
+  static void bindLevelBuffers(const FragmentList& list, Octree& octree, const gl::Buffer& state,
+                               const gl::Buffer& flagged, const gl::Buffer& touched);
+  // The flag, allocate and initialise steps of levels 1..D, with the buffers bound.
+  void runLevels(const FragmentList& list, int depth, std::uint32_t staticNodes,
+                 Profiler& profiler);
+
   gl::Program count_;
   gl::Program flag_;
   gl::Program allocate_;
