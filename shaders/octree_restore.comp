@@ -1,0 +1,19 @@
+// Dynamic update, restore step: one thread per static node that the last dynamic update
+// changed copies the node back from the static copy, so the dynamic part is rebuilt from the
+// static watermark at a cost that follows the dynamic content, not the scene.
+#include "shared/octree.h"
+
+layout(local_size_x = 64) in;
+
+layout(std430, binding = 1) writeonly restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = 10) readonly restrict buffer TouchedNodes { uint touched[]; };
+layout(std430, binding = 11) readonly restrict buffer StaticNodes { OctreeNode staticNodes[]; };
+
+uniform uint touchedCount;
+
+void main() {
+  uint i = gl_GlobalInvocationID.x;
+  if (i >= touchedCount) return;
+  uint node = touched[i];
+  nodes[node] = staticNodes[node];
+}

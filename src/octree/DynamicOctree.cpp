@@ -1,0 +1,117 @@
+#include "octree/DynamicOctree.h"
+
+#include <algorithm>
+#include <string>
+
+#include "gl/GlError.h"
+#include "shared/octree_build.h"
+
+namespace svo {
+
+DynamicOctree::DynamicOctree(const gl::ShaderLibrary& shaders, OctreeBuilder& builder)
+    : builder_(builder), restore_(shaders.build("octree.restore", {"octree_restore.comp"})) {}
+
+void DynamicOctree::setStatic(const Octree& octree) {
+  staticTiles_ = octree.tilesUsed;
+  const std::size_t bytes = std::size_t(staticTiles_) * 8 * sizeof(shared::OctreeNode);
+  staticNodes_ = gl::Buffer("octree.static.nodes", bytes);
+  glCopyNamedBufferSubData(octree.nodePool.id(), staticNodes_.id(), 0, 0, GLsizeiptr(bytes));
+  touchedCount_ = 0;
+}
+
+DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dynamic,
+                                         Profiler& profiler) {
+  const int D = octree.depth();
+  DynamicUpdateStats stats;
+  stats.fragments = dynamic.count;
+  auto scope = profiler.scope("dynamic.update");
+
+  // Restore the static nodes the last update changed.
+  if (touchedCount_ > 0) {
+    auto s = profiler.scope("dynamic.restore");
+    restore_.use();
+    glUniform1ui(restore_.uniform("touchedCount"), touchedCount_);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, touched_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 11, staticNodes_.id());
+    glDispatchCompute((touchedCount_ + 63) / 64, 1, 1);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    stats.restored = touchedCount_;
+    touchedCount_ = 0;
+  }
+
+  // Bounds from the dynamic fragments alone: each occupied cell needs at most one new tile
+  // and changes at most one static node; each fragment at most one leaf.
+  std::vector<std::uint32_t> cells;
+  {
+    auto s = profiler.scope("dynamic.count");
+    cells = builder_.countCells(dynamic, &bits_);
+  }
+  std::uint64_t bound = 0;
+  std::uint32_t widest = 1;
+  for (int l = 1; l < D; ++l) {
+    bound += cells[std::size_t(l)];
+    widest = std::max(widest, cells[std::size_t(l)]);
+  }
+  const std::uint64_t needed = std::uint64_t(staticTiles_) + bound;
+  if (needed > octree.tileCapacity) {
+    // Grow with headroom, keeping the static part; the dynamic part is rebuilt anyway.
+    const std::uint64_t tiles = std::max<std::uint64_t>(needed, needed * 5 / 4);
+    GLint64 maxSsbo = 0;
+    glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxSsbo);
+    const std::uint64_t bytes = tiles * 8 * sizeof(shared::OctreeNode);
+    if (bytes > std::uint64_t(maxSsbo)) {
+      throw OctreeAllocationError("octree: the dynamic update needs a node pool of " +
+                                  std::to_string(bytes) + " bytes, over the " +
+                                  std::to_string(maxSsbo) + "-byte shader storage limit");
+    }
+    gl::Buffer nodes("octree.nodes", std::size_t(bytes));
+    gl::Buffer positions("octree.positions", std::size_t(tiles) * 8 * sizeof(std::uint32_t));
+    const std::size_t staticBytes = std::size_t(staticTiles_) * 8 * sizeof(shared::OctreeNode);
+    glCopyNamedBufferSubData(staticNodes_.id(), nodes.id(), 0, 0, GLsizeiptr(staticBytes));
+    if (octree.nodePositions) {
+      glCopyNamedBufferSubData(octree.nodePositions.id(), positions.id(), 0, 0,
+                               GLsizeiptr(std::min(octree.nodePositions.size(), positions.size())));
+    }
+    octree.nodePool = std::move(nodes);
+    octree.nodePositions = std::move(positions);
+    octree.tileCapacity = std::uint32_t(tiles);
+    stats.grew = true;
+  }
+  if (!octree.nodePositions) {
+    octree.nodePositions = gl::Buffer("octree.positions",
+                                      std::size_t(octree.tileCapacity) * 8 * sizeof(std::uint32_t));
+  }
+
+  const std::uint64_t touchedCapacity = bound + dynamic.count + 1;
+  if (touched_.size() < touchedCapacity * sizeof(std::uint32_t)) {
+    touched_ = gl::Buffer("octree.dynamic.touched", std::size_t(touchedCapacity) * 4);
+  }
+  shared::OctreeBuildState initial{};
+  initial.tileCounter = staticTiles_;
+  initial.tileCapacity = octree.tileCapacity;
+  initial.flaggedCapacity = widest;
+  initial.touchedCapacity = std::uint32_t(touchedCapacity);
+  gl::Buffer state("octree.dynamic.state", sizeof initial, &initial);
+  gl::Buffer flagged("octree.dynamic.flagged", std::size_t(widest) * sizeof(std::uint32_t));
+  {
+    auto s = profiler.scope("dynamic.levels");
+    OctreeBuilder::bindLevelBuffers(dynamic, octree, state, flagged, touched_);
+    builder_.runLevels(dynamic, D, staticTiles_ * 8, profiler);
+  }
+  gl::checkErrors("dynamic.update");
+
+  shared::OctreeBuildState final{};
+  state.download(&final, sizeof final);
+  if (final.overflow != 0) {
+    throw OctreeAllocationError("octree: the dynamic update overflowed its bounds (" +
+                                std::to_string(octree.tileCapacity) + " tiles)");
+  }
+  touchedCount_ = final.touchedCount;
+  octree.tilesUsed = final.tileCounter;
+  stats.newTiles = final.tileCounter - staticTiles_;
+  stats.touched = final.touchedCount;
+  return stats;
+}
+
+}  // namespace svo

@@ -1,0 +1,104 @@
+// Dynamic geometry: a block of the Cornell box moves through several steps; after each
+// update the octree equals one built from scratch with the block where it is now.
+#include <catch2/catch.hpp>
+
+#include <cstdio>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "GlTestContext.h"
+#include "octree/DynamicOctree.h"
+#include "octree/NodePool.h"
+#include "octree/OctreeBuilder.h"
+#include "octree/ReferenceOctree.h"
+#include "scene/SceneLoader.h"
+#include "scene/TriangleSoup.h"
+#include "voxelize/GpuGeometry.h"
+
+using namespace svo;
+
+namespace {
+
+std::vector<shared::VoxelFragment> voxelize(const Scene& scene, MeshFilter filter, const Grid& grid,
+                                            FragmentList* keep = nullptr) {
+  static VoxelizePass pass(test::shaderLibrary());
+  Scene part = scene;
+  part.meshes.clear();
+  for (const Mesh& m : scene.meshes) {
+    if ((filter == MeshFilter::Dynamic) == m.dynamic) part.meshes.push_back(m);
+  }
+  const TriangleSoup soup = flatten(part);
+  const GpuGeometry geometry(part, soup);
+  Profiler profiler(false);
+  FragmentList list = pass.run(geometry, grid, VoxelMode::Conservative, profiler);
+  std::vector<shared::VoxelFragment> out = list.download();
+  if (keep != nullptr) *keep = std::move(list);
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("dynamic updates equal a build from scratch at every step, and leave no trace",
+          "[gl][dynamic]") {
+  static OctreeBuilder builder(test::shaderLibrary());
+  Scene scene = loadDefaultScene();
+  Mesh* block = nullptr;
+  for (Mesh& m : scene.meshes) {
+    if (m.name == "short_block") block = &m;
+  }
+  REQUIRE(block != nullptr);
+  block->dynamic = true;
+  const glm::mat4 rest = block->transform;
+  const int depth = 6;
+  const Grid grid = makeGrid(scene, depth);
+
+  FragmentList staticList;
+  const std::vector<shared::VoxelFragment> staticFragments =
+      voxelize(scene, MeshFilter::Static, grid, &staticList);
+  Profiler profiler(false);
+  Octree octree = builder.build(staticList, profiler);
+  DynamicOctree dynamic(test::shaderLibrary(), builder);
+  dynamic.setStatic(octree);
+  const std::uint32_t staticTiles = octree.tilesUsed;
+
+  // The block slides across the floor and up, in steps smaller and larger than a voxel.
+  const std::vector<glm::vec3> path{{0.0f, 0.0f, 0.0f},   {0.003f, 0.0f, 0.0f},
+                                    {0.05f, 0.0f, 0.02f}, {0.12f, 0.05f, 0.1f},
+                                    {0.2f, 0.2f, 0.15f},  {-0.05f, 0.3f, 0.0f}};
+  std::uint32_t maxTouched = 0;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    block->transform = glm::translate(glm::mat4(1.0f), path[k]) * rest;
+    FragmentList dynList;
+    const std::vector<shared::VoxelFragment> dynFragments =
+        voxelize(scene, MeshFilter::Dynamic, grid, &dynList);
+    const DynamicUpdateStats stats = dynamic.update(octree, dynList, profiler);
+    maxTouched = std::max(maxTouched, stats.touched);
+
+    std::vector<shared::VoxelFragment> all = staticFragments;
+    all.insert(all.end(), dynFragments.begin(), dynFragments.end());
+    const ReferenceOctree reference(all, depth);
+    std::string error;
+    const auto nodes = enumerateNodePool(octree.downloadNodes(), depth, &error);
+    const std::string diff = describeDifference(nodes, reference.nodes());
+    INFO("step " << k << ": " << error << diff);
+    CHECK(error.empty());
+    CHECK(diff.empty());
+    CHECK(octree.tilesUsed == reference.tileCount());
+    std::printf(
+        "[dynamic step %zu] %u dynamic fragments, %u new tiles, %u static nodes changed, "
+        "%u restored%s\n",
+        k, stats.fragments, stats.newTiles, stats.touched, stats.restored,
+        stats.grew ? ", pool grew" : "");
+  }
+  // The block gone: the octree is the static one again, exactly.
+  FragmentList empty;
+  empty.grid = grid;
+  empty.buffer = gl::Buffer("test.empty", 16);
+  const DynamicUpdateStats stats = dynamic.update(octree, empty, profiler);
+  CHECK(stats.newTiles == 0);
+  CHECK(octree.tilesUsed == staticTiles);
+  const ReferenceOctree staticOnly(staticFragments, depth);
+  CHECK(describeDifference(enumerateNodePool(octree.downloadNodes(), depth), staticOnly.nodes())
+            .empty());
+  CHECK(maxTouched > 0);  // the block shares nodes with the floor
+}
