@@ -51,3 +51,7 @@ svo_cli_test("memory writes the table, JSON and chart" "gl;cli" ok "wrote .*memo
   $<TARGET_FILE:svo> memory --depths 4,5 --out-dir ${SVO_CLI_OUT}/memory)
 svo_cli_test("memory marks rows whose bricks do not fit" "gl;cli" ok "deepest level that fits is" --
   $<TARGET_FILE:svo> memory --depths 6 --budget-mib 16 --out-dir ${SVO_CLI_OUT}/memory-small)
+svo_cli_test("bench-octree runs" "gl;cli" ok "dynamic update vs full rebuild" --
+  $<TARGET_FILE:svo> bench-octree --depths 4 --dynamic-frames 1)
+svo_cli_test("bench-voxelize runs" "gl;cli" ok "gpu frag/s" --
+  $<TARGET_FILE:svo> bench-voxelize --depths 4 --repeat 1)

@@ -42,6 +42,7 @@ int runMemory(const MemoryArgs& args);
 struct BenchOctreeArgs {
   std::vector<std::string> scenes;  // empty: the default scene and the bunny
   std::vector<int> depths{6, 7, 8, 9};
+  int dynamicFrames = 10;  // 0: skip the dynamic-update measurement
   std::string json;
 };
 int runBenchOctree(const BenchOctreeArgs& args);

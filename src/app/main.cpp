@@ -70,6 +70,11 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(kMinDepth, kMaxDepth))
       ->delimiter(',')
       ->capture_default_str();
+  benchOctreeCmd
+      ->add_option("--dynamic-frames", benchOctree.dynamicFrames,
+                   "Frames of the dynamic update against a full rebuild (0: skip)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   benchOctreeCmd->add_option("--json", benchOctree.json, "Write the results as JSON here");
 
   app::MemoryArgs memory;
