@@ -4,6 +4,7 @@
 // average over all nodes sharing that point (2 on a face, 4 on an edge, 8 at a corner),
 // nodes without a brick counting as 0. The sharing nodes are found along the neighbour
 // pointers and summed in one fixed order, so every duplicate gets exactly the same value.
+#include "shared/dispatch.h"
 #include "lib/octree_neighbours.glsl"
 #include "shared/brick.h"
 
@@ -23,7 +24,7 @@ uniform uint levelStart;  // first tile of the level
 uniform uint levelNodes;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= levelNodes) return;
   uint node = levelStart * 8u + i;
   if (!hasBrick(node)) return;

@@ -1,6 +1,7 @@
 // Brick allocation: one thread per node gives every non-empty node (subdivided, or a leaf
 // holding fragments) a brick from the pool through an atomic counter, and stores the
 // brick's grid coordinates in the node's brick word. Empty nodes keep no brick.
+#include "shared/dispatch.h"
 #include "shared/brick.h"
 #include "shared/octree.h"
 
@@ -13,7 +14,7 @@ uniform uint nodeCount;
 uniform uvec3 brickGrid;
 
 void main() {
-  uint n = gl_GlobalInvocationID.x;
+  uint n = svoThreadIndex();
   if (n >= nodeCount) return;
   if ((nodes[n].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) == 0u) return;
   uint b = atomicAdd(brickCounter, 1u);

@@ -2,6 +2,7 @@
 // accumulator with integer atomics. Integer sums are exact, so the result does not depend
 // on the order the fragments arrive in (unlike the RGBA8 moving average of Crassin & Green
 // 2012, which depends on it).
+#include "shared/dispatch.h"
 #include "lib/brick_leaf.glsl"
 #include "shared/voxel_fragment.h"
 
@@ -15,7 +16,7 @@ uniform uint depth;
 uniform uint nodeCount;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= fragmentCount) return;
   VoxelFragment f = fragments[i];
   uvec3 p = svoUnpackPosition(f.position);

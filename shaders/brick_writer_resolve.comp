@@ -1,6 +1,7 @@
 // Leaf write, step 2: one thread per leaf node turns its accumulator into the exact mean
 // and writes it to every sample of its brick in the staging textures. The border transfer
 // then makes the duplicated samples agree with the neighbours'.
+#include "shared/dispatch.h"
 #include "lib/brick_leaf.glsl"
 
 layout(local_size_x = 64) in;
@@ -15,7 +16,7 @@ uniform uint levelStart;  // first tile of the leaf level
 uniform uint levelNodes;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= levelNodes) return;
   uint node = levelStart * 8u + i;
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;

@@ -7,6 +7,7 @@
 // the two half-steps of each lattice row through the sample (seed thesis eq. 3.2:
 // a' = a1 + (1 - a1) a2), then takes the Gaussian across the row. The results go to the
 // staging textures; the border transfer of this level then writes the pool.
+#include "shared/dispatch.h"
 #include "lib/octree_neighbours.glsl"
 #include "shared/brick.h"
 
@@ -50,7 +51,7 @@ vec4 fetch(sampler3D s, ivec3 t) { return t.x < 0 ? vec4(0.0) : texelFetch(s, t,
 float weight(int d) { return d == 0 ? 0.5 : 0.25; }
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= levelNodes) return;
   uint node = levelStart * 8u + i;
   uint word = nodes[node].child;

@@ -1,12 +1,13 @@
 // Octree build, allocate step: one thread per node the flag step newly marked reserves a
 // child tile with an atomic counter. Never writes past the pool: a node that finds the pool
 // full sets the overflow flag instead.
+#include "shared/dispatch.h"
 #include "lib/octree_build_common.glsl"
 
 layout(local_size_x = 64) in;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= min(state.flaggedCount, state.flaggedCapacity)) return;
   uint node = flagged[i];
   uint tile = atomicAdd(state.tileCounter, 1u);

@@ -1,6 +1,7 @@
 // Octree build, counting step: marks, for every level 1..D-1, which cells hold a voxel
 // fragment (one bit per cell) and counts each cell once. The counts size the node pool
 // exactly before the level loop: level l + 1 has 8 nodes per occupied cell of level l.
+#include "shared/dispatch.h"
 #include "shared/voxel_fragment.h"
 
 layout(local_size_x = 64) in;
@@ -15,7 +16,7 @@ uniform uint levelBitOffset[16];  // first bit of each level's grid
 uniform uint clearBits;           // 1: clear the fragments' bits again instead of counting
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= fragmentCount) return;
   uvec3 p = svoUnpackPosition(fragments[i].position);
   for (uint l = 1u; l < depth; ++l) {

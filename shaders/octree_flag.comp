@@ -4,6 +4,7 @@
 // joins the allocate step's work list, so allocation costs what was flagged, not the level.
 // In a dynamic update, a static node (below the watermark) that changes is also recorded,
 // so that the next update can restore it.
+#include "shared/dispatch.h"
 #include "lib/octree_build_common.glsl"
 
 layout(local_size_x = 64) in;
@@ -19,7 +20,7 @@ void recordTouched(uint node) {
 }
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= fragmentCount) return;
   uvec3 p = svoUnpackPosition(fragments[i].position);
   uint node = descend(p, level);

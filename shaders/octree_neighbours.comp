@@ -3,6 +3,7 @@
 // of level `level` - 1 writes the pointers of its eight children at `level`. A child's
 // neighbour is a sibling in the same tile, or a child of the parent's neighbour; none
 // (0xFFFFFFFF) where that region is empty or outside the grid.
+#include "shared/dispatch.h"
 #include "shared/octree.h"
 
 layout(local_size_x = 64) in;
@@ -37,7 +38,7 @@ void writeChildren(uint parent, uint childTile) {
 }
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= parentNodes) return;
   if (level == 1u) {
     writeChildren(SVO_NO_NEIGHBOUR, 0u);  // the root has no neighbours

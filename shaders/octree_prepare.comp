@@ -5,6 +5,7 @@
 //   mode 1: after allocating: close the range of the new tiles of level `level` + 1, empty
 //           the flagged list, and dispatch one thread per node of the new tiles.
 #include "lib/octree_build_common.glsl"
+#include "shared/dispatch.h"
 
 layout(local_size_x = 1) in;
 
@@ -20,5 +21,5 @@ void main() {
     state.flaggedCount = 0u;
     threads = (state.levelEnd[level + 1u] - state.levelStart[level + 1u]) * 8u;
   }
-  state.dispatchArgs = uvec4((threads + SVO_OCTREE_GROUP - 1u) / SVO_OCTREE_GROUP, 1u, 1u, 0u);
+  state.dispatchArgs = uvec4(svoDispatchGroups(threads), 0u);
 }

@@ -1,6 +1,7 @@
 // Dynamic update, restore step: one thread per static node that the last dynamic update
 // changed copies the node back from the static copy, so the dynamic part is rebuilt from the
 // static watermark at a cost that follows the dynamic content, not the scene.
+#include "shared/dispatch.h"
 #include "shared/octree.h"
 
 layout(local_size_x = 64) in;
@@ -12,7 +13,7 @@ layout(std430, binding = 11) readonly restrict buffer StaticNodes { OctreeNode s
 uniform uint touchedCount;
 
 void main() {
-  uint i = gl_GlobalInvocationID.x;
+  uint i = svoThreadIndex();
   if (i >= touchedCount) return;
   uint node = touched[i];
   nodes[node] = staticNodes[node];

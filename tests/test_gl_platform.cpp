@@ -88,3 +88,28 @@ TEST_CASE("profiler names and times passes", "[gl][platform]") {
   CHECK_THAT(profiler.table(), Catch::Contains("clear"));
   CHECK(profiler.find("missing") == nullptr);
 }
+
+#include "gl/Dispatch.h"
+#include "gl/ShaderLoader.h"
+
+TEST_CASE("one-dimensional dispatches split over x and y reach every thread once",
+          "[gl][platform]") {
+  const std::uint32_t threads = 65535u * 64u + 1000u;  // more groups than one dimension allows
+  const glm::uvec3 g = svo::shared::svoDispatchGroups(threads);
+  CHECK(g.x <= 65535u);
+  CHECK(std::uint64_t(g.x) * g.y * 64 >= threads);
+  CHECK(svo::shared::svoDispatchGroups(0) == glm::uvec3(0, 0, 1));
+  svo::gl::Program p = svo::test::shaderLibrary().build("test.dispatch", {"test/dispatch.comp"});
+  svo::gl::Buffer marks("test.marks", std::size_t(threads) * 4);
+  marks.clearToZero();
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, marks.id());
+  p.use();
+  glUniform1ui(p.uniform("threadCount"), threads);
+  svo::gl::dispatchThreads(threads);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  const auto m = marks.read<std::uint32_t>(threads);
+  std::size_t wrong = 0;
+  for (std::uint32_t i = 0; i < threads; ++i) wrong += m[i] != i + 1;
+  CHECK(wrong == 0);
+  svo::gl::checkErrors("test.dispatch");
+}

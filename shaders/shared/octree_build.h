@@ -6,7 +6,6 @@
 #include "shared/common.h"
 
 #define SVO_OCTREE_MAX_LEVELS 16
-#define SVO_OCTREE_GROUP 64
 
 SVO_NAMESPACE_BEGIN
 

@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "gl/Dispatch.h"
 #include "gl/GlError.h"
 
 namespace svo {
@@ -25,7 +26,7 @@ void BorderTransfer::run(Octree& octree, int level, Profiler& profiler) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
     pool.staging.bindSamplers(0);
     pool.textures.bindImages(0, GL_WRITE_ONLY);
-    if (nodes > 0) glDispatchCompute((nodes + 63) / 64, 1, 1);
+    gl::dispatchThreads(nodes);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <string>
 
+#include "gl/Dispatch.h"
 #include "gl/GlError.h"
 #include "octree/Octree.h"
 #include "octree/OctreeBuilder.h"
@@ -129,7 +130,7 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
     glUniform3ui(program_.uniform("brickGrid"), grid.x, grid.y, grid.z);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, counter.id());
-    glDispatchCompute(GLuint((octree.nodeCount() + 63) / 64), 1, 1);
+    gl::dispatchThreads(octree.nodeCount());
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   }
   gl::checkErrors("brick.allocate");

@@ -1,5 +1,6 @@
 #include "octree/BrickWriter.h"
 
+#include "gl/Dispatch.h"
 #include "gl/GlError.h"
 #include "shared/brick.h"
 
@@ -24,7 +25,7 @@ void BrickWriter::run(Octree& octree, const FragmentList& list, Profiler& profil
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
-    if (list.count > 0) glDispatchCompute((list.count + 63) / 64, 1, 1);
+    gl::dispatchThreads(list.count);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     const int D = octree.depth();
     const GLuint leafNodes = octree.levelTiles[std::size_t(D)] * 8u;
@@ -33,7 +34,7 @@ void BrickWriter::run(Octree& octree, const FragmentList& list, Profiler& profil
     glUniform1ui(resolve_.uniform("levelNodes"), leafNodes);
     glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
     pool.staging.bindImages(0, GL_WRITE_ONLY);
-    if (leafNodes > 0) glDispatchCompute((leafNodes + 63) / 64, 1, 1);
+    gl::dispatchThreads(leafNodes);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "gl/Dispatch.h"
 #include "gl/GlError.h"
 #include "shared/octree_build.h"
 
@@ -34,7 +35,7 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, touched_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 11, staticNodes_.id());
-    glDispatchCompute((touchedCount_ + 63) / 64, 1, 1);
+    gl::dispatchThreads(touchedCount_);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     stats.restored = touchedCount_;
     touchedCount_ = 0;

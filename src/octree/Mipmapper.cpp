@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "gl/Dispatch.h"
 #include "gl/GlError.h"
 
 namespace svo {
@@ -25,7 +26,7 @@ void Mipmapper::run(Octree& octree, BorderTransfer& border, Profiler& profiler) 
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
       pool.textures.bindSamplers(0);
       pool.staging.bindImages(0, GL_WRITE_ONLY);
-      if (nodes > 0) glDispatchCompute((nodes + 63) / 64, 1, 1);
+      gl::dispatchThreads(nodes);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     gl::checkErrors("mipmap");

@@ -4,15 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "gl/Dispatch.h"
 #include "gl/GlError.h"
 #include "shared/octree_build.h"
 
 namespace svo {
 namespace {
-
-GLuint groups(std::uint64_t threads) {
-  return GLuint((threads + SVO_OCTREE_GROUP - 1) / SVO_OCTREE_GROUP);
-}
 
 void setCommonUniforms(const gl::Program& p, std::uint32_t fragments, int depth, int level) {
   p.use();
@@ -53,11 +50,11 @@ std::vector<std::uint32_t> OctreeBuilder::countCells(const FragmentList& list,
       if (clear == 1u) {
         const std::vector<std::uint32_t> c = counts.read<std::uint32_t>(16);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-        glDispatchCompute(groups(list.count), 1, 1);
+        gl::dispatchThreads(list.count);
         glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
         return c;
       }
-      glDispatchCompute(groups(list.count), 1, 1);
+      gl::dispatchThreads(list.count);
       glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT);
     }
   }
@@ -78,7 +75,6 @@ void OctreeBuilder::bindLevelBuffers(const FragmentList& list, Octree& octree,
 
 void OctreeBuilder::runLevels(const FragmentList& list, int D, std::uint32_t staticNodes,
                               Profiler& profiler) {
-  const GLuint flagGroups = groups(list.count);
   auto uniforms = [&](const gl::Program& p, int level) {
     setCommonUniforms(p, list.count, D, level);
     glUniform1ui(p.uniform("staticNodeCount"), staticNodes);
@@ -86,7 +82,7 @@ void OctreeBuilder::runLevels(const FragmentList& list, int D, std::uint32_t sta
   for (int l = 1; l <= D && list.count > 0; ++l) {
     auto levelScope = profiler.scope("octree.level" + std::to_string(l));
     uniforms(flag_, l);
-    glDispatchCompute(flagGroups, 1, 1);
+    gl::dispatchThreads(list.count);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     if (l == D) break;
     uniforms(prepare_, l);

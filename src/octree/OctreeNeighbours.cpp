@@ -1,5 +1,6 @@
 #include "octree/OctreeNeighbours.h"
 
+#include "gl/Dispatch.h"
 #include "gl/GlError.h"
 
 namespace svo {
@@ -23,7 +24,7 @@ void OctreeNeighbours::run(Octree& octree, Profiler& profiler) {
       glUniform1ui(program_.uniform("parentStart"),
                    l == 1 ? 0u : octree.levelStart[std::size_t(l - 1)]);
       glUniform1ui(program_.uniform("parentNodes"), parentNodes);
-      glDispatchCompute((parentNodes + 63) / 64, 1, 1);
+      gl::dispatchThreads(parentNodes);
       glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
   }

@@ -1,0 +1,13 @@
+// Test kernel: every thread of a large one-dimensional dispatch marks its own slot.
+#include "shared/dispatch.h"
+
+layout(local_size_x = 64) in;
+
+layout(std430, binding = 0) writeonly buffer Marks { uint marks[]; };
+
+uniform uint threadCount;
+
+void main() {
+  uint i = svoThreadIndex();
+  if (i < threadCount) marks[i] = i + 1u;
+}
