@@ -29,6 +29,14 @@ void main() {
   uint node = levelStart * 8u + i;
   if (!hasBrick(node)) return;
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
+  // The brick origins of the 27 nodes around this one (offsets -1..1), found once; x < 0
+  // where there is no node or no brick.
+  ivec3 around[27];
+  for (int n = 0; n < 27; ++n) {
+    ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
+    uint m = n == 13 ? node : offsetNode(node, level, delta);
+    around[n] = hasBrick(m) ? ivec3(svoUnpackBrick(nodes[m].brick) * SVO_BRICK_SIZE) : ivec3(-1);
+  }
   for (int s = 0; s < 27; ++s) {
     ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9) - 1;  // sample offset from the centre
     // The sharing group spans, on each axis with o != 0, this node and the one towards o.
@@ -42,10 +50,10 @@ void main() {
       if (any(greaterThan(beta, span))) continue;
       ++members;
       ivec3 delta = beta - own;
-      uint m = offsetNode(node, level, delta);
-      if (!hasBrick(m)) continue;
-      // The shared point seen from node m: this node's sample o, moved by two per node.
-      ivec3 t = ivec3(svoUnpackBrick(nodes[m].brick) * SVO_BRICK_SIZE) + o - 2 * delta + 1;
+      ivec3 other = around[(delta.x + 1) + 3 * (delta.y + 1) + 9 * (delta.z + 1)];
+      if (other.x < 0) continue;
+      // The shared point seen from the other node: this node's sample o, moved by two per node.
+      ivec3 t = other + o - 2 * delta + 1;
       albedo += texelFetch(albedoStaged, t, 0);
       normal += texelFetch(normalStaged, t, 0);
       emission += texelFetch(emissionStaged, t, 0);

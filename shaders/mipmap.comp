@@ -25,7 +25,8 @@ layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
 uniform uint levelStart;  // first tile of the level being filtered
 uniform uint levelNodes;
 
-uint childTile;
+// The children's brick origins in the pool, read once per node; x < 0 for no brick.
+ivec3 childOrigin[8];
 
 // Texel of lattice point a (0..4 per axis) in the first child, in (x, y, z) order of the
 // candidates, that has a brick; (-1, -1, -1) if none does (empty: value 0).
@@ -36,10 +37,9 @@ ivec3 latticeTexel(ivec3 a) {
   for (int cz = lo.z; cz <= hi.z; ++cz) {
     for (int cy = lo.y; cy <= hi.y; ++cy) {
       for (int cx = lo.x; cx <= hi.x; ++cx) {
-        uint child = childTile * 8u + uint(cx | (cy << 1) | (cz << 2));
-        if (!hasBrick(child)) continue;
-        return ivec3(svoUnpackBrick(nodes[child].brick) * SVO_BRICK_SIZE) + a -
-               2 * ivec3(cx, cy, cz);
+        ivec3 origin = childOrigin[cx | (cy << 1) | (cz << 2)];
+        if (origin.x < 0) continue;
+        return origin + a - 2 * ivec3(cx, cy, cz);
       }
     }
   }
@@ -56,7 +56,12 @@ void main() {
   uint node = levelStart * 8u + i;
   uint word = nodes[node].child;
   if ((word & SVO_NODE_SUBDIVIDE) == 0u) return;
-  childTile = word & SVO_NODE_CHILD_MASK;
+  uint childTile = word & SVO_NODE_CHILD_MASK;
+  for (uint c = 0u; c < 8u; ++c) {
+    uint child = childTile * 8u + c;
+    childOrigin[c] = hasBrick(child) ? ivec3(svoUnpackBrick(nodes[child].brick) * SVO_BRICK_SIZE)
+                                     : ivec3(-1);
+  }
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
 
   for (int s = 0; s < 27; ++s) {
