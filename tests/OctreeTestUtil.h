@@ -8,6 +8,7 @@
 
 #include "octree/Octree.h"
 #include "octree/OctreeBuilder.h"
+#include "octree/ReferenceBricks.h"
 #include "scene/Scene.h"
 #include "voxelize/VoxelizePass.h"
 
@@ -32,5 +33,15 @@ struct Location {
   glm::ivec3 position{0};
 };
 std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool);
+
+// Every brick sample of every node against the CPU reference, all four attributes.
+struct BrickComparison {
+  double maxErr[4] = {0, 0, 0, 0};  // albedo, normal, emission (relative), opacity
+  std::size_t compared = 0;         // samples
+  std::size_t missing = 0;          // GPU nodes with a brick the reference lacks
+  std::size_t differing = 0;        // values off by more than half a unit
+  std::size_t anisotropic = 0;      // interior samples whose x and y opacity differ
+};
+BrickComparison compareBricks(const Octree& octree, const ReferenceBricks& cpu);
 
 }  // namespace svo::test

@@ -27,6 +27,8 @@ inline std::string errorOf(const std::function<void()>& f) {
   return {};
 }
 
-inline bool near(const glm::vec3& a, const glm::vec3& b) { return glm::length(a - b) < 1e-5f; }
+inline bool near(const glm::vec3& a, const glm::vec3& b) {
+  return glm::length(a - b) < 1e-5f;
+}
 
 }  // namespace svo::test

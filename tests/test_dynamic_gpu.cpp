@@ -7,6 +7,9 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "GlTestContext.h"
+#include "OctreeTestUtil.h"
+#include "octree/OctreePipeline.h"
+#include "octree/ReferenceBricks.h"
 #include "octree/DynamicOctree.h"
 #include "octree/NodePool.h"
 #include "octree/OctreeBuilder.h"
@@ -38,9 +41,12 @@ std::vector<shared::VoxelFragment> voxelize(const Scene& scene, MeshFilter filte
 
 }  // namespace
 
-TEST_CASE("dynamic updates equal a build from scratch at every step, and leave no trace",
-          "[gl][dynamic]") {
+TEST_CASE(
+    "dynamic updates equal a build from scratch at every step, topology and values, and leave no "
+    "trace",
+    "[gl][dynamic]") {
   static OctreeBuilder builder(test::shaderLibrary());
+  static OctreePipeline pipeline(test::shaderLibrary());
   Scene scene = loadDefaultScene();
   Mesh* block = nullptr;
   for (Mesh& m : scene.meshes) {
@@ -84,6 +90,18 @@ TEST_CASE("dynamic updates equal a build from scratch at every step, and leave n
     CHECK(error.empty());
     CHECK(diff.empty());
     CHECK(octree.tilesUsed == reference.tileCount());
+    // Values: static and dynamic fragments together, as a build from scratch would have them.
+    pipeline.buildValues(octree, {&staticList, &dynList}, profiler);
+    const test::BrickComparison values = test::compareBricks(octree, ReferenceBricks(reference));
+    INFO("values: albedo " << values.maxErr[0] << " opacity " << values.maxErr[3] << ", "
+                           << values.missing << " missing");
+    CHECK(values.missing == 0);
+    CHECK(values.compared == 27 * (octree.bricks.used));
+    CHECK(values.maxErr[0] <= 1.0 / 255.0 + 1e-6);
+    CHECK(values.maxErr[1] <= 1.0 / 255.0 + 1e-6);
+    CHECK(values.maxErr[2] <= 4e-3);
+    CHECK(values.maxErr[3] <= 1.0 / 255.0 + 1e-6);
+    CHECK(double(values.differing) <= 1e-3 * double(values.compared * 16));
     std::printf(
         "[dynamic step %zu] %u dynamic fragments, %u new tiles, %u static nodes changed, "
         "%u restored%s\n",

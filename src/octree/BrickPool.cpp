@@ -82,6 +82,8 @@ void BrickTextures::bindImages(GLuint firstUnit, GLenum access) const {
 void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes) {
   std::uint64_t count = 0;
   for (std::size_t l = 1; l < octree.occupied.size(); ++l) count += octree.occupied[l];
+  const bool exact = octree.brickBound <= count;  // a dynamic update gives a bound instead
+  count = std::max(count, octree.brickBound);
   if (limitBytes > 0 && count * kBytesPerBrick > limitBytes) {
     // Shallower trees keep the same levels above, so their brick counts are partial sums.
     std::uint64_t partial = 0;
@@ -126,17 +128,19 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
   {
     auto scope = profiler.scope("brick.allocate");
     program_.use();
-    glUniform1ui(program_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+    // Only the tiles in use: above them lie stale tiles of an earlier dynamic update.
+    const std::uint64_t nodesInUse = std::uint64_t(octree.tilesUsed) * 8;
+    glUniform1ui(program_.uniform("nodeCount"), GLuint(nodesInUse));
     glUniform3ui(program_.uniform("brickGrid"), grid.x, grid.y, grid.z);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, counter.id());
-    gl::dispatchThreads(octree.nodeCount());
+    gl::dispatchThreads(nodesInUse);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   }
   gl::checkErrors("brick.allocate");
   std::uint32_t result[2] = {0, 0};
   counter.download(result, sizeof result);
-  if (result[1] != 0 || result[0] != count) {
+  if (result[1] != 0 || (exact && result[0] != count) || result[0] > count) {
     throw OctreeAllocationError("octree: " + std::to_string(result[0]) +
                                 " nodes asked for bricks but the counts promised " +
                                 std::to_string(count));

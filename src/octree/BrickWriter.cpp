@@ -10,7 +10,8 @@ BrickWriter::BrickWriter(const gl::ShaderLibrary& shaders)
     : accumulate_(shaders.build("brick.write.accumulate", {"brick_writer_accumulate.comp"})),
       resolve_(shaders.build("brick.write.resolve", {"brick_writer_resolve.comp"})) {}
 
-void BrickWriter::run(Octree& octree, const FragmentList& list, Profiler& profiler) {
+void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& lists,
+                      Profiler& profiler) {
   const BrickPool& pool = octree.bricks;
   octree.leafAccumulators = gl::Buffer(
       "bricks.accumulators", std::size_t(pool.capacity()) * SVO_ACCUMULATOR_WORDS * sizeof(int));
@@ -18,23 +19,26 @@ void BrickWriter::run(Octree& octree, const FragmentList& list, Profiler& profil
   {
     auto scope = profiler.scope("brick.write");
     accumulate_.use();
-    glUniform1ui(accumulate_.uniform("fragmentCount"), list.count);
     glUniform1ui(accumulate_.uniform("depth"), GLuint(octree.depth()));
     glUniform1ui(accumulate_.uniform("nodeCount"), GLuint(octree.nodeCount()));
     glUniform3ui(accumulate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
-    gl::dispatchThreads(list.count);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    for (const FragmentList* list : lists) {
+      glUniform1ui(accumulate_.uniform("fragmentCount"), list->count);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list->buffer.id());
+      gl::dispatchThreads(list->count);
+      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    }
     const int D = octree.depth();
-    const GLuint leafNodes = octree.levelTiles[std::size_t(D)] * 8u;
     resolve_.use();
-    glUniform1ui(resolve_.uniform("levelStart"), octree.levelStart[std::size_t(D)]);
-    glUniform1ui(resolve_.uniform("levelNodes"), leafNodes);
     glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
     pool.staging.bindImages(0, GL_WRITE_ONLY);
-    gl::dispatchThreads(leafNodes);
+    for (const Octree::TileRange& r : octree.levelRanges[std::size_t(D)]) {
+      glUniform1ui(resolve_.uniform("levelStart"), r.start);
+      glUniform1ui(resolve_.uniform("levelNodes"), r.count * 8u);
+      gl::dispatchThreads(std::uint64_t(r.count) * 8);
+    }
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");

@@ -6,6 +6,8 @@
 // pool.
 #pragma once
 
+#include <vector>
+
 #include "gl/ShaderLoader.h"
 #include "octree/Octree.h"
 #include "report/Profiler.h"
@@ -19,7 +21,8 @@ class BrickWriter {
 
   // Needs the node pool and the bricks allocated; fills octree.leafAccumulators
   // (SVO_ACCUMULATOR_WORDS ints per brick) and the leaf bricks of the staging textures.
-  void run(Octree& octree, const FragmentList& fragments, Profiler& profiler);
+  // Every list's fragments go into the same accumulators (a static and a dynamic list, say).
+  void run(Octree& octree, const std::vector<const FragmentList*>& lists, Profiler& profiler);
 
  private:
   gl::Program accumulate_;

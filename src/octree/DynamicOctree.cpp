@@ -18,6 +18,7 @@ void DynamicOctree::setStatic(const Octree& octree) {
   staticNodes_ = gl::Buffer("octree.static.nodes", bytes);
   glCopyNamedBufferSubData(octree.nodePool.id(), staticNodes_.id(), 0, 0, GLsizeiptr(bytes));
   touchedCount_ = 0;
+  staticRanges_ = octree.levelRanges;
 }
 
 DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dynamic,
@@ -110,6 +111,16 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
   }
   touchedCount_ = final.touchedCount;
   octree.tilesUsed = final.tileCounter;
+  // Each level's tiles: the static range, then this update's new tiles.
+  octree.levelRanges = staticRanges_;
+  for (int l = 2; l <= D; ++l) {
+    const std::uint32_t count = final.levelEnd[l] - final.levelStart[l];
+    if (count > 0) octree.levelRanges[std::size_t(l)].push_back({final.levelStart[l], count});
+  }
+  // Bricks: the static ones, plus at most one per dynamic cell and per new leaf.
+  std::uint64_t staticBricks = 0;
+  for (std::size_t l = 1; l < octree.occupied.size(); ++l) staticBricks += octree.occupied[l];
+  octree.brickBound = staticBricks + bound + final.leafCount;
   stats.newTiles = final.tileCounter - staticTiles_;
   stats.touched = final.touchedCount;
   return stats;

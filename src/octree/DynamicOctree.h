@@ -42,6 +42,7 @@ class DynamicOctree {
   gl::Program restore_;
   gl::Buffer staticNodes_;  // the node pool below the watermark, as built
   std::uint32_t staticTiles_ = 0;
+  std::vector<std::vector<Octree::TileRange>> staticRanges_;
   gl::Buffer touched_;  // static nodes the last update changed
   std::uint32_t touchedCount_ = 0;
   gl::Buffer bits_;  // the count step's bit grid, kept between updates

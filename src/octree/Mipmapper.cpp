@@ -13,12 +13,9 @@ Mipmapper::Mipmapper(const gl::ShaderLibrary& shaders)
 void Mipmapper::run(Octree& octree, BorderTransfer& border, Profiler& profiler) {
   const BrickPool& pool = octree.bricks;
   for (int level = octree.depth() - 1; level >= 1; --level) {
-    const GLuint nodes = octree.levelTiles[std::size_t(level)] * 8u;
     {
       auto scope = profiler.scope("mipmap.level" + std::to_string(level));
       program_.use();
-      glUniform1ui(program_.uniform("levelStart"), octree.levelStart[std::size_t(level)]);
-      glUniform1ui(program_.uniform("levelNodes"), nodes);
       glUniform1ui(program_.uniform("depth"), GLuint(octree.depth()));
       glUniform1ui(program_.uniform("nodeCount"), GLuint(octree.nodeCount()));
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
@@ -26,7 +23,11 @@ void Mipmapper::run(Octree& octree, BorderTransfer& border, Profiler& profiler) 
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
       pool.textures.bindSamplers(0);
       pool.staging.bindImages(0, GL_WRITE_ONLY);
-      gl::dispatchThreads(nodes);
+      for (const Octree::TileRange& r : octree.levelRanges[std::size_t(level)]) {
+        glUniform1ui(program_.uniform("levelStart"), r.start);
+        glUniform1ui(program_.uniform("levelNodes"), r.count * 8u);
+        gl::dispatchThreads(std::uint64_t(r.count) * 8);
+      }
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     gl::checkErrors("mipmap");

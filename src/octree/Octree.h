@@ -24,6 +24,14 @@ struct Octree {
   std::vector<std::uint32_t> occupied;    // occupied cells per level, [0] = root
   std::vector<std::uint32_t> levelTiles;  // tiles per level, [1] = the root's children
   std::vector<std::uint32_t> levelStart;  // first tile of each level (tiles are level-ordered)
+  // The tiles of each level as ranges: the static build's, then a dynamic update's.
+  struct TileRange {
+    std::uint32_t start = 0;
+    std::uint32_t count = 0;
+  };
+  std::vector<std::vector<TileRange>> levelRanges;
+  // Bricks the brick pool must hold, when more than the occupied counts say (dynamic content).
+  std::uint64_t brickBound = 0;
 
   [[nodiscard]] int depth() const { return grid.depth; }
   [[nodiscard]] std::size_t nodePoolBytes() const {

@@ -198,6 +198,8 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   for (int l = 1; l <= D; ++l) {
     octree.levelStart[std::size_t(l)] = final.levelStart[l];
     octree.levelTiles[std::size_t(l)] = final.levelEnd[l] - final.levelStart[l];
+    octree.levelRanges.resize(std::size_t(D) + 1);
+    octree.levelRanges[std::size_t(l)] = {{final.levelStart[l], octree.levelTiles[std::size_t(l)]}};
   }
   return octree;
 }

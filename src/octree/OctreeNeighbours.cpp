@@ -18,13 +18,18 @@ void OctreeNeighbours::run(Octree& octree, Profiler& profiler) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
     program_.use();
     for (int l = 1; l <= D; ++l) {
-      const GLuint parentNodes = l == 1 ? 1u : octree.levelTiles[std::size_t(l - 1)] * 8u;
-      if (parentNodes == 0) break;
       glUniform1ui(program_.uniform("level"), GLuint(l));
-      glUniform1ui(program_.uniform("parentStart"),
-                   l == 1 ? 0u : octree.levelStart[std::size_t(l - 1)]);
-      glUniform1ui(program_.uniform("parentNodes"), parentNodes);
-      gl::dispatchThreads(parentNodes);
+      if (l == 1) {
+        glUniform1ui(program_.uniform("parentStart"), 0u);
+        glUniform1ui(program_.uniform("parentNodes"), 1u);
+        gl::dispatchThreads(1);
+      } else {
+        for (const Octree::TileRange& r : octree.levelRanges[std::size_t(l - 1)]) {
+          glUniform1ui(program_.uniform("parentStart"), r.start);
+          glUniform1ui(program_.uniform("parentNodes"), r.count * 8u);
+          gl::dispatchThreads(std::uint64_t(r.count) * 8);
+        }
+      }
       glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     }
   }

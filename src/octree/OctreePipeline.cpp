@@ -16,16 +16,21 @@ SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid
   SparseVoxels v;
   v.fragments = voxelize_.run(geometry, grid, mode, profiler);
   v.octree = builder_.build(v.fragments, profiler, options);
-  neighbours_.run(v.octree, profiler);
-  bricks_.run(v.octree, profiler, options.brickPoolLimitBytes);
-  writer_.run(v.octree, v.fragments, profiler);
-  border_.run(v.octree, v.octree.depth(), profiler);
-  mipmapper_.run(v.octree, border_, profiler);
+  buildValues(v.octree, {&v.fragments}, profiler, options);
   // Only the build needs these.
   v.octree.leafAccumulators.reset();
   v.octree.nodePositions.reset();
   v.octree.bricks.releaseStaging();
   return v;
+}
+
+void OctreePipeline::buildValues(Octree& octree, const std::vector<const FragmentList*>& lists,
+                                 Profiler& profiler, const OctreeBuildOptions& options) {
+  neighbours_.run(octree, profiler);
+  bricks_.run(octree, profiler, options.brickPoolLimitBytes);
+  writer_.run(octree, lists, profiler);
+  border_.run(octree, octree.depth(), profiler);
+  mipmapper_.run(octree, border_, profiler);
 }
 
 std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {

@@ -30,6 +30,12 @@ class OctreePipeline {
   SparseVoxels build(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode,
                      Profiler& profiler, const OctreeBuildOptions& options = {});
 
+  // Everything after the node pool: neighbours, bricks, the leaf write of all `lists`
+  // (e.g. the static and the dynamic fragments), the border transfer and the mipmap. Keeps
+  // the build-only buffers (a dynamic update needs them); build() frees them.
+  void buildValues(Octree& octree, const std::vector<const FragmentList*>& lists,
+                   Profiler& profiler, const OctreeBuildOptions& options = {});
+
  private:
   VoxelizePass voxelize_;
   OctreeBuilder builder_;
