@@ -138,9 +138,11 @@ int runBenchOctree(const BenchOctreeArgs& args) {
               context.info().renderer.c_str(),
               context.info().timerQueries ? "GL timer queries" : "CPU time after glFinish");
   if (!args.json.empty()) {
-    writeFileAtomic(
-        args.json,
-        nlohmann::json{{"renderer", context.info().renderer}, {"results", results}}.dump(2) + "\n");
+    writeFileAtomic(args.json, nlohmann::json{{"renderer", context.info().renderer},
+                                              {"results", results},
+                                              {"dynamic", dynamicResults}}
+                                       .dump(2) +
+                                   "\n");
   }
   return 0;
 }
