@@ -14,7 +14,7 @@
 #include "scene/TriangleSoup.h"
 #include "voxelize/GpuGeometry.h"
 #include "voxelize/VoxelCompare.h"
-#include "octree/OctreeBuilder.h"
+#include "octree/OctreePipeline.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo::app {
@@ -48,7 +48,9 @@ int runVoxelize(const VoxelizeArgs& args) {
       profiler.find("voxelize.count")->milliseconds + profiler.find("voxelize.write")->milliseconds;
 
   OctreeBuilder builder(shaders);
-  const Octree octree = builder.build(list, profiler);
+  Octree octree = builder.build(list, profiler);
+  OctreePipeline pipeline(shaders);
+  pipeline.buildValues(octree, {&list}, profiler);
 
   std::printf("triangles        %zu\n", soup.size());
   std::printf("voxel fragments  %u (%.2f MiB)\n", list.count, double(list.bytes()) / 1048576.0);
@@ -57,6 +59,12 @@ int runVoxelize(const VoxelizeArgs& args) {
   std::printf("octree nodes     %u tiles x 8 = %u nodes, node pool %.2f MiB, %.1f%% in use\n",
               octree.tilesUsed, octree.tilesUsed * 8, double(octree.nodePoolBytes()) / 1048576.0,
               100.0 * octree.nodePoolUtilization());
+  std::printf("bricks           %u in a %ux%ux%u grid, %.2f MiB in four textures, %.1f%% in use\n",
+              octree.bricks.used, octree.bricks.grid.x, octree.bricks.grid.y, octree.bricks.grid.z,
+              double(octree.bricks.albedoBytes() + octree.bricks.normalBytes() +
+                     octree.bricks.emissionBytes() + octree.bricks.opacityBytes()) /
+                  1048576.0,
+              100.0 * octree.bricks.utilization());
   std::printf("timings:\n%s", profiler.table().c_str());
   std::printf("fragments/s      %.3g (counting + writing pass)\n",
               double(list.count) / (gpuMs * 1e-3));
@@ -73,7 +81,9 @@ int runVoxelize(const VoxelizeArgs& args) {
                           {"voxels", voxels},
                           {"octree_tiles", octree.tilesUsed},
                           {"node_pool_bytes", octree.nodePoolBytes()},
-                          {"node_pool_utilization", octree.nodePoolUtilization()}};
+                          {"node_pool_utilization", octree.nodePoolUtilization()},
+                          {"bricks", octree.bricks.used},
+                          {"brick_pool_utilization", octree.bricks.utilization()}};
   for (const PassTiming& p : profiler.passes()) stats["timings_ms"][p.name] = p.milliseconds;
 
   if (args.reference) {
