@@ -47,11 +47,11 @@ int runBenchVoxelize(const BenchVoxelizeArgs& args) {
   std::printf("%-22s %5s %6s %11s %10s %12s %10s %12s %8s\n", "scene", "depth", "mode", "fragments",
               "gpu ms", "gpu frag/s", "cpu ms", "cpu frag/s", "gpu/cpu");
   for (const std::string& path : scenes) {
-    const Scene scene = loadSceneOrDefault(path);
-    const TriangleSoup soup = flatten(scene);
-    const GpuGeometry geometry(scene, soup);
-    const std::string name =
-        path.empty() ? "cornell-box (default)" : std::filesystem::path(path).filename().string();
+    const MeasuredScene measured(path);
+    const Scene& scene = measured.scene;
+    const TriangleSoup& soup = measured.soup;
+    const GpuGeometry& geometry = measured.geometry;
+    const std::string& name = measured.name;
     for (int depth : args.depths) {
       const Grid grid = makeGrid(scene, depth);
       for (VoxelMode mode : {VoxelMode::Conservative, VoxelMode::Thin}) {

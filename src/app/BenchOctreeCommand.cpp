@@ -25,11 +25,10 @@ int runBenchOctree(const BenchOctreeArgs& args) {
   OctreePipeline pipeline(shaders);
   nlohmann::json results = nlohmann::json::array();
   for (const std::string& path : scenes) {
-    const Scene scene = loadSceneOrDefault(path);
-    const TriangleSoup soup = flatten(scene);
-    const GpuGeometry geometry(scene, soup);
-    const std::string name =
-        path.empty() ? "cornell-box (default)" : std::filesystem::path(path).filename().string();
+    const MeasuredScene measured(path);
+    const Scene& scene = measured.scene;
+    const GpuGeometry& geometry = measured.geometry;
+    const std::string& name = measured.name;
     {  // warm-up: the first dispatch of each shader compiles it in some drivers
       Profiler warm(context.info().timerQueries);
       (void)pipeline.build(geometry, makeGrid(scene, args.depths.front()), VoxelMode::Conservative,

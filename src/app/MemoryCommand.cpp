@@ -34,11 +34,10 @@ int runMemory(const MemoryArgs& args) {
 
   std::vector<MemoryRow> rows;
   for (const std::string& path : scenes) {
-    const Scene scene = loadSceneOrDefault(path);
-    const TriangleSoup soup = flatten(scene);
-    const GpuGeometry geometry(scene, soup);
-    const std::string name =
-        path.empty() ? "cornell-box (default)" : std::filesystem::path(path).filename().string();
+    const MeasuredScene measured(path);
+    const Scene& scene = measured.scene;
+    const GpuGeometry& geometry = measured.geometry;
+    const std::string& name = measured.name;
     for (int depth : args.depths) {
       MemoryRow row;
       row.scene = name;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "scene/SceneLoader.h"
 
@@ -36,5 +37,12 @@ Camera cameraFor(const Scene& scene) {
   c.farPlane = distance * 4.0f;
   return c;
 }
+
+MeasuredScene::MeasuredScene(const std::string& path)
+    : scene(loadSceneOrDefault(path)),
+      soup(flatten(scene)),
+      geometry(scene, soup),
+      name(path.empty() ? "cornell-box (default)"
+                        : std::filesystem::path(path).filename().string()) {}
 
 }  // namespace svo::app

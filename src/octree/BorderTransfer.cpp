@@ -23,11 +23,7 @@ void BorderTransfer::run(Octree& octree, int level, Profiler& profiler) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
     pool.staging.bindSamplers(0);
     pool.textures.bindImages(0, GL_WRITE_ONLY);
-    for (const Octree::TileRange& r : octree.levelRanges[std::size_t(level)]) {
-      glUniform1ui(program_.uniform("levelStart"), r.start);
-      glUniform1ui(program_.uniform("levelNodes"), r.count * 8u);
-      gl::dispatchThreads(std::uint64_t(r.count) * 8);
-    }
+    dispatchLevelNodes(octree, level, program_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }

@@ -34,11 +34,7 @@ void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& li
     resolve_.use();
     glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
     pool.staging.bindImages(0, GL_WRITE_ONLY);
-    for (const Octree::TileRange& r : octree.levelRanges[std::size_t(D)]) {
-      glUniform1ui(resolve_.uniform("levelStart"), r.start);
-      glUniform1ui(resolve_.uniform("levelNodes"), r.count * 8u);
-      gl::dispatchThreads(std::uint64_t(r.count) * 8);
-    }
+    dispatchLevelNodes(octree, D, resolve_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");

@@ -23,11 +23,7 @@ void Mipmapper::run(Octree& octree, BorderTransfer& border, Profiler& profiler) 
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
       pool.textures.bindSamplers(0);
       pool.staging.bindImages(0, GL_WRITE_ONLY);
-      for (const Octree::TileRange& r : octree.levelRanges[std::size_t(level)]) {
-        glUniform1ui(program_.uniform("levelStart"), r.start);
-        glUniform1ui(program_.uniform("levelNodes"), r.count * 8u);
-        gl::dispatchThreads(std::uint64_t(r.count) * 8);
-      }
+      dispatchLevelNodes(octree, level, program_);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     gl::checkErrors("mipmap");

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gl/Dispatch.h"
 #include "gl/Handles.h"
 #include "octree/BrickPool.h"
 #include "shared/octree.h"
@@ -49,5 +50,15 @@ struct Octree {
     return nodePool.read<shared::OctreeNode>(std::size_t(tileCapacity) * 8);
   }
 };
+
+// Runs the bound program once per tile range of `level`, one thread per node, with the
+// uniforms levelStart (first tile) and levelNodes set for each range.
+inline void dispatchLevelNodes(const Octree& octree, int level, const gl::Program& program) {
+  for (const Octree::TileRange& r : octree.levelRanges[std::size_t(level)]) {
+    glUniform1ui(program.uniform("levelStart"), r.start);
+    glUniform1ui(program.uniform("levelNodes"), r.count * 8u);
+    gl::dispatchThreads(std::uint64_t(r.count) * 8);
+  }
+}
 
 }  // namespace svo
