@@ -27,6 +27,10 @@ find_package(Threads REQUIRED)
 find_library(EGL_LIBRARY NAMES EGL REQUIRED)
 find_library(STB_LIBRARY NAMES stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+# Debian's libopenvdb-dev ships FindOpenVDB.cmake (needs TBB, Imath, Blosc, Boost iostreams).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB
+  /usr/lib/cmake/OpenVDB /usr/local/lib/cmake/OpenVDB)
+find_package(OpenVDB REQUIRED)
 
 # Shaders are read at run time from the source tree (hot reload later), and also
 # embedded so an installed binary works without the tree.
@@ -60,9 +64,16 @@ target_link_libraries(svo_core
           TinyGLTF::TinyGLTF ${STB_LIBRARY})
 svo_set_warnings(svo_core)
 
+# OpenVDB export and compare: its own library, so that svo_core does not depend on OpenVDB.
+file(GLOB SVO_VDB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/vdb/*.cpp)
+add_library(svo_vdb STATIC ${SVO_VDB_SOURCES})
+target_link_libraries(svo_vdb PUBLIC svo_core PRIVATE OpenVDB::openvdb)
+svo_set_warnings(svo_vdb)
+
 file(GLOB SVO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(svo ${SVO_APP_SOURCES})
-target_link_libraries(svo PRIVATE svo_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(svo PRIVATE svo_core svo_vdb CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(svo PRIVATE SVO_VERSION="${PROJECT_VERSION}")
 target_include_directories(svo SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(svo PRIVATE ${STB_LIBRARY})
 svo_set_warnings(svo)

@@ -9,6 +9,7 @@ packages=(
   libglm-dev python3-glad libglfw3-dev catch2 libstb-dev
   libtinyobjloader-dev libtinygltf-dev nlohmann-json3-dev libcli11-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 mesa-utils-bin
+  libopenvdb-dev libboost-iostreams-dev
   xvfb xauth
 )
 

@@ -3,7 +3,7 @@ include(Catch)
 
 file(GLOB SVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(svo_tests ${SVO_TEST_SOURCES})
-target_link_libraries(svo_tests PRIVATE svo_core Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_link_libraries(svo_tests PRIVATE svo_core svo_vdb Catch2::Catch2 nlohmann_json::nlohmann_json)
 target_include_directories(svo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(svo_tests PRIVATE
   SVO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
@@ -55,3 +55,14 @@ svo_cli_test("bench-octree runs" "gl;cli" ok "dynamic update vs full rebuild" --
   $<TARGET_FILE:svo> bench-octree --depths 4 --dynamic-frames 1)
 svo_cli_test("bench-voxelize runs" "gl;cli" ok "gpu frag/s" --
   $<TARGET_FILE:svo> bench-voxelize --depths 4 --repeat 1)
+svo_cli_test("export-vdb writes the default scene" "cpu;cli;vdb" ok "wrote .*default5[.]vdb" --
+  $<TARGET_FILE:svo> export-vdb -d 5 -o ${SVO_CLI_OUT}/default5.vdb)
+svo_cli_test("compare-vdb of a file with itself" "cpu;cli;vdb" ok "IoU" --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${SVO_CLI_OUT}/default5.vdb
+  --max-iou-loss 0 --max-error 0)
+svo_cli_test("compare-vdb of a missing file is an error" "cpu;cli;vdb" fail
+  "no-such[.]vdb: no such VDB file" --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${SVO_CLI_OUT}/no-such.vdb)
+set_tests_properties("cli: compare-vdb of a file with itself"
+  "cli: compare-vdb of a missing file is an error" PROPERTIES
+  DEPENDS "cli: export-vdb writes the default scene")

@@ -47,6 +47,24 @@ struct BenchOctreeArgs {
 };
 int runBenchOctree(const BenchOctreeArgs& args);
 
+struct ExportVdbArgs {
+  std::string scene;  // empty: the embedded default scene
+  int depth = 0;      // 0: the scene's voxel depth
+  int level = 0;      // 1..depth, or 0 for every level
+  std::string output = "out/reference.vdb";
+  std::string provenance;  // "svo <version> <command line>"
+};
+int runExportVdb(const ExportVdbArgs& args);
+
+struct CompareVdbArgs {
+  std::string a, b;
+  std::string json;          // empty: no JSON
+  double maxIouLoss = -1.0;  // < 0: not checked
+  double maxError = -1.0;    // < 0: not checked
+};
+// Exit code 3 when a tolerance is exceeded.
+int runCompareVdb(const CompareVdbArgs& args);
+
 // The embedded default scene ("") and the shared bunny, where it exists.
 std::vector<std::string> defaultScenes();
 

@@ -96,6 +96,32 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
 
+  app::ExportVdbArgs exportVdb;
+  CLI::App* exportVdbCmd = cli.add_subcommand(
+      "export-vdb", "Write the CPU reference octree of a scene (occupancy, bricks) as OpenVDB");
+  exportVdbCmd
+      ->add_option("scene", exportVdb.scene, "Scene file; default: the embedded Cornell box")
+      ->check(CLI::ExistingFile);
+  exportVdbCmd->add_option("-d,--depth", exportVdb.depth, "Octree depth D (default: the scene's)")
+      ->check(CLI::Range(kMinDepth, kMaxDepth));
+  exportVdbCmd->add_option("--level", exportVdb.level, "Octree level 1..D, or 0 for every level")
+      ->check(CLI::Range(0, kMaxDepth))
+      ->capture_default_str();
+  exportVdbCmd->add_option("-o,--output", exportVdb.output, "The .vdb file")->capture_default_str();
+  exportVdb.provenance = std::string("svo ") + SVO_VERSION;
+  for (int i = 0; i < argc; ++i) exportVdb.provenance += std::string(" ") + argv[i];
+
+  app::CompareVdbArgs compareVdb;
+  CLI::App* compareVdbCmd = cli.add_subcommand(
+      "compare-vdb", "Compare two .vdb files level by level: counts, IoU, error per channel");
+  compareVdbCmd->add_option("a", compareVdb.a, "First .vdb file")->required();
+  compareVdbCmd->add_option("b", compareVdb.b, "Second .vdb file")->required();
+  compareVdbCmd->add_option("--json", compareVdb.json, "Write the comparison as JSON here");
+  compareVdbCmd->add_option("--max-iou-loss", compareVdb.maxIouLoss,
+                            "Exit 3 when 1 - IoU of a level exceeds this");
+  compareVdbCmd->add_option("--max-error", compareVdb.maxError,
+                            "Exit 3 when the largest error of a channel exceeds this");
+
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
@@ -106,6 +132,8 @@ int main(int argc, char** argv) {
     if (*benchCmd) return app::runBenchVoxelize(bench);
     if (*memoryCmd) return app::runMemory(memory);
     if (*benchOctreeCmd) return app::runBenchOctree(benchOctree);
+    if (*exportVdbCmd) return app::runExportVdb(exportVdb);
+    if (*compareVdbCmd) return app::runCompareVdb(compareVdb);
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());

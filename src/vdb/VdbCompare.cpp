@@ -1,0 +1,62 @@
+// Level-by-level comparison of two read-back .vdb files (no OpenVDB headers needed).
+#include <algorithm>
+#include <cmath>
+
+#include "vdb/VdbExport.h"
+
+namespace svo {
+
+namespace {
+
+double maxDiff(const glm::vec3& a, const glm::vec3& b) {
+  const glm::vec3 d = glm::abs(a - b);
+  return double(std::max(d.x, std::max(d.y, d.z)));
+}
+
+VdbComparison compareLevel(const VdbLevel& a, const VdbLevel& b) {
+  VdbComparison c;
+  c.level = a.level;
+  c.attributes = a.hasAttributes && b.hasAttributes;
+  std::array<double, 4> sum{};
+  for (const auto& [key, va] : a.voxels) {
+    const auto it = b.voxels.find(key);
+    if (it == b.voxels.end()) {
+      ++c.onlyA;
+      continue;
+    }
+    ++c.both;
+    if (!c.attributes) continue;
+    const VdbVoxel& vb = it->second;
+    const std::array<double, 4> err{
+        maxDiff(va.albedo, vb.albedo), double(std::fabs(va.opacity - vb.opacity)),
+        maxDiff(va.normal, vb.normal), maxDiff(va.emission, vb.emission)};
+    for (std::size_t i = 0; i < 4; ++i) {
+      sum[i] += err[i];
+      c.channels[i].max = std::max(c.channels[i].max, err[i]);
+    }
+  }
+  c.onlyB = b.voxels.size() - c.both;
+  const std::size_t all = c.both + c.onlyA + c.onlyB;
+  c.iou = all == 0 ? 1.0 : double(c.both) / double(all);
+  if (c.both > 0) {
+    for (std::size_t i = 0; i < 4; ++i) c.channels[i].mean = sum[i] / double(c.both);
+  }
+  return c;
+}
+
+}  // namespace
+
+std::vector<VdbComparison> compareVdb(const VdbFile& a, const VdbFile& b) {
+  std::vector<VdbComparison> out;
+  for (const VdbLevel& la : a.levels) {
+    const auto it = std::find_if(b.levels.begin(), b.levels.end(),
+                                 [&](const VdbLevel& lb) { return lb.level == la.level; });
+    if (it != b.levels.end()) out.push_back(compareLevel(la, *it));
+  }
+  if (out.empty()) {
+    throw VdbError(a.path.string() + " and " + b.path.string() + " share no octree level");
+  }
+  return out;
+}
+
+}  // namespace svo

@@ -1,0 +1,89 @@
+// OpenVDB export and compare of the CPU reference octree (issue 4). One set of grids per
+// octree level: occupancy_L{l} (bool), and with bricks albedo_L{l}, opacity_L{l}, normal_L{l},
+// emission_L{l}. Index (i, j, k) of level l is voxel (i, j, k) of that level; the transform
+// puts index centres at world cell centres. See docs/vdb.md. No OpenVDB type appears here, so
+// only src/vdb/*.cpp pay for its headers.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "octree/ReferenceBricks.h"
+#include "octree/ReferenceOctree.h"
+#include "voxelize/Grid.h"
+
+namespace svo {
+
+// A .vdb file that is missing, is not a VDB file, or lacks a grid it must hold.
+class VdbError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The grid names of one level.
+std::string vdbGridName(const std::string& channel, int level);
+
+// Writes `level` (1..D, or 0 for every level) of `octree`, with the brick centre samples of
+// `bricks` when it is not null. Atomic: a temporary file in the same folder, then a rename;
+// on failure the temporary file is removed and OutputError naming `path` is thrown.
+void writeVdb(const std::filesystem::path& path, const ReferenceOctree& octree,
+              const ReferenceBricks* bricks, const Grid& grid, int level,
+              const std::string& provenance);
+
+struct VdbVoxel {
+  glm::vec3 albedo{0.0f};
+  float opacity = 0.0f;
+  glm::vec3 normal{0.0f};
+  glm::vec3 emission{0.0f};
+};
+
+struct VdbLevel {
+  int level = 0;
+  double voxelSize = 0.0;
+  bool hasAttributes = false;
+  // Key: vdbKey(i, j, k). Values are zero when the file has no attribute grids.
+  std::unordered_map<std::uint64_t, VdbVoxel> voxels;
+};
+
+struct VdbFile {
+  std::filesystem::path path;
+  int depth = 0;
+  std::map<std::string, std::string> metadata;  // file metadata, as text
+  std::vector<VdbLevel> levels;                 // by increasing level
+};
+
+// Index coordinates in [-2^20, 2^20) packed into one key.
+std::uint64_t vdbKey(int i, int j, int k);
+
+// Reads every level the file lists (level 0) or just `level`. Throws VdbError naming the
+// file when it is missing, is not a VDB file, or lacks one of the grids.
+VdbFile readVdb(const std::filesystem::path& path, int level = 0);
+
+struct ChannelError {
+  double mean = 0.0;  // over the voxels in both, of the largest component difference
+  double max = 0.0;
+};
+
+struct VdbComparison {
+  int level = 0;
+  std::size_t both = 0, onlyA = 0, onlyB = 0;
+  double iou = 1.0;         // both / (both + onlyA + onlyB); 1 when both are empty
+  bool attributes = false;  // whether both files had attribute grids at this level
+  // albedo, opacity, normal, emission
+  std::array<ChannelError, 4> channels{};
+};
+
+inline constexpr std::array<const char*, 4> kVdbChannels{"albedo", "opacity", "normal", "emission"};
+
+// Level by level over the levels present in both files. Throws VdbError when they share none.
+std::vector<VdbComparison> compareVdb(const VdbFile& a, const VdbFile& b);
+
+}  // namespace svo

@@ -1,0 +1,252 @@
+// Writing and reading the .vdb files: the only file that includes OpenVDB.
+#include <cmath>
+#include <cstdio>
+#include <mutex>
+#include <sstream>
+#include <system_error>
+#include <unistd.h>
+
+#include <openvdb/openvdb.h>
+
+#include "report/OutputFiles.h"
+#include "shared/voxel_fragment.h"
+#include "vdb/VdbExport.h"
+
+namespace svo {
+
+namespace {
+
+void initOpenVdb() {
+  static std::once_flag once;
+  std::call_once(once, [] { openvdb::initialize(); });
+}
+
+constexpr std::size_t kCentre = 13;  // sample (1, 1, 1) of a 3^3 brick, x fastest
+
+openvdb::math::Transform::Ptr levelTransform(const Grid& grid, int level) {
+  const double voxelSize = double(grid.extent) / double(1 << level);
+  openvdb::math::Transform::Ptr t = openvdb::math::Transform::createLinearTransform(voxelSize);
+  t->postTranslate(openvdb::Vec3d(double(grid.origin.x) + 0.5 * voxelSize,
+                                  double(grid.origin.y) + 0.5 * voxelSize,
+                                  double(grid.origin.z) + 0.5 * voxelSize));
+  return t;
+}
+
+template <typename GridT>
+typename GridT::Ptr makeGrid(const std::string& name, const openvdb::math::Transform::Ptr& t,
+                             int level, double voxelSize) {
+  typename GridT::Ptr g = GridT::create();
+  g->setName(name);
+  g->setTransform(t);
+  g->insertMeta("svo_level", openvdb::Int32Metadata(level));
+  g->insertMeta("svo_voxel_size", openvdb::DoubleMetadata(voxelSize));
+  return g;
+}
+
+openvdb::Vec3s toVdb(const glm::vec3& v) {
+  return openvdb::Vec3s(v.x, v.y, v.z);
+}
+glm::vec3 fromVdb(const openvdb::Vec3s& v) {
+  return glm::vec3(v.x(), v.y(), v.z());
+}
+
+void addLevel(openvdb::GridPtrVec& grids, const ReferenceOctree& octree,
+              const ReferenceBricks* bricks, const Grid& grid, int level) {
+  const double voxelSize = double(grid.extent) / double(1 << level);
+  const auto t = levelTransform(grid, level);
+  auto occ = makeGrid<openvdb::BoolGrid>(vdbGridName("occupancy", level), t, level, voxelSize);
+  auto occAcc = occ->getAccessor();
+  for (std::uint32_t p : octree.occupied(level)) {
+    const glm::uvec3 c = shared::svoUnpackPosition(p);
+    occAcc.setValueOn(openvdb::Coord(int(c.x), int(c.y), int(c.z)), true);
+  }
+  grids.push_back(occ);
+  if (bricks == nullptr) return;
+
+  auto albedo = makeGrid<openvdb::Vec3SGrid>(vdbGridName("albedo", level), t, level, voxelSize);
+  auto opacity = makeGrid<openvdb::FloatGrid>(vdbGridName("opacity", level), t, level, voxelSize);
+  auto normal = makeGrid<openvdb::Vec3SGrid>(vdbGridName("normal", level), t, level, voxelSize);
+  auto emission = makeGrid<openvdb::Vec3SGrid>(vdbGridName("emission", level), t, level, voxelSize);
+  opacity->setGridClass(openvdb::GRID_FOG_VOLUME);
+  normal->setVectorType(openvdb::VEC_COVARIANT_NORMALIZE);
+  auto aAcc = albedo->getAccessor();
+  auto oAcc = opacity->getAccessor();
+  auto nAcc = normal->getAccessor();
+  auto eAcc = emission->getAccessor();
+  const ReferenceBrickLevel& bl = bricks->level(level);
+  const auto unpremultiply = [](const glm::vec4& s) {
+    return s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f);
+  };
+  for (std::uint32_t p : octree.occupied(level)) {
+    const glm::uvec3 c = shared::svoUnpackPosition(p);
+    const openvdb::Coord xyz(int(c.x), int(c.y), int(c.z));
+    if (auto it = bl.albedo.find(p); it != bl.albedo.end()) {
+      const glm::vec4 s = it->second[kCentre];
+      aAcc.setValueOn(xyz, toVdb(unpremultiply(s)));
+      oAcc.setValueOn(xyz, s.w);
+    }
+    if (auto it = bl.normal.find(p); it != bl.normal.end()) {
+      const glm::vec4 s = it->second[kCentre];
+      const glm::vec3 n = s.w > 0.0f ? unpremultiply(s) * 2.0f - 1.0f : glm::vec3(0.0f);
+      nAcc.setValueOn(xyz, toVdb(n));
+    }
+    if (auto it = bl.emission.find(p); it != bl.emission.end()) {
+      eAcc.setValueOn(xyz, toVdb(unpremultiply(it->second[kCentre])));
+    }
+  }
+  grids.push_back(albedo);
+  grids.push_back(opacity);
+  grids.push_back(normal);
+  grids.push_back(emission);
+}
+
+std::string metaText(const openvdb::Metadata& m) {
+  return m.str();
+}
+
+}  // namespace
+
+std::string vdbGridName(const std::string& channel, int level) {
+  return channel + "_L" + std::to_string(level);
+}
+
+std::uint64_t vdbKey(int i, int j, int k) {
+  constexpr std::int64_t kBias = 1 << 20;
+  const auto u = [](int v) { return std::uint64_t(std::int64_t(v) + kBias) & 0x1fffffu; };
+  return u(i) | (u(j) << 21) | (u(k) << 42);
+}
+
+void writeVdb(const std::filesystem::path& path, const ReferenceOctree& octree,
+              const ReferenceBricks* bricks, const Grid& grid, int level,
+              const std::string& provenance) {
+  const int depth = octree.depth();
+  if (level < 0 || level > depth) {
+    throw OutputError(path.string() + ": level " + std::to_string(level) + " not in 0.." +
+                      std::to_string(depth));
+  }
+  if (bricks != nullptr && bricks->depth() != depth) {
+    throw OutputError(path.string() + ": the bricks do not match the octree depth");
+  }
+  initOpenVdb();
+  openvdb::GridPtrVec grids;
+  std::string levels;
+  for (int l = (level == 0 ? 1 : level); l <= (level == 0 ? depth : level); ++l) {
+    addLevel(grids, octree, bricks, grid, l);
+    levels += (levels.empty() ? "" : ",") + std::to_string(l);
+  }
+  openvdb::MetaMap meta;
+  meta.insertMeta("svo_depth", openvdb::Int32Metadata(depth));
+  meta.insertMeta("svo_level", openvdb::Int32Metadata(level));
+  meta.insertMeta("svo_levels", openvdb::StringMetadata(levels));
+  meta.insertMeta("svo_attributes", openvdb::BoolMetadata(bricks != nullptr));
+  meta.insertMeta("svo_scene_origin", openvdb::Vec3DMetadata(openvdb::Vec3d(
+                                          grid.origin.x, grid.origin.y, grid.origin.z)));
+  meta.insertMeta("svo_scene_extent", openvdb::DoubleMetadata(double(grid.extent)));
+  meta.insertMeta("svo_voxel_size",
+                  openvdb::DoubleMetadata(double(grid.extent) / double(1 << depth)));
+  meta.insertMeta("svo_provenance", openvdb::StringMetadata(provenance));
+
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
+  std::error_code dirError;
+  if (!std::filesystem::is_directory(dir, dirError)) {
+    std::filesystem::create_directories(dir, dirError);
+    if (dirError || !std::filesystem::is_directory(dir)) {
+      throw OutputError(path.string() + ": cannot write, the folder " + dir.string() +
+                        " does not exist and cannot be made" +
+                        (dirError ? ": " + dirError.message() : ""));
+    }
+  }
+  const std::filesystem::path tmp =
+      dir / ("." + path.filename().string() + ".tmp-" + std::to_string(::getpid()));
+  try {
+    openvdb::io::File file(tmp.string());
+    file.write(grids, meta);
+    file.close();
+    std::filesystem::rename(tmp, path);
+  } catch (const std::exception& e) {
+    std::error_code ec;
+    std::filesystem::remove(tmp, ec);
+    throw OutputError(path.string() + ": cannot write the VDB file (" + e.what() + ")");
+  }
+}
+
+VdbFile readVdb(const std::filesystem::path& path, int level) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw VdbError(path.string() + ": no such VDB file");
+  }
+  initOpenVdb();
+  openvdb::io::File file(path.string());
+  try {
+    file.open();
+  } catch (const std::exception& e) {
+    throw VdbError(path.string() + ": not a VDB file (" + e.what() + ")");
+  }
+  VdbFile out;
+  out.path = path;
+  try {
+    const openvdb::MetaMap::Ptr meta = file.getMetadata();
+    for (auto it = meta->beginMeta(); it != meta->endMeta(); ++it) {
+      out.metadata[it->first] = metaText(*it->second);
+    }
+    out.depth = meta->metaValue<openvdb::Int32>("svo_depth");
+    const bool attributes = meta->metaValue<bool>("svo_attributes");
+    std::vector<int> wanted;
+    if (level != 0) {
+      wanted.push_back(level);
+    } else {
+      std::istringstream in(meta->metaValue<std::string>("svo_levels"));
+      for (std::string item; std::getline(in, item, ',');) wanted.push_back(std::stoi(item));
+    }
+    for (int l : wanted) {
+      const auto fetch = [&](const std::string& channel) {
+        const std::string name = vdbGridName(channel, l);
+        if (!file.hasGrid(name)) {
+          throw VdbError(path.string() + ": no grid named " + name);
+        }
+        return file.readGrid(name);
+      };
+      VdbLevel vl;
+      vl.level = l;
+      vl.voxelSize = fetch("occupancy")->voxelSize().x();
+      auto occ = openvdb::gridPtrCast<openvdb::BoolGrid>(fetch("occupancy"));
+      if (!occ) throw VdbError(path.string() + ": " + vdbGridName("occupancy", l) + " is not bool");
+      for (auto it = occ->cbeginValueOn(); it; ++it) {
+        const openvdb::Coord c = it.getCoord();
+        vl.voxels[vdbKey(c.x(), c.y(), c.z())] = VdbVoxel{};
+      }
+      if (attributes) {
+        auto albedo = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("albedo"));
+        auto opacity = openvdb::gridPtrCast<openvdb::FloatGrid>(fetch("opacity"));
+        auto normal = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("normal"));
+        auto emission = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("emission"));
+        if (!albedo || !opacity || !normal || !emission) {
+          throw VdbError(path.string() + ": attribute grids of level " + std::to_string(l) +
+                         " have the wrong types");
+        }
+        vl.hasAttributes = true;
+        auto aAcc = albedo->getConstAccessor();
+        auto oAcc = opacity->getConstAccessor();
+        auto nAcc = normal->getConstAccessor();
+        auto eAcc = emission->getConstAccessor();
+        for (auto it = occ->cbeginValueOn(); it; ++it) {
+          const openvdb::Coord c = it.getCoord();
+          VdbVoxel& v = vl.voxels[vdbKey(c.x(), c.y(), c.z())];
+          v.albedo = fromVdb(aAcc.getValue(c));
+          v.opacity = oAcc.getValue(c);
+          v.normal = fromVdb(nAcc.getValue(c));
+          v.emission = fromVdb(eAcc.getValue(c));
+        }
+      }
+      out.levels.push_back(std::move(vl));
+    }
+  } catch (const VdbError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw VdbError(path.string() + ": not an svo VDB file (" + e.what() + ")");
+  }
+  file.close();
+  return out;
+}
+
+}  // namespace svo

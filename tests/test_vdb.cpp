@@ -1,0 +1,210 @@
+// OpenVDB export of the CPU reference octree: export, read back, compare, bad input.
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+
+#include "octree/ReferenceBricks.h"
+#include "octree/ReferenceOctree.h"
+#include "report/OutputFiles.h"
+#include "shared/voxel_fragment.h"
+#include "vdb/VdbExport.h"
+#include "voxelize/Grid.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using svo::shared::VoxelFragment;
+
+constexpr int kDepth = 5;
+
+// A spherical shell of radius 10 voxels at depth 5, coloured by position.
+std::vector<VoxelFragment> shellFragments() {
+  std::vector<VoxelFragment> out;
+  const int r = 1 << kDepth;
+  for (int z = 0; z < r; ++z) {
+    for (int y = 0; y < r; ++y) {
+      for (int x = 0; x < r; ++x) {
+        const glm::vec3 d = glm::vec3(float(x), float(y), float(z)) + 0.5f - float(r) * 0.5f;
+        const float len = glm::length(d);
+        if (std::fabs(len - 10.0f) > 0.8f) continue;
+        const glm::vec4 albedo(float(x) / float(r), float(y) / float(r), 0.5f, 1.0f);
+        const glm::vec3 emission = z < 4 ? glm::vec3(2.0f, 1.0f, 0.5f) : glm::vec3(0.0f);
+        out.push_back(VoxelFragment{
+            svo::shared::svoPackPosition(glm::uvec3(unsigned(x), unsigned(y), unsigned(z))),
+            svo::shared::packUnorm4x8(albedo), svo::shared::packSnorm4x8(glm::vec4(d / len, 0.0f)),
+            svo::shared::svoPackRgb9e5(emission)});
+      }
+    }
+  }
+  return out;
+}
+
+svo::Grid testGrid() {
+  svo::Grid g;
+  g.origin = glm::vec3(-1.0f, -2.0f, 0.5f);
+  g.extent = 4.0f;
+  g.depth = kDepth;
+  return g;
+}
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("svo-vdb-test-" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+std::size_t entries(const fs::path& dir) {
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("VDB export reads back equal to the reference octree and bricks", "[cpu][vdb]") {
+  const TempDir tmp;
+  const svo::ReferenceOctree octree(shellFragments(), kDepth);
+  const svo::ReferenceBricks bricks(octree);
+  const svo::Grid grid = testGrid();
+  const fs::path file = tmp.path / "all.vdb";
+  svo::writeVdb(file, octree, &bricks, grid, 0, "svo test");
+  REQUIRE(fs::exists(file));
+  CHECK(entries(tmp.path) == 1);  // no temporary file left
+
+  const svo::VdbFile vdb = svo::readVdb(file);
+  CHECK(vdb.depth == kDepth);
+  CHECK(vdb.metadata.at("svo_provenance") == "svo test");
+  REQUIRE(vdb.levels.size() == std::size_t(kDepth));
+  for (const svo::VdbLevel& level : vdb.levels) {
+    INFO("level " << level.level);
+    const int l = level.level;
+    CHECK(level.hasAttributes);
+    CHECK(level.voxelSize == Approx(4.0 / double(1 << l)));
+    CHECK(level.voxels.size() == octree.occupiedCount(l));
+    const svo::ReferenceBrickLevel& bl = bricks.level(l);
+    std::size_t checked = 0;
+    for (std::uint32_t p : octree.occupied(l)) {
+      const glm::uvec3 c = svo::shared::svoUnpackPosition(p);
+      const auto it = level.voxels.find(svo::vdbKey(int(c.x), int(c.y), int(c.z)));
+      REQUIRE(it != level.voxels.end());
+      const auto b = bl.albedo.find(p);
+      if (b == bl.albedo.end()) continue;
+      const glm::vec4 s = b->second[13];
+      const glm::vec3 want = s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f);
+      CHECK(std::fabs(it->second.albedo.x - want.x) <= 1e-6f);
+      CHECK(std::fabs(it->second.albedo.y - want.y) <= 1e-6f);
+      CHECK(std::fabs(it->second.albedo.z - want.z) <= 1e-6f);
+      CHECK(std::fabs(it->second.opacity - s.w) <= 1e-6f);
+      ++checked;
+    }
+    CHECK(checked > 0);
+  }
+
+  // One level only, without bricks.
+  const fs::path one = tmp.path / "l3.vdb";
+  svo::writeVdb(one, octree, nullptr, grid, 3, "svo test");
+  const svo::VdbFile l3 = svo::readVdb(one);
+  REQUIRE(l3.levels.size() == 1);
+  CHECK(l3.levels[0].level == 3);
+  CHECK_FALSE(l3.levels[0].hasAttributes);
+  CHECK(l3.levels[0].voxels.size() == octree.occupiedCount(3));
+}
+
+TEST_CASE("VDB compare: identical files and a subset", "[cpu][vdb]") {
+  const TempDir tmp;
+  const std::vector<VoxelFragment> all = shellFragments();
+  std::vector<VoxelFragment> half;  // every other voxel of the shell
+  for (std::size_t i = 0; i < all.size(); i += 2) half.push_back(all[i]);
+  const svo::ReferenceOctree octreeA(all, kDepth);
+  const svo::ReferenceBricks bricksA(octreeA);
+  const svo::ReferenceOctree octreeB(half, kDepth);
+  const svo::ReferenceBricks bricksB(octreeB);
+  const svo::Grid grid = testGrid();
+  svo::writeVdb(tmp.path / "a.vdb", octreeA, &bricksA, grid, 0, "a");
+  svo::writeVdb(tmp.path / "b.vdb", octreeB, &bricksB, grid, 0, "b");
+  const svo::VdbFile a = svo::readVdb(tmp.path / "a.vdb");
+  const svo::VdbFile b = svo::readVdb(tmp.path / "b.vdb");
+
+  const auto same = svo::compareVdb(a, a);
+  REQUIRE(same.size() == std::size_t(kDepth));
+  for (const svo::VdbComparison& c : same) {
+    CHECK(c.iou == 1.0);
+    CHECK(c.onlyA == 0);
+    CHECK(c.onlyB == 0);
+    CHECK(c.both == octreeA.occupiedCount(c.level));
+    CHECK(c.attributes);
+    for (const svo::ChannelError& e : c.channels) {
+      CHECK(e.mean == 0.0);
+      CHECK(e.max == 0.0);
+    }
+  }
+
+  const auto diff = svo::compareVdb(a, b);
+  REQUIRE(diff.size() == std::size_t(kDepth));
+  const svo::VdbComparison& leaves = diff.back();
+  CHECK(leaves.level == kDepth);
+  CHECK(leaves.onlyA > 0);
+  CHECK(leaves.onlyB == 0);
+  CHECK(leaves.iou < 1.0);
+  CHECK(leaves.both == octreeB.occupiedCount(kDepth));
+  // Coarser levels mix the missing children in: some brick values differ.
+  double coarseError = 0.0;
+  for (const svo::VdbComparison& c : diff) {
+    if (c.level < kDepth) coarseError = std::max(coarseError, c.channels[1].max);
+  }
+  CHECK(coarseError > 0.0);
+}
+
+TEST_CASE("VDB bad input gives clear errors and no partial file", "[cpu][vdb]") {
+  const TempDir tmp;
+  const svo::ReferenceOctree octree(shellFragments(), kDepth);
+  const svo::Grid grid = testGrid();
+
+  const fs::path missing = tmp.path / "missing.vdb";
+  CHECK_THROWS_WITH(svo::readVdb(missing),
+                    Catch::Contains("missing.vdb") && Catch::Contains("no such VDB file"));
+
+  const fs::path text = tmp.path / "text.vdb";
+  std::ofstream(text) << "this is not a VDB file\n";
+  CHECK_THROWS_AS(svo::readVdb(text), svo::VdbError);
+  CHECK_THROWS_WITH(svo::readVdb(text),
+                    Catch::Contains("text.vdb") && Catch::Contains("not a VDB file"));
+
+  const fs::path l3 = tmp.path / "l3.vdb";
+  svo::writeVdb(l3, octree, nullptr, grid, 3, "svo test");
+  CHECK_THROWS_WITH(svo::readVdb(l3, 4),
+                    Catch::Contains("l3.vdb") && Catch::Contains("no grid named occupancy_L4"));
+
+  const fs::path unwritable = "/proc/nonexistent/x.vdb";
+  CHECK_THROWS_AS(svo::writeVdb(unwritable, octree, nullptr, grid, 0, "x"), svo::OutputError);
+  CHECK_THROWS_WITH(svo::writeVdb(unwritable, octree, nullptr, grid, 0, "x"),
+                    Catch::Contains("/proc/nonexistent/x.vdb"));
+  CHECK_FALSE(fs::exists(unwritable));
+
+  // The rename onto a folder fails after the temporary file is written: it is removed.
+  const fs::path folder = tmp.path / "folder.vdb";
+  fs::create_directories(folder / "inside");
+  const std::size_t before = entries(tmp.path);
+  CHECK_THROWS_AS(svo::writeVdb(folder, octree, nullptr, grid, 0, "x"), svo::OutputError);
+  CHECK(entries(tmp.path) == before);
+
+  CHECK_THROWS_AS(svo::writeVdb(tmp.path / "bad-level.vdb", octree, nullptr, grid, 9, "x"),
+                  svo::OutputError);
+  CHECK_FALSE(fs::exists(tmp.path / "bad-level.vdb"));
+}
