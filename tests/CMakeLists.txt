@@ -56,7 +56,7 @@ svo_cli_test("bench-octree runs" "gl;cli" ok "dynamic update vs full rebuild" --
 svo_cli_test("bench-voxelize runs" "gl;cli" ok "gpu frag/s" --
   $<TARGET_FILE:svo> bench-voxelize --depths 4 --repeat 1)
 svo_cli_test("export-vdb writes the default scene" "cpu;cli;vdb" ok "wrote .*default5[.]vdb" --
-  $<TARGET_FILE:svo> export-vdb -d 5 -o ${SVO_CLI_OUT}/default5.vdb)
+  $<TARGET_FILE:svo> export-vdb -d 5 --check-bounds -o ${SVO_CLI_OUT}/default5.vdb)
 svo_cli_test("compare-vdb of a file with itself" "cpu;cli;vdb" ok "IoU" --
   $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${SVO_CLI_OUT}/default5.vdb
   --max-iou-loss 0 --max-error 0)

@@ -13,9 +13,14 @@
 #include "octree/ReferenceBricks.h"
 #include "octree/ReferenceOctree.h"
 #include "report/OutputFiles.h"
+#include "scene/SceneLoader.h"
+#include "scene/TriangleSoup.h"
+#include "vdb/BoundCheck.h"
+#include "vdb/ReferenceFragments.h"
 #include "shared/voxel_fragment.h"
 #include "vdb/VdbExport.h"
 #include "voxelize/Grid.h"
+#include "voxelize/ReferenceVoxelizer.h"
 
 namespace {
 
@@ -207,4 +212,55 @@ TEST_CASE("VDB bad input gives clear errors and no partial file", "[cpu][vdb]") 
   CHECK_THROWS_AS(svo::writeVdb(tmp.path / "bad-level.vdb", octree, nullptr, grid, 9, "x"),
                   svo::OutputError);
   CHECK_FALSE(fs::exists(tmp.path / "bad-level.vdb"));
+}
+
+TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the reference leaves", "[cpu][vdb]") {
+  const svo::Scene scene = svo::loadDefaultScene();
+  const svo::Grid grid = svo::makeGrid(scene, kDepth);
+  const svo::TriangleSoup soup = svo::flatten(scene);
+  const svo::ReferenceResult ref =
+      svo::voxelizeReference(svo::toGridSpace(soup.positions, grid), grid.resolution(), {});
+  const svo::ReferenceOctree octree(svo::referenceVoxelFragments(scene, soup, ref), kDepth);
+  const svo::BoundCheck check = svo::checkLeafBounds(soup.positions, grid, octree);
+  INFO("inner " << check.inner << " missing " << check.missingInner << " leaves " << check.leaves
+                << " far " << check.farLeaves << " max d " << check.maxLeafDistance);
+  CHECK(check.leaves == octree.leaves().size());
+  CHECK(check.inner > 0);
+  CHECK(check.ok());
+  CHECK(check.maxLeafDistance <= std::sqrt(3.0) / 2.0 + check.tolerance);
+
+  // Leaves dropped (every even x) break the first bound; a leaf far from every triangle the
+  // second.
+  std::vector<VoxelFragment> fragments = svo::referenceVoxelFragments(scene, soup, ref);
+  std::erase_if(fragments, [](const VoxelFragment& f) { return (f.position & 1u) == 0u; });
+  const svo::BoundCheck holed =
+      svo::checkLeafBounds(soup.positions, grid, svo::ReferenceOctree(fragments, kDepth), 1e-3);
+  CHECK(holed.missingInner > 0);
+  CHECK(holed.farLeaves == 0);
+
+  const int r = grid.resolution();
+  bool placed = false;
+  for (int z = 2; z < r - 2 && !placed; ++z) {
+    for (int y = 2; y < r - 2 && !placed; ++y) {
+      for (int x = 2; x < r - 2 && !placed; ++x) {
+        bool empty = true;
+        for (int dz = -2; dz <= 2 && empty; ++dz)
+          for (int dy = -2; dy <= 2 && empty; ++dy)
+            for (int dx = -2; dx <= 2 && empty; ++dx)
+              empty = octree.findLeaf(svo::shared::svoPackPosition(glm::uvec3(
+                          unsigned(x + dx), unsigned(y + dy), unsigned(z + dz)))) == nullptr;
+        if (!empty) continue;
+        fragments = svo::referenceVoxelFragments(scene, soup, ref);
+        fragments.push_back(fragments.front());
+        fragments.back().position =
+            svo::shared::svoPackPosition(glm::uvec3(unsigned(x), unsigned(y), unsigned(z)));
+        placed = true;
+      }
+    }
+  }
+  REQUIRE(placed);
+  const svo::BoundCheck stray =
+      svo::checkLeafBounds(soup.positions, grid, svo::ReferenceOctree(fragments, kDepth), 1e-3);
+  CHECK(stray.farLeaves == 1);
+  CHECK(stray.missingInner == 0);
 }

@@ -52,7 +52,8 @@ struct ExportVdbArgs {
   int depth = 0;      // 0: the scene's voxel depth
   int level = 0;      // 1..depth, or 0 for every level
   std::string output = "out/reference.vdb";
-  std::string provenance;  // "svo <version> <command line>"
+  std::string provenance;    // "svo <version> <command line>"
+  bool checkBounds = false;  // also check the leaves against OpenVDB's mesh-to-volume
 };
 int runExportVdb(const ExportVdbArgs& args);
 

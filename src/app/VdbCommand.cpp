@@ -11,6 +11,7 @@
 #include "octree/ReferenceOctree.h"
 #include "report/OutputFiles.h"
 #include "scene/TriangleSoup.h"
+#include "vdb/BoundCheck.h"
 #include "vdb/ReferenceFragments.h"
 #include "vdb/VdbExport.h"
 #include "voxelize/Grid.h"
@@ -50,6 +51,20 @@ int runExportVdb(const ExportVdbArgs& args) {
   std::printf("fragments        %zu (CPU reference, conservative), %zu leaves\n",
               ref.fragments.size(), octree.leaves().size());
   std::printf("time             %.1f ms to build, %.1f ms to write\n", buildMs, writeMs);
+  if (args.checkBounds) {
+    const auto t2 = std::chrono::steady_clock::now();
+    const BoundCheck check = checkLeafBounds(soup.positions, grid, octree);
+    std::printf(
+        "bound check      d <= 0.5: %zu voxels, %zu not leaves; d > sqrt(3)/2: %zu of %zu "
+        "leaves; max leaf d %.4f (tolerance %.g voxels, %.1f ms, OpenVDB "
+        "meshToUnsignedDistanceField)\n",
+        check.inner, check.missingInner, check.farLeaves, check.leaves, check.maxLeafDistance,
+        check.tolerance, msSince(t2));
+    if (!check.ok()) {
+      std::fprintf(stderr, "svo: error: the leaves violate the distance bounds\n");
+      return 2;
+    }
+  }
   std::printf("wrote %s (%.2f MiB, %s)\n", args.output.c_str(),
               double(std::filesystem::file_size(args.output)) / 1048576.0,
               args.level == 0 ? "every level" : ("level " + std::to_string(args.level)).c_str());

@@ -108,6 +108,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, kMaxDepth))
       ->capture_default_str();
   exportVdbCmd->add_option("-o,--output", exportVdb.output, "The .vdb file")->capture_default_str();
+  exportVdbCmd->add_flag("--check-bounds", exportVdb.checkBounds,
+                         "Check the leaves against OpenVDB's meshToUnsignedDistanceField: "
+                         "exit 2 on a violation");
   exportVdb.provenance = std::string("svo ") + SVO_VERSION;
   for (int i = 0; i < argc; ++i) exportVdb.provenance += std::string(" ") + argv[i];
 
