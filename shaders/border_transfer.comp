@@ -4,7 +4,7 @@
 // average over all nodes sharing that point (2 on a face, 4 on an edge, 8 at a corner),
 // nodes without a brick counting as 0. The sharing nodes are found along the neighbour
 // pointers and summed in one fixed order, so every duplicate gets exactly the same value.
-#include "shared/dispatch.h"
+#include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "shared/brick.h"
 
@@ -20,13 +20,10 @@ layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
 layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
 
 uniform uint level;
-uniform uint levelStart;  // first tile of the level
-uniform uint levelNodes;
 
 void main() {
-  uint i = svoThreadIndex();
-  if (i >= levelNodes) return;
-  uint node = levelStart * 8u + i;
+  uint node;
+  if (!workNode(node)) return;
   if (!hasBrick(node)) return;
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
   // The brick origins of the 27 nodes around this one (offsets -1..1), found once; x < 0

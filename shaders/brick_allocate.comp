@@ -1,6 +1,8 @@
 // Brick allocation: one thread per node gives every non-empty node (subdivided, or a leaf
 // holding fragments) a brick from the pool through an atomic counter, and stores the
 // brick's grid coordinates in the node's brick word. Empty nodes keep no brick.
+// A dynamic update runs it over its new tiles (firstNode on) and over the static nodes it
+// changed (useTouched), with the counter starting at the static bricks' watermark.
 #include "shared/dispatch.h"
 #include "shared/brick.h"
 #include "shared/octree.h"
@@ -9,13 +11,17 @@ layout(local_size_x = 64) in;
 
 layout(std430, binding = 1) restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 6) restrict buffer BrickCounter { uint brickCounter; uint brickOverflow; };
+layout(std430, binding = 10) readonly restrict buffer TouchedNodes { uint touched[]; };
 
-uniform uint nodeCount;
+uniform uint nodeCount;  // threads
+uniform uint firstNode;  // the first node (range mode)
+uniform uint useTouched;  // 1: thread i works on touched[i]
 uniform uvec3 brickGrid;
 
 void main() {
-  uint n = svoThreadIndex();
-  if (n >= nodeCount) return;
+  uint i = svoThreadIndex();
+  if (i >= nodeCount) return;
+  uint n = useTouched != 0u ? touched[i] : firstNode + i;
   if ((nodes[n].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) == 0u) return;
   uint b = atomicAdd(brickCounter, 1u);
   if (b >= brickGrid.x * brickGrid.y * brickGrid.z) {

@@ -14,6 +14,8 @@ layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes
 uniform uint fragmentCount;
 uniform uint depth;
 uniform uint nodeCount;
+// +1 adds the fragments; -1 takes them out again (a dynamic update removing last frame's).
+uniform int weightSign;
 
 void main() {
   uint i = svoThreadIndex();
@@ -32,16 +34,17 @@ void main() {
   uvec4 a = uvec4(f.albedo & 255u, (f.albedo >> 8u) & 255u, (f.albedo >> 16u) & 255u, f.albedo >> 24u);
   ivec3 n = ivec3(int(f.normal << 24u) >> 24, int(f.normal << 16u) >> 24, int(f.normal << 8u) >> 24);
   ivec3 e = ivec3(round(svoUnpackRgb9e5(f.emission) * SVO_EMISSION_SCALE));
-  atomicAdd(accumulators[base + 0u], int(a.x));
-  atomicAdd(accumulators[base + 1u], int(a.y));
-  atomicAdd(accumulators[base + 2u], int(a.z));
-  atomicAdd(accumulators[base + 3u], int(a.w));
-  atomicAdd(accumulators[base + 4u], n.x);
-  atomicAdd(accumulators[base + 5u], n.y);
-  atomicAdd(accumulators[base + 6u], n.z);
-  atomicAdd(accumulators[base + 7u], e.x);
-  atomicAdd(accumulators[base + 8u], e.y);
-  atomicAdd(accumulators[base + 9u], e.z);
-  atomicAdd(accumulators[base + 10u], 1);
-  atomicExchange(accumulators[base + 11u], int(f.position));  // the same for all its fragments
+  atomicAdd(accumulators[base + 0u], weightSign * int(a.x));
+  atomicAdd(accumulators[base + 1u], weightSign * int(a.y));
+  atomicAdd(accumulators[base + 2u], weightSign * int(a.z));
+  atomicAdd(accumulators[base + 3u], weightSign * int(a.w));
+  atomicAdd(accumulators[base + 4u], weightSign * n.x);
+  atomicAdd(accumulators[base + 5u], weightSign * n.y);
+  atomicAdd(accumulators[base + 6u], weightSign * n.z);
+  atomicAdd(accumulators[base + 7u], weightSign * e.x);
+  atomicAdd(accumulators[base + 8u], weightSign * e.y);
+  atomicAdd(accumulators[base + 9u], weightSign * e.z);
+  atomicAdd(accumulators[base + 10u], weightSign);
+  // The same for all its fragments; a subtraction leaves it (the next writer replaces it).
+  if (weightSign > 0) atomicExchange(accumulators[base + 11u], int(f.position));
 }

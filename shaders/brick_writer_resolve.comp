@@ -1,7 +1,7 @@
 // Leaf write, step 2: one thread per leaf node turns its accumulator into the exact mean
 // and writes it to every sample of its brick in the staging textures. The border transfer
 // then makes the duplicated samples agree with the neighbours'.
-#include "shared/dispatch.h"
+#include "lib/work_nodes.glsl"
 #include "lib/brick_leaf.glsl"
 
 layout(local_size_x = 64) in;
@@ -12,13 +12,9 @@ layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
 layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
 layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
 
-uniform uint levelStart;  // first tile of the leaf level
-uniform uint levelNodes;
-
 void main() {
-  uint i = svoThreadIndex();
-  if (i >= levelNodes) return;
-  uint node = levelStart * 8u + i;
+  uint node;
+  if (!workNode(node)) return;
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
   LeafValue v = leafMean(nodes[node].brick);
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);

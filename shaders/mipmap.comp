@@ -7,7 +7,7 @@
 // the two half-steps of each lattice row through the sample (seed thesis eq. 3.2:
 // a' = a1 + (1 - a1) a2), then takes the Gaussian across the row. The results go to the
 // staging textures; the border transfer of this level then writes the pool.
-#include "shared/dispatch.h"
+#include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "shared/brick.h"
 
@@ -21,9 +21,6 @@ layout(rgba8, binding = 0) writeonly restrict uniform image3D albedoOut;
 layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
 layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
 layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
-
-uniform uint levelStart;  // first tile of the level being filtered
-uniform uint levelNodes;
 
 // The children's brick origins in the pool, read once per node; x < 0 for no brick.
 ivec3 childOrigin[8];
@@ -51,9 +48,8 @@ vec4 fetch(sampler3D s, ivec3 t) { return t.x < 0 ? vec4(0.0) : texelFetch(s, t,
 float weight(int d) { return d == 0 ? 0.5 : 0.25; }
 
 void main() {
-  uint i = svoThreadIndex();
-  if (i >= levelNodes) return;
-  uint node = levelStart * 8u + i;
+  uint node;
+  if (!workNode(node)) return;
   uint word = nodes[node].child;
   if ((word & SVO_NODE_SUBDIVIDE) == 0u) return;
   uint childTile = word & SVO_NODE_CHILD_MASK;

@@ -63,6 +63,8 @@ TEST_CASE(
       voxelize(scene, MeshFilter::Static, grid, &staticList);
   Profiler profiler(false);
   Octree octree = builder.build(staticList, profiler);
+  // The static values, built once; every update then brings only what it touches up to date.
+  pipeline.buildValues(octree, {&staticList}, profiler);
   DynamicOctree dynamic(test::shaderLibrary(), builder);
   dynamic.setStatic(octree);
   const std::uint32_t staticTiles = octree.tilesUsed;
@@ -90,23 +92,33 @@ TEST_CASE(
     CHECK(error.empty());
     CHECK(diff.empty());
     CHECK(octree.tilesUsed == reference.tileCount());
-    // Values: static and dynamic fragments together, as a build from scratch would have them.
-    pipeline.buildValues(octree, {&staticList, &dynList}, profiler);
+    // Values, updated incrementally: as a build from scratch of the static and dynamic
+    // fragments together would have them.
+    REQUIRE(stats.values);
     const test::BrickComparison values = test::compareBricks(octree, ReferenceBricks(reference));
     INFO("values: albedo " << values.maxErr[0] << " opacity " << values.maxErr[3] << ", "
                            << values.missing << " missing");
     CHECK(values.missing == 0);
-    CHECK(values.compared == 27 * (octree.bricks.used));
+    CHECK(values.compared == 27 * std::size_t(octree.bricks.used));
     CHECK(values.maxErr[0] <= 1.0 / 255.0 + 1e-6);
     CHECK(values.maxErr[1] <= 1.0 / 255.0 + 1e-6);
     CHECK(values.maxErr[2] <= 4e-3);
     CHECK(values.maxErr[3] <= 1.0 / 255.0 + 1e-6);
     CHECK(double(values.differing) <= 1e-3 * double(values.compared * 16));
+    std::uint64_t recomputed = 0, bordered = 0, levelNodes = 0;
+    for (int l = 1; l <= depth; ++l) {
+      recomputed += stats.valueStats.recomputed[std::size_t(l)];
+      bordered += stats.valueStats.bordered[std::size_t(l)];
+      levelNodes += stats.valueStats.levelNodes[std::size_t(l)];
+    }
     std::printf(
         "[dynamic step %zu] %u dynamic fragments, %u new tiles, %u static nodes changed, "
-        "%u restored%s\n",
+        "%u restored%s; values: %llu nodes filtered, %llu border-transferred of %llu%s\n",
         k, stats.fragments, stats.newTiles, stats.touched, stats.restored,
-        stats.grew ? ", pool grew" : "");
+        stats.grew ? ", pool grew" : "", static_cast<unsigned long long>(recomputed),
+        static_cast<unsigned long long>(bordered), static_cast<unsigned long long>(levelNodes),
+        stats.valueStats.brickPoolGrew ? ", brick pool grew" : "");
+    CHECK(bordered < levelNodes / 2);  // the update touches a part of the tree, not all of it
   }
   // The block gone: the octree is the static one again, exactly.
   FragmentList empty;
@@ -118,5 +130,15 @@ TEST_CASE(
   const ReferenceOctree staticOnly(staticFragments, depth);
   CHECK(describeDifference(enumerateNodePool(octree.downloadNodes(), depth), staticOnly.nodes())
             .empty());
+  // And its values are the static ones again.
+  REQUIRE(stats.values);
+  const test::BrickComparison values = test::compareBricks(octree, ReferenceBricks(staticOnly));
+  INFO("values: albedo " << values.maxErr[0] << " opacity " << values.maxErr[3] << ", "
+                         << values.missing << " missing");
+  CHECK(values.missing == 0);
+  CHECK(values.compared == 27 * std::size_t(octree.bricks.used));
+  CHECK(values.maxErr[0] <= 1.0 / 255.0 + 1e-6);
+  CHECK(values.maxErr[3] <= 1.0 / 255.0 + 1e-6);
+  CHECK(double(values.differing) <= 1e-3 * double(values.compared * 16));
   CHECK(maxTouched > 0);  // the block shares nodes with the floor
 }

@@ -14,9 +14,43 @@
 #include "octree/DynamicOctree.h"
 #include "octree/OctreePipeline.h"
 #include "report/OutputFiles.h"
+#include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
 
 namespace svo::app {
+namespace {
+
+// `base` with the meshes of `object` added as static geometry, scaled to a third of the
+// base's size and standing on its floor near the front.
+Scene withObject(Scene base, const Scene& object) {
+  const Bounds box = base.worldBounds();
+  const Bounds ob = object.worldBounds();
+  const glm::vec3 boxSize = box.max - box.min, obSize = ob.max - ob.min;
+  const float scale = 0.33f * glm::min(boxSize.x, glm::min(boxSize.y, boxSize.z)) /
+                      glm::max(obSize.x, glm::max(obSize.y, obSize.z));
+  const glm::vec3 centre = 0.5f * (ob.min + ob.max);
+  const glm::vec3 place(box.min.x + 0.5f * boxSize.x, box.min.y + 0.01f * boxSize.y,
+                        box.min.z + 0.75f * boxSize.z);
+  const glm::mat4 fit = glm::translate(glm::mat4(1.0f), place) *
+                        glm::scale(glm::mat4(1.0f), glm::vec3(scale)) *
+                        glm::translate(glm::mat4(1.0f), -glm::vec3(centre.x, ob.min.y, centre.z));
+  const auto materialOffset = std::uint32_t(base.materials.size());
+  const int textureOffset = int(base.textures.size());
+  for (Material m : object.materials) {
+    if (m.texture >= 0) m.texture += textureOffset;
+    base.materials.push_back(m);
+  }
+  base.textures.insert(base.textures.end(), object.textures.begin(), object.textures.end());
+  for (Mesh m : object.meshes) {
+    for (std::uint32_t& index : m.materials) index += materialOffset;
+    m.transform = fit * m.transform;
+    m.dynamic = false;
+    base.meshes.push_back(std::move(m));
+  }
+  return base;
+}
+
+}  // namespace
 
 int runBenchOctree(const BenchOctreeArgs& args) {
   std::vector<std::string> scenes = args.scenes.empty() ? defaultScenes() : args.scenes;
@@ -59,78 +93,104 @@ int runBenchOctree(const BenchOctreeArgs& args) {
     }
   }
   // Dynamic update against a full rebuild, in the same run: the Cornell box with its short
-  // block dynamic, moving a little every frame. Both sides voxelize what they need (the
-  // block alone, or everything) and build the node pool; bricks are not updated per frame yet.
+  // block dynamic, moving a little every frame, once with the box alone as the static part
+  // and once with the bunny added to it (a static part several times larger, the same
+  // dynamic block). The update voxelizes the block and brings the node pool, neighbours,
+  // bricks and filtered values up to date; the rebuild voxelizes everything and builds it all.
   nlohmann::json dynamicResults = nlohmann::json::array();
   if (args.dynamicFrames > 0) {
-    Scene scene = loadSceneOrDefault("");
-    Mesh* block = nullptr;
-    for (Mesh& m : scene.meshes) {
-      if (m.name == "short_block") block = &m;
+    std::vector<std::pair<std::string, Scene>> variants;
+    variants.emplace_back("cornell-box", loadSceneOrDefault(""));
+    const std::filesystem::path bunnyPath =
+        std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj";
+    if (std::filesystem::exists(bunnyPath)) {
+      variants.emplace_back("cornell-box + static bunny",
+                            withObject(loadSceneOrDefault(""), loadScene(bunnyPath)));
     }
-    if (block == nullptr)
-      throw std::runtime_error("bench-octree: the default scene has no short_block");
-    block->dynamic = true;
-    const glm::mat4 rest = block->transform;
     VoxelizePass voxelize(shaders);
     OctreeBuilder builder(shaders);
     std::printf(
-        "\ndynamic update vs full rebuild (node pool), cornell-box with a moving block, %d "
-        "frames:\n",
+        "\ndynamic update vs full rebuild (node pool and values), a moving block, %d frames:\n",
         args.dynamicFrames);
-    std::printf("%6s %12s %12s %14s %14s %8s\n", "depth", "dyn frags", "all frags", "update ms",
-                "rebuild ms", "ratio");
-    for (int depth : args.depths) {
-      const Grid grid = makeGrid(scene, depth);
-      Profiler p(context.info().timerQueries);
-      const TriangleSoup staticSoup = flatten(scene, MeshFilter::Static);
-      const GpuGeometry staticGeometry(scene, staticSoup);
-      const FragmentList staticList =
-          voxelize.run(staticGeometry, grid, VoxelMode::Conservative, p);
-      Octree octree = builder.build(staticList, p);
-      DynamicOctree dynamic(shaders, builder);
-      dynamic.setStatic(octree);
-      std::vector<double> update, rebuild;
-      std::uint32_t dynFragments = 0, allFragments = 0;
-      for (int f = 0; f <= args.dynamicFrames; ++f) {  // frame 0 warms up
-        block->transform =
-            glm::translate(glm::mat4(1.0f), glm::vec3(0.002f * float(f), 0.0f, 0.001f * float(f))) *
-            rest;
-        glFinish();
-        auto t0 = std::chrono::steady_clock::now();
-        const TriangleSoup dynSoup = flatten(scene, MeshFilter::Dynamic);
-        const GpuGeometry dynGeometry(scene, dynSoup);
-        const FragmentList dynList = voxelize.run(dynGeometry, grid, VoxelMode::Conservative, p);
-        (void)dynamic.update(octree, dynList, p);
-        glFinish();
-        auto t1 = std::chrono::steady_clock::now();
-        const TriangleSoup allSoup = flatten(scene);
-        const GpuGeometry allGeometry(scene, allSoup);
-        const FragmentList allList = voxelize.run(allGeometry, grid, VoxelMode::Conservative, p);
-        (void)builder.build(allList, p);
-        glFinish();
-        auto t2 = std::chrono::steady_clock::now();
-        dynFragments = dynList.count;
-        allFragments = allList.count;
-        if (f > 0) {
-          update.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-          rebuild.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
-        }
+    std::printf("%-27s %5s %9s %9s %10s %10s %11s %11s %7s\n", "static part", "depth",
+                "dyn frags", "all frags", "recomputed", "of nodes", "update ms", "rebuild ms",
+                "ratio");
+    for (auto& [variantName, scene] : variants) {
+      Mesh* block = nullptr;
+      for (Mesh& m : scene.meshes) {
+        if (m.name == "short_block") block = &m;
       }
-      std::sort(update.begin(), update.end());
-      std::sort(rebuild.begin(), rebuild.end());
-      const double u = update[update.size() / 2], r = rebuild[rebuild.size() / 2];
-      std::printf("%6d %12u %12u %14.2f %14.2f %8.2f\n", depth, dynFragments, allFragments, u, r,
-                  r / u);
-      dynamicResults.push_back({{"depth", depth},
-                                {"dynamic_fragments", dynFragments},
-                                {"all_fragments", allFragments},
-                                {"update_ms", u},
-                                {"rebuild_ms", r}});
+      if (block == nullptr)
+        throw std::runtime_error("bench-octree: the default scene has no short_block");
+      block->dynamic = true;
+      const glm::mat4 rest = block->transform;
+      for (int depth : args.depths) {
+        const Grid grid = makeGrid(scene, depth);
+        Profiler p(context.info().timerQueries);
+        const TriangleSoup staticSoup = flatten(scene, MeshFilter::Static);
+        const GpuGeometry staticGeometry(scene, staticSoup);
+        const FragmentList staticList =
+            voxelize.run(staticGeometry, grid, VoxelMode::Conservative, p);
+        Octree octree = builder.build(staticList, p);
+        pipeline.buildValues(octree, {&staticList}, p);
+        DynamicOctree dynamic(shaders, builder);
+        dynamic.setStatic(octree);
+        std::vector<double> update, rebuild;
+        std::uint32_t dynFragments = 0, allFragments = 0;
+        std::uint64_t recomputed = 0, nodes = 0;
+        for (int f = 0; f <= args.dynamicFrames; ++f) {  // frame 0 warms up
+          block->transform = glm::translate(glm::mat4(1.0f), glm::vec3(0.002f * float(f), 0.0f,
+                                                                       0.001f * float(f))) *
+                             rest;
+          glFinish();
+          auto t0 = std::chrono::steady_clock::now();
+          const TriangleSoup dynSoup = flatten(scene, MeshFilter::Dynamic);
+          const GpuGeometry dynGeometry(scene, dynSoup);
+          const FragmentList dynList = voxelize.run(dynGeometry, grid, VoxelMode::Conservative, p);
+          const DynamicUpdateStats stats = dynamic.update(octree, dynList, p);
+          glFinish();
+          auto t1 = std::chrono::steady_clock::now();
+          const TriangleSoup allSoup = flatten(scene);
+          const GpuGeometry allGeometry(scene, allSoup);
+          const FragmentList allList = voxelize.run(allGeometry, grid, VoxelMode::Conservative, p);
+          Octree full = builder.build(allList, p);
+          pipeline.buildValues(full, {&allList}, p);
+          glFinish();
+          auto t2 = std::chrono::steady_clock::now();
+          dynFragments = dynList.count;
+          allFragments = allList.count;
+          recomputed = 0;
+          nodes = 0;
+          for (std::size_t l = 1; l < stats.valueStats.bordered.size(); ++l) {
+            recomputed += stats.valueStats.bordered[l];
+            nodes += stats.valueStats.levelNodes[l];
+          }
+          if (f > 0) {
+            update.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
+            rebuild.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+          }
+        }
+        std::sort(update.begin(), update.end());
+        std::sort(rebuild.begin(), rebuild.end());
+        const double u = update[update.size() / 2], r = rebuild[rebuild.size() / 2];
+        std::printf("%-27s %5d %9u %9u %10llu %10llu %11.2f %11.2f %7.2f\n", variantName.c_str(),
+                    depth, dynFragments, allFragments, static_cast<unsigned long long>(recomputed),
+                    static_cast<unsigned long long>(nodes), u, r, r / u);
+        std::fflush(stdout);
+        dynamicResults.push_back({{"static_part", variantName},
+                                  {"depth", depth},
+                                  {"dynamic_fragments", dynFragments},
+                                  {"all_fragments", allFragments},
+                                  {"nodes_recomputed", recomputed},
+                                  {"nodes", nodes},
+                                  {"update_ms", u},
+                                  {"rebuild_ms", r}});
+      }
     }
     std::printf(
-        "(medians; wall time after glFinish; update = voxelize the block + insert it, "
-        "rebuild = voxelize everything + build the node pool)\n");
+        "(medians; wall time after glFinish; update = voxelize the block + node pool, "
+        "neighbours, bricks and values of what it touches; rebuild = voxelize everything + "
+        "the whole build; recomputed = nodes whose final brick values the update rewrote)\n");
   }
 
   std::printf("renderer: %s; %s; octree.levelN is inside octree.build\n",

@@ -8,26 +8,47 @@
 namespace svo {
 
 BorderTransfer::BorderTransfer(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("border.transfer", {"border_transfer.comp"})) {}
+    : program_(shaders.build("border.transfer", {"border_transfer.comp"})),
+      listProgram_(shaders.build("border.transfer.list", {"border_transfer.comp"},
+                                 {{"SVO_NODE_LIST", "1"}})) {}
+
+void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level) {
+  const BrickPool& pool = octree.bricks;
+  program.use();
+  glUniform1ui(program.uniform("level"), GLuint(level));
+  glUniform1ui(program.uniform("depth"), GLuint(octree.depth()));
+  glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+  pool.staging.bindSamplers(0);
+  pool.textures.bindImages(0, GL_WRITE_ONLY);
+}
 
 void BorderTransfer::run(Octree& octree, int level, Profiler& profiler) {
-  const BrickPool& pool = octree.bricks;
   {
     auto scope = profiler.scope("border.transfer.level" + std::to_string(level));
-    program_.use();
-    glUniform1ui(program_.uniform("level"), GLuint(level));
-    glUniform1ui(program_.uniform("depth"), GLuint(octree.depth()));
-    glUniform1ui(program_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-    pool.staging.bindSamplers(0);
-    pool.textures.bindImages(0, GL_WRITE_ONLY);
+    bind(program_, octree, level);
     dispatchLevelNodes(octree, level, program_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("border.transfer");
+}
+
+void BorderTransfer::runList(Octree& octree, int level, const gl::Buffer& list,
+                             Profiler& profiler) {
+  {
+    auto scope = profiler.scope("border.transfer.level" + std::to_string(level));
+    bind(listProgram_, octree, level);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list.id());
+    glDispatchComputeIndirect(0);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                    GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  }
+  gl::checkErrors("border.transfer.list");
 }
 
 }  // namespace svo

@@ -17,9 +17,14 @@ class BorderTransfer {
 
   // Needs the neighbour pool, the node positions and the level's staged bricks.
   void run(Octree& octree, int level, Profiler& profiler);
+  // The same over the nodes of a work list (shared/work_list.h; indirect dispatch), whose
+  // count and dispatch arguments are on the GPU.
+  void runList(Octree& octree, int level, const gl::Buffer& list, Profiler& profiler);
 
  private:
+  void bind(const gl::Program& program, Octree& octree, int level);
   gl::Program program_;
+  gl::Program listProgram_;
 };
 
 }  // namespace svo

@@ -79,6 +79,57 @@ void BrickTextures::bindImages(GLuint firstUnit, GLenum access) const {
   glBindImageTexture(firstUnit + 3, opacity.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
 }
 
+namespace {
+
+std::uint32_t maxBricksPerAxis() {
+  GLint max3d = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
+  return std::min<std::uint32_t>(1023, std::uint32_t(max3d) / 3);
+}
+
+void copyTextures(const BrickTextures& from, const BrickTextures& to, glm::uvec3 texels) {
+  const auto copy = [&](const gl::Texture& a, const gl::Texture& b) {
+    glCopyImageSubData(a.id(), GL_TEXTURE_3D, 0, 0, 0, 0, b.id(), GL_TEXTURE_3D, 0, 0, 0, 0,
+                       GLsizei(texels.x), GLsizei(texels.y), GLsizei(texels.z));
+  };
+  copy(from.albedo, to.albedo);
+  copy(from.normal, to.normal);
+  copy(from.emission, to.emission);
+  copy(from.opacity, to.opacity);
+}
+
+}  // namespace
+
+bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
+  if (capacity <= pool.capacity()) return false;
+  const std::uint64_t plane = std::uint64_t(pool.grid.x) * pool.grid.y;
+  const std::uint64_t z = (capacity + plane - 1) / plane;
+  const std::uint32_t maxPerAxis = maxBricksPerAxis();
+  if (z > maxPerAxis) {
+    throw OctreeAllocationError(
+        "octree: the dynamic update needs a brick pool of " + std::to_string(capacity) +
+        " bricks (" + std::to_string(capacity * BrickAllocator::kBytesPerBrick) +
+        " bytes with staging) but a " + std::to_string(pool.grid.x) + "x" +
+        std::to_string(pool.grid.y) + " brick grid holds at most " +
+        std::to_string(plane * maxPerAxis) + "; use a smaller depth");
+  }
+  const glm::uvec3 oldTexels = pool.texels();
+  const glm::uvec3 grid(pool.grid.x, pool.grid.y, std::uint32_t(z));
+  BrickTextures textures = makeTextures("bricks", grid * 3u);
+  BrickTextures staging = makeTextures("bricks.staging", grid * 3u);
+  if (glGetError() == GL_OUT_OF_MEMORY) {
+    throw OctreeAllocationError("octree: out of GPU memory growing the brick pool to " +
+                                std::to_string(capacity * BrickAllocator::kBytesPerBrick) +
+                                " bytes (pool and staging)");
+  }
+  copyTextures(pool.textures, textures, oldTexels);
+  if (pool.staging.albedo) copyTextures(pool.staging, staging, oldTexels);
+  pool.textures = std::move(textures);
+  pool.staging = std::move(staging);
+  pool.grid = grid;
+  return true;
+}
+
 void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes) {
   std::uint64_t count = 0;
   for (std::size_t l = 1; l < octree.occupied.size(); ++l) count += octree.occupied[l];
@@ -101,9 +152,7 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
         std::to_string(limitBytes) + " bytes; the deepest level that fits is " +
         std::to_string(deepest));
   }
-  GLint max3d = 0;
-  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &max3d);
-  const std::uint32_t maxPerAxis = std::min<std::uint32_t>(1023, std::uint32_t(max3d) / 3);
+  const std::uint32_t maxPerAxis = maxBricksPerAxis();
   const glm::uvec3 grid =
       count > 0xFFFFFFFFull ? glm::uvec3(0) : brickGridFor(std::uint32_t(count), maxPerAxis);
   if (grid.x == 0) {
@@ -131,6 +180,8 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
     // Only the tiles in use: above them lie stale tiles of an earlier dynamic update.
     const std::uint64_t nodesInUse = std::uint64_t(octree.tilesUsed) * 8;
     glUniform1ui(program_.uniform("nodeCount"), GLuint(nodesInUse));
+    glUniform1ui(program_.uniform("firstNode"), 0u);
+    glUniform1ui(program_.uniform("useTouched"), 0u);
     glUniform3ui(program_.uniform("brickGrid"), grid.x, grid.y, grid.z);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, counter.id());

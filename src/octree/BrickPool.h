@@ -52,6 +52,12 @@ struct BrickPool {
 // fewest wasted bricks, then the most cubic. Returns (0,0,0) when none fits.
 glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis);
 
+// Grows `pool` (textures and staging) to hold at least `capacity` bricks while every brick
+// keeps its coordinates and number: the grid gains z layers only, and the old texels are
+// copied. Returns false when the pool already holds that many. Throws OctreeAllocationError
+// naming the bytes when the grid would pass the 3D texture size.
+bool growBrickPool(BrickPool& pool, std::uint64_t capacity);
+
 class BrickAllocator {
  public:
   explicit BrickAllocator(const gl::ShaderLibrary& shaders);

@@ -8,7 +8,25 @@ namespace svo {
 
 BrickWriter::BrickWriter(const gl::ShaderLibrary& shaders)
     : accumulate_(shaders.build("brick.write.accumulate", {"brick_writer_accumulate.comp"})),
-      resolve_(shaders.build("brick.write.resolve", {"brick_writer_resolve.comp"})) {}
+      resolve_(shaders.build("brick.write.resolve", {"brick_writer_resolve.comp"})),
+      resolveList_(shaders.build("brick.write.resolve.list", {"brick_writer_resolve.comp"},
+                                 {{"SVO_NODE_LIST", "1"}})) {}
+
+void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign) {
+  if (list.count == 0) return;
+  const BrickPool& pool = octree.bricks;
+  accumulate_.use();
+  glUniform1ui(accumulate_.uniform("depth"), GLuint(octree.depth()));
+  glUniform1ui(accumulate_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+  glUniform1i(accumulate_.uniform("weightSign"), sign);
+  glUniform3ui(accumulate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
+  glUniform1ui(accumulate_.uniform("fragmentCount"), list.count);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
+  gl::dispatchThreads(list.count);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
 
 void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& lists,
                       Profiler& profiler) {
@@ -18,26 +36,35 @@ void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& li
   octree.leafAccumulators.clearToZero();
   {
     auto scope = profiler.scope("brick.write");
-    accumulate_.use();
-    glUniform1ui(accumulate_.uniform("depth"), GLuint(octree.depth()));
-    glUniform1ui(accumulate_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-    glUniform3ui(accumulate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
-    for (const FragmentList* list : lists) {
-      glUniform1ui(accumulate_.uniform("fragmentCount"), list->count);
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list->buffer.id());
-      gl::dispatchThreads(list->count);
-      glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    }
+    for (const FragmentList* list : lists) accumulate(octree, *list, +1);
     const int D = octree.depth();
     resolve_.use();
     glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
     pool.staging.bindImages(0, GL_WRITE_ONLY);
     dispatchLevelNodes(octree, D, resolve_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");
+}
+
+void BrickWriter::resolveList(Octree& octree, const gl::Buffer& list, Profiler& profiler) {
+  const BrickPool& pool = octree.bricks;
+  {
+    auto scope = profiler.scope("brick.write");
+    resolveList_.use();
+    glUniform3ui(resolveList_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
+    pool.staging.bindImages(0, GL_WRITE_ONLY);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list.id());
+    glDispatchComputeIndirect(0);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  }
+  gl::checkErrors("brick.write.list");
 }
 
 }  // namespace svo

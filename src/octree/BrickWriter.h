@@ -24,9 +24,16 @@ class BrickWriter {
   // Every list's fragments go into the same accumulators (a static and a dynamic list, say).
   void run(Octree& octree, const std::vector<const FragmentList*>& lists, Profiler& profiler);
 
+  // A dynamic update's pieces: adds (sign +1) or takes out again (sign -1) one list's
+  // fragments in the existing accumulators, and resolves the leaves of a work list
+  // (shared/work_list.h; indirect dispatch) into the staging textures.
+  void accumulate(Octree& octree, const FragmentList& list, int sign);
+  void resolveList(Octree& octree, const gl::Buffer& list, Profiler& profiler);
+
  private:
   gl::Program accumulate_;
   gl::Program resolve_;
+  gl::Program resolveList_;
 };
 
 }  // namespace svo

@@ -10,7 +10,7 @@
 namespace svo {
 
 DynamicOctree::DynamicOctree(const gl::ShaderLibrary& shaders, OctreeBuilder& builder)
-    : builder_(builder), restore_(shaders.build("octree.restore", {"octree_restore.comp"})) {}
+    : builder_(builder), values_(shaders), restore_(shaders.build("octree.restore", {"octree_restore.comp"})) {}
 
 void DynamicOctree::setStatic(const Octree& octree) {
   staticTiles_ = octree.tilesUsed;
@@ -19,6 +19,9 @@ void DynamicOctree::setStatic(const Octree& octree) {
   glCopyNamedBufferSubData(octree.nodePool.id(), staticNodes_.id(), 0, 0, GLsizeiptr(bytes));
   touchedCount_ = 0;
   staticRanges_ = octree.levelRanges;
+  withValues_ = octree.bricks.used > 0 && octree.leafAccumulators && octree.neighbourPool &&
+                octree.nodePositions && octree.bricks.staging.albedo;
+  if (withValues_) values_.setStatic(octree, staticTiles_);
 }
 
 DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dynamic,
@@ -28,6 +31,7 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
   stats.fragments = dynamic.count;
   auto scope = profiler.scope("dynamic.update");
 
+  if (withValues_) values_.beginUpdate(octree, profiler);
   // Restore the static nodes the last update changed.
   if (touchedCount_ > 0) {
     auto s = profiler.scope("dynamic.restore");
@@ -79,6 +83,7 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
     octree.nodePositions = std::move(positions);
     octree.tileCapacity = std::uint32_t(tiles);
     stats.grew = true;
+    if (withValues_) values_.nodePoolGrew(octree);
   }
   if (!octree.nodePositions) {
     octree.nodePositions = gl::Buffer("octree.positions",
@@ -113,8 +118,10 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
   octree.tilesUsed = final.tileCounter;
   // Each level's tiles: the static range, then this update's new tiles.
   octree.levelRanges = staticRanges_;
+  std::vector<Octree::TileRange> newTiles(std::size_t(D) + 1);
   for (int l = 2; l <= D; ++l) {
     const std::uint32_t count = final.levelEnd[l] - final.levelStart[l];
+    newTiles[std::size_t(l)] = {final.levelStart[l], count};
     if (count > 0) octree.levelRanges[std::size_t(l)].push_back({final.levelStart[l], count});
   }
   // Bricks: the static ones, plus at most one per dynamic cell and per new leaf.
@@ -123,6 +130,11 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
   octree.brickBound = staticBricks + bound + final.leafCount;
   stats.newTiles = final.tileCounter - staticTiles_;
   stats.touched = final.touchedCount;
+  if (withValues_) {
+    stats.valueStats =
+        values_.finishUpdate(octree, dynamic, touched_, touchedCount_, newTiles, profiler);
+    stats.values = true;
+  }
   return stats;
 }
 

@@ -8,27 +8,46 @@
 namespace svo {
 
 Mipmapper::Mipmapper(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("mipmap", {"mipmap.comp"})) {}
+    : program_(shaders.build("mipmap", {"mipmap.comp"})),
+      listProgram_(shaders.build("mipmap.list", {"mipmap.comp"}, {{"SVO_NODE_LIST", "1"}})) {}
+
+void Mipmapper::bind(const gl::Program& program, Octree& octree) {
+  const BrickPool& pool = octree.bricks;
+  program.use();
+  glUniform1ui(program.uniform("depth"), GLuint(octree.depth()));
+  glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+  pool.textures.bindSamplers(0);
+  pool.staging.bindImages(0, GL_WRITE_ONLY);
+}
 
 void Mipmapper::run(Octree& octree, BorderTransfer& border, Profiler& profiler) {
-  const BrickPool& pool = octree.bricks;
   for (int level = octree.depth() - 1; level >= 1; --level) {
     {
       auto scope = profiler.scope("mipmap.level" + std::to_string(level));
-      program_.use();
-      glUniform1ui(program_.uniform("depth"), GLuint(octree.depth()));
-      glUniform1ui(program_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-      pool.textures.bindSamplers(0);
-      pool.staging.bindImages(0, GL_WRITE_ONLY);
+      bind(program_, octree);
       dispatchLevelNodes(octree, level, program_);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     gl::checkErrors("mipmap");
     border.run(octree, level, profiler);
   }
+}
+
+void Mipmapper::filterList(Octree& octree, int level, const gl::Buffer& list,
+                           Profiler& profiler) {
+  {
+    auto scope = profiler.scope("mipmap.level" + std::to_string(level));
+    bind(listProgram_, octree);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list.id());
+    glDispatchComputeIndirect(0);
+    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  }
+  gl::checkErrors("mipmap.list");
 }
 
 }  // namespace svo

@@ -17,9 +17,14 @@ class Mipmapper {
 
   // Needs the leaf level's bricks final in the pool (leaf write, then its border transfer).
   void run(Octree& octree, BorderTransfer& border, Profiler& profiler);
+  // Filters the nodes of a work list of `level` (shared/work_list.h; indirect dispatch) into
+  // the staging textures; the caller runs that level's border transfer.
+  void filterList(Octree& octree, int level, const gl::Buffer& list, Profiler& profiler);
 
  private:
+  void bind(const gl::Program& program, Octree& octree);
   gl::Program program_;
+  gl::Program listProgram_;
 };
 
 }  // namespace svo

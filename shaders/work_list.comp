@@ -1,0 +1,79 @@
+// Building the dynamic update's work lists (DynamicValues): the nodes of one level whose
+// values the update recomputes. Each mode appends nodes to the target list (binding 12),
+// once each: a bit per node (binding 14) says whether it is in the list already. One thread
+// per source entry, except where noted.
+//   mode 0 (kept):    the static nodes (below the watermark) of the source list, that is,
+//                     last frame's list: what last frame's dynamic content changed must be
+//                     recomputed now that it is gone;
+//   mode 1 (leaves):  the leaf of each voxel fragment (one thread per fragment);
+//   mode 2 (parents): the parent of each source node (the level below's border list);
+//   mode 3 (ring):    each source node and its 26 neighbours that have bricks;
+//   mode 4 (clear):   clears the bits of the target list's own entries (one thread each);
+//   mode 5 (prepare): one thread writes the target list's indirect dispatch arguments.
+#include "shared/dispatch.h"
+#include "lib/octree_neighbours.glsl"
+#include "shared/work_list.h"
+
+layout(local_size_x = 64) in;
+
+layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
+layout(std430, binding = 12) restrict buffer TargetList {
+  WorkListHeader target;
+  uint targetNodes[];
+};
+layout(std430, binding = 13) readonly restrict buffer SourceList {
+  WorkListHeader source;
+  uint sourceNodes[];
+};
+layout(std430, binding = 14) restrict buffer Marks { uint marks[]; };
+
+uniform uint mode;
+uniform uint level;            // the level of the target list's nodes
+uniform uint staticNodeCount;  // nodes below the static watermark
+uniform uint fragmentCount;    // mode 1
+
+void add(uint node) {
+  if (node == SVO_NO_NEIGHBOUR || !hasBrick(node)) return;
+  uint bit = 1u << (node & 31u);
+  if ((atomicOr(marks[node >> 5u], bit) & bit) != 0u) return;
+  uint k = atomicAdd(target.count, 1u);
+  if (k < target.capacity) {
+    targetNodes[k] = node;
+  } else {
+    atomicExchange(target.overflow, 1u);
+  }
+}
+
+void main() {
+  uint i = svoThreadIndex();
+  if (mode == 5u) {
+    if (i == 0u) target.dispatchArgs = uvec4(svoDispatchGroups(min(target.count, target.capacity)), 0u);
+    return;
+  }
+  if (mode == 4u) {
+    if (i >= min(target.count, target.capacity)) return;
+    uint node = targetNodes[i];
+    atomicAnd(marks[node >> 5u], ~(1u << (node & 31u)));
+    return;
+  }
+  if (mode == 1u) {
+    if (i >= fragmentCount) return;
+    uint node = findNode(depth, ivec3(svoUnpackPosition(fragments[i].position)));
+    if (node != SVO_NO_NEIGHBOUR && (nodes[node].child & SVO_NODE_LEAF) != 0u) add(node);
+    return;
+  }
+  if (i >= min(source.count, source.capacity)) return;
+  uint node = sourceNodes[i];
+  if (mode == 0u) {
+    if (node < staticNodeCount) add(node);
+  } else if (mode == 2u) {
+    if (!hasBrick(node)) return;
+    add(findNode(level, ivec3(svoUnpackPosition(positions[node]) >> 1u)));
+  } else if (mode == 3u) {
+    if (!hasBrick(node)) return;
+    for (int n = 0; n < 27; ++n) {
+      ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
+      add(n == 13 ? node : offsetNode(node, level, delta));
+    }
+  }
+}
