@@ -6,7 +6,7 @@
 // pointers and summed in one fixed order, so every duplicate gets exactly the same value.
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
-#include "shared/brick.h"
+#include "lib/border_share.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -26,38 +26,21 @@ void main() {
   if (!workNode(node)) return;
   if (!hasBrick(node)) return;
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
-  // The brick origins of the 27 nodes around this one (offsets -1..1), found once; x < 0
-  // where there is no node or no brick.
   ivec3 around[27];
-  for (int n = 0; n < 27; ++n) {
-    ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
-    uint m = n == 13 ? node : offsetNode(node, level, delta);
-    around[n] = hasBrick(m) ? ivec3(svoUnpackBrick(nodes[m].brick) * SVO_BRICK_SIZE) : ivec3(-1);
-  }
+  gatherAround(node, level, around);
   for (int s = 0; s < 27; ++s) {
-    ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9) - 1;  // sample offset from the centre
-    // The sharing group spans, on each axis with o != 0, this node and the one towards o.
-    // This node's place in the group: 1 on axes where the other node is below (o < 0).
-    ivec3 own = ivec3(lessThan(o, ivec3(0)));
-    ivec3 span = abs(o);
+    ivec3 texels[8];
+    int members;
+    int found = sharedTexels(s, around, texels, members);
     vec4 albedo = vec4(0.0), normal = vec4(0.0), emission = vec4(0.0), opacity = vec4(0.0);
-    int members = 0;
-    for (int g = 0; g < 8; ++g) {
-      ivec3 beta = ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1);
-      if (any(greaterThan(beta, span))) continue;
-      ++members;
-      ivec3 delta = beta - own;
-      ivec3 other = around[(delta.x + 1) + 3 * (delta.y + 1) + 9 * (delta.z + 1)];
-      if (other.x < 0) continue;
-      // The shared point seen from the other node: this node's sample o, moved by two per node.
-      ivec3 t = other + o - 2 * delta + 1;
-      albedo += texelFetch(albedoStaged, t, 0);
-      normal += texelFetch(normalStaged, t, 0);
-      emission += texelFetch(emissionStaged, t, 0);
-      opacity += texelFetch(opacityStaged, t, 0);
+    for (int g = 0; g < found; ++g) {
+      albedo += texelFetch(albedoStaged, texels[g], 0);
+      normal += texelFetch(normalStaged, texels[g], 0);
+      emission += texelFetch(emissionStaged, texels[g], 0);
+      opacity += texelFetch(opacityStaged, texels[g], 0);
     }
     float w = 1.0 / float(members);
-    ivec3 t = origin + o + 1;
+    ivec3 t = origin + ivec3(s % 3, (s / 3) % 3, s / 9);
     imageStore(albedoOut, t, svoQuantizeUnorm8(albedo * w));
     imageStore(normalOut, t, svoQuantizeUnorm8(normal * w));
     imageStore(emissionOut, t, emission * w);

@@ -9,7 +9,7 @@
 // staging textures; the border transfer of this level then writes the pool.
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
-#include "shared/brick.h"
+#include "lib/brick_lattice.glsl"
 
 layout(local_size_x = 64) in;
 
@@ -22,30 +22,7 @@ layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
 layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
 layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
 
-// The children's brick origins in the pool, read once per node; x < 0 for no brick.
-ivec3 childOrigin[8];
-
-// Texel of lattice point a (0..4 per axis) in the first child, in (x, y, z) order of the
-// candidates, that has a brick; (-1, -1, -1) if none does (empty: value 0).
-ivec3 latticeTexel(ivec3 a) {
-  // Candidates per axis: lattice 0-1 lie in child 0, 3-4 in child 1, 2 on both.
-  ivec3 lo = ivec3(greaterThanEqual(a, ivec3(3)));
-  ivec3 hi = ivec3(greaterThanEqual(a, ivec3(2)));
-  for (int cz = lo.z; cz <= hi.z; ++cz) {
-    for (int cy = lo.y; cy <= hi.y; ++cy) {
-      for (int cx = lo.x; cx <= hi.x; ++cx) {
-        ivec3 origin = childOrigin[cx | (cy << 1) | (cz << 2)];
-        if (origin.x < 0) continue;
-        return origin + a - 2 * ivec3(cx, cy, cz);
-      }
-    }
-  }
-  return ivec3(-1);
-}
-
 vec4 fetch(sampler3D s, ivec3 t) { return t.x < 0 ? vec4(0.0) : texelFetch(s, t, 0); }
-
-float weight(int d) { return d == 0 ? 0.5 : 0.25; }
 
 void main() {
   uint node;
@@ -53,11 +30,7 @@ void main() {
   uint word = nodes[node].child;
   if ((word & SVO_NODE_SUBDIVIDE) == 0u) return;
   uint childTile = word & SVO_NODE_CHILD_MASK;
-  for (uint c = 0u; c < 8u; ++c) {
-    uint child = childTile * 8u + c;
-    childOrigin[c] = hasBrick(child) ? ivec3(svoUnpackBrick(nodes[child].brick) * SVO_BRICK_SIZE)
-                                     : ivec3(-1);
-  }
+  loadChildren(childTile);
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
 
   for (int s = 0; s < 27; ++s) {
@@ -69,7 +42,7 @@ void main() {
       ivec3 d = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
       ivec3 a = centre + d;
       if (any(lessThan(a, ivec3(0))) || any(greaterThan(a, ivec3(4)))) continue;
-      float w = weight(d.x) * weight(d.y) * weight(d.z);
+      float w = latticeWeight(d.x) * latticeWeight(d.y) * latticeWeight(d.z);
       ivec3 t = latticeTexel(a);
       albedo += w * fetch(albedoPool, t);
       normal += w * fetch(normalPool, t);
@@ -93,7 +66,7 @@ void main() {
           float rm = below[axis] >= 0 ? fetch(opacityPool, latticeTexel(below))[axis] : r0;
           float rp = above[axis] <= 4 ? fetch(opacityPool, latticeTexel(above))[axis] : r0;
           float a1 = 0.5 * (rm + r0), a2 = 0.5 * (r0 + rp);
-          float w = weight(du) * weight(dv);
+          float w = latticeWeight(du) * latticeWeight(dv);
           directional[axis] += w * (a1 + (1.0 - a1) * a2);
           directionalTotal[axis] += w;
         }

@@ -13,6 +13,7 @@
 #include "octree/DynamicOctree.h"
 #include "octree/NodePool.h"
 #include "octree/OctreeBuilder.h"
+#include "octree/OctreeNeighbours.h"
 #include "octree/ReferenceOctree.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
@@ -92,6 +93,20 @@ TEST_CASE(
     CHECK(error.empty());
     CHECK(diff.empty());
     CHECK(octree.tilesUsed == reference.tileCount());
+    // Neighbours, updated incrementally: as the full top-down pass computes them.
+    {
+      static OctreeNeighbours neighbours(test::shaderLibrary());
+      const std::size_t words = std::size_t(octree.tilesUsed) * 8 * 6;
+      const auto incremental = octree.neighbourPool.read<std::uint32_t>(words);
+      gl::Buffer kept = std::move(octree.neighbourPool);
+      neighbours.run(octree, profiler);
+      const auto full = octree.neighbourPool.read<std::uint32_t>(words);
+      octree.neighbourPool = std::move(kept);
+      std::size_t differ = 0;
+      for (std::size_t w = 0; w < words; ++w) differ += incremental[w] != full[w] ? 1 : 0;
+      INFO("step " << k << ": " << differ << " of " << words << " neighbour pointers differ");
+      CHECK(differ == 0);
+    }
     // Values, updated incrementally: as a build from scratch of the static and dynamic
     // fragments together would have them.
     REQUIRE(stats.values);
