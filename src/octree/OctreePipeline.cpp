@@ -17,9 +17,9 @@ SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid
   v.fragments = voxelize_.run(geometry, grid, mode, profiler);
   v.octree = builder_.build(v.fragments, profiler, options);
   buildValues(v.octree, {&v.fragments}, profiler, options);
-  // Only the build needs these.
+  // Only the build needs these. The node positions stay: every border transfer needs them
+  // (the radiance's after each light injection too).
   v.octree.leafAccumulators.reset();
-  v.octree.nodePositions.reset();
   v.octree.bricks.releaseStaging();
   return v;
 }
@@ -41,6 +41,8 @@ std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   pools.push_back({"node pool", o.nodePoolBytes(), o.nodePoolUsedBytes()});
   pools.push_back({"neighbour pool", o.neighbourPoolBytes(),
                    std::uint64_t(o.tilesUsed) * 8 * 6 * sizeof(std::uint32_t)});
+  pools.push_back({"node positions", o.nodePositions.size(),
+                   std::uint64_t(o.tilesUsed) * 8 * sizeof(std::uint32_t)});
   pools.push_back({"brick albedo", b.albedoBytes(), b.usedTexels() * 4});
   pools.push_back({"brick normal", b.normalBytes(), b.usedTexels() * 4});
   pools.push_back({"brick emission", b.emissionBytes(), b.usedTexels() * 8});

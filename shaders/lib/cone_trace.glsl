@@ -1,0 +1,141 @@
+// Voxel cone tracing through the octree (Crassin et al. 2011). Positions are in grid units:
+// u in [0, 1)^3 spans the octree's cube. For each sample the cone's diameter picks a
+// fractional level; the node of each of the two levels around it is found by descent from
+// the root, its brick sampled with hardware trilinear filtering, and the two blended
+// (quadrilinear). Radiance comes from the six direction textures, weighted by the squared
+// direction components, and opacity from the brick pool's directional opacity; samples are
+// composed front to back with opacity corrected for the step length. Where the descent meets
+// an empty node at or above the sample's coarser level, the cone jumps to where it leaves
+// that node (empty-space skipping), unless switched off.
+//
+// Needs the node pool (binding 1, OctreeNode nodes[]) declared by the including shader.
+#include "shared/brick.h"
+#include "shared/octree.h"
+
+layout(binding = 8) uniform sampler3D coneRadiance[6];  // units 8..13
+layout(binding = 14) uniform sampler3D coneOpacity;     // the brick pool's opacity
+
+uniform uint coneDepth;         // D
+uniform vec3 conePoolTexels;    // size of the pool textures in texels
+uniform float coneStepFactor;   // step length / cone diameter
+uniform int coneSkipEmpty;      // empty-space skipping on (1) or off (0)
+uniform float coneAoFalloff;    // occlusion weight 1 / (1 + falloff * distance in grid units)
+
+struct ConeResult {
+  vec3 radiance;    // radiance gathered along the cone
+  float opacity;    // accumulated opacity
+  float occlusion;  // accumulated opacity with the distance falloff (ambient occlusion)
+  uint samples;     // samples taken (cone samples per second)
+  uint skips;       // empty nodes jumped over
+};
+
+bool coneHasContent(uint node) {
+  return (nodes[node].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) != 0u;
+}
+
+// Descends at leaf position p to level `fine`, recording the nodes of levels `coarse` and
+// `fine` (SVO_NO_NEIGHBOUR where empty). Returns the level of the first node without
+// content on the way, or 0 when the descent reached `fine`.
+uint coneLookup(uvec3 p, uint coarse, uint fine, out uint nodeCoarse, out uint nodeFine) {
+  nodeCoarse = SVO_NO_NEIGHBOUR;
+  nodeFine = SVO_NO_NEIGHBOUR;
+  uint node = svoChildIndex(p, coneDepth, 0u);
+  for (uint l = 1u; l <= fine; ++l) {
+    uint word = nodes[node].child;
+    if ((word & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) == 0u) return l;
+    if (l == coarse) nodeCoarse = node;
+    if (l == fine) {
+      nodeFine = node;
+      return 0u;
+    }
+    node = (word & SVO_NODE_CHILD_MASK) * 8u + svoChildIndex(p, coneDepth, l);
+  }
+  return 0u;
+}
+
+// Premultiplied radiance (rgb) and opacity (a) of `node` of `level` at u, seen by a cone
+// travelling along dir.
+vec4 coneSampleNode(uint node, uint level, vec3 u, vec3 dir) {
+  if (node == SVO_NO_NEIGHBOUR) return vec4(0.0);
+  vec3 local = fract(u * float(1u << level));
+  vec3 texel = vec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE) + 0.5 + 2.0 * local;
+  vec3 t = texel / conePoolTexels;
+  vec3 w = dir * dir;
+  vec3 a = textureLod(coneOpacity, t, 0.0).xyz;
+  vec3 rx = textureLod(coneRadiance[dir.x < 0.0 ? 1 : 0], t, 0.0).rgb;
+  vec3 ry = textureLod(coneRadiance[dir.y < 0.0 ? 3 : 2], t, 0.0).rgb;
+  vec3 rz = textureLod(coneRadiance[dir.z < 0.0 ? 5 : 4], t, 0.0).rgb;
+  return vec4(w.x * rx + w.y * ry + w.z * rz, dot(w, a));
+}
+
+// Distance along dir from u to where it leaves the cell of `level` that holds u.
+float coneCellExit(vec3 u, vec3 dir, uint level) {
+  float size = 1.0 / float(1u << level);
+  vec3 lo = floor(u / size) * size;
+  vec3 t;
+  for (int i = 0; i < 3; ++i) {
+    if (dir[i] > 1e-8) {
+      t[i] = (lo[i] + size - u[i]) / dir[i];
+    } else if (dir[i] < -1e-8) {
+      t[i] = (lo[i] - u[i]) / dir[i];
+    } else {
+      t[i] = 1e30;
+    }
+  }
+  return max(min(t.x, min(t.y, t.z)), 0.0);
+}
+
+// Distance along dir from u (inside the unit cube) to the cube's boundary.
+float coneVolumeExit(vec3 u, vec3 dir) {
+  vec3 t;
+  for (int i = 0; i < 3; ++i) {
+    t[i] = dir[i] > 1e-8 ? (1.0 - u[i]) / dir[i] : dir[i] < -1e-8 ? -u[i] / dir[i] : 1e30;
+  }
+  return max(min(t.x, min(t.y, t.z)), 0.0);
+}
+
+// Traces one cone from `origin` (grid units, inside the cube) along unit `dir` with full
+// aperture angle `aperture` (radians), from distance `start` up to `maxDistance`.
+ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float maxDistance) {
+  ConeResult r;
+  r.radiance = vec3(0.0);
+  r.opacity = 0.0;
+  r.occlusion = 0.0;
+  r.samples = 0u;
+  r.skips = 0u;
+  float R = float(1u << coneDepth);
+  float leaf = 1.0 / R;
+  float tanHalf = tan(0.5 * aperture);
+  float end = min(maxDistance, coneVolumeExit(origin, dir));
+  float t = start;
+  for (int guard = 0; guard < 4096 && t < end && r.opacity < 0.99; ++guard) {
+    float diameter = max(2.0 * t * tanHalf, leaf);
+    // Level whose node size matches the diameter, fractional; the finer one is ceil.
+    float level = clamp(float(coneDepth) - log2(diameter / leaf), 1.0, float(coneDepth));
+    uint fine = uint(ceil(level));
+    uint coarse = max(fine, 2u) - 1u;
+    float coarseWeight = fine == coarse ? 0.0 : float(fine) - level;
+    if (fine == 1u) coarseWeight = 0.0;
+    vec3 u = origin + t * dir;
+    uvec3 p = uvec3(clamp(u * R, vec3(0.0), vec3(R - 1.0)));
+    uint nodeCoarse, nodeFine;
+    uint empty = coneLookup(p, coarse, fine, nodeCoarse, nodeFine);
+    if (coneSkipEmpty != 0 && empty != 0u && empty <= coarse) {
+      t += coneCellExit(u, dir, empty) + 1e-4 * leaf;
+      ++r.skips;
+      continue;
+    }
+    float stepLength = min(diameter * coneStepFactor, end - t);
+    vec4 s = mix(coneSampleNode(nodeFine, fine, u, dir), coneSampleNode(nodeCoarse, coarse, u, dir),
+                 coarseWeight);
+    ++r.samples;
+    // The sample's opacity holds for a node's size (the diameter): correct it for the step.
+    float alpha = 1.0 - pow(max(1.0 - s.a, 0.0), stepLength / diameter);
+    vec3 colour = s.a > 1e-6 ? s.rgb * (alpha / s.a) : vec3(0.0);
+    r.radiance += (1.0 - r.opacity) * colour;
+    r.occlusion += (1.0 - r.occlusion) * alpha / (1.0 + coneAoFalloff * t);
+    r.opacity += (1.0 - r.opacity) * alpha;
+    t += stepLength;
+  }
+  return r;
+}

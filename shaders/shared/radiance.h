@@ -1,0 +1,19 @@
+// The radiance pool (Crassin et al. 2011; seed thesis eq. 3.1): beside the brick pool, six
+// R11F_G11F_B10F 3D textures of the same layout, one per direction a cone travels in
+// (index = axis * 2 + (negative ? 1 : 0), the neighbour order X+, X-, Y+, Y-, Z+, Z-). Each
+// holds the opacity-premultiplied radiance seen by a cone travelling that way: equal in all
+// six at the leaves, pre-integrated front to back along the direction at interior levels.
+// The opacity that goes with it is the brick pool's directional opacity (opacity texture:
+// x, y, z; the same for + and -), so the radiance textures need no alpha channel.
+//
+// Light injection adds, per leaf, the irradiance of the light-view texels that land in it:
+//   [0..2] irradiance rgb in 1/SVO_IRRADIANCE_SCALE W/m^2, [3] texel count.
+#ifndef SVO_RADIANCE_H
+#define SVO_RADIANCE_H
+#include "shared/common.h"
+
+#define SVO_RADIANCE_DIRECTIONS 6
+#define SVO_INJECTION_WORDS 4u
+#define SVO_IRRADIANCE_SCALE 256.0f
+
+#endif

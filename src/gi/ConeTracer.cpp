@@ -1,0 +1,127 @@
+#include "gi/ConeTracer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "gl/Dispatch.h"
+#include "gl/GlError.h"
+
+namespace svo {
+namespace {
+
+constexpr float kPi = 3.14159265358979f;
+
+glm::vec3 polar(float theta, float phi) {
+  return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+}
+
+struct ProbeGpu {
+  glm::vec4 position, normal, direction;
+};
+struct ProbeResultGpu {
+  glm::vec4 diffuse, cone;
+  glm::uvec4 counts;
+};
+
+}  // namespace
+
+std::vector<Cone> diffuseCones(ConeSet set) {
+  std::vector<Cone> cones;
+  if (set == ConeSet::NormalPlusSix) {
+    cones.push_back({{0, 0, 1}, 0});
+    for (int k = 0; k < 6; ++k) cones.push_back({polar(kPi / 3, float(k) * kPi / 3), 0});
+  } else {
+    cones.push_back({{0, 0, 1}, 0});
+    const float theta = std::atan(2.0f);  // the icosahedron's vertices next to a pole
+    for (int k = 0; k < 5; ++k) cones.push_back({polar(theta, float(k) * 2 * kPi / 5), 0});
+  }
+  // Cosine-weighted points (Malley's method on a midpoint grid): each counts pi / N^2.
+  constexpr int N = 256;
+  std::vector<int> counts(cones.size(), 0);
+  for (int i = 0; i < N; ++i) {
+    for (int j = 0; j < N; ++j) {
+      const float u1 = (float(i) + 0.5f) / N, u2 = (float(j) + 0.5f) / N;
+      const float r = std::sqrt(u1), phi = 2 * kPi * u2;
+      const glm::vec3 d(r * std::cos(phi), r * std::sin(phi), std::sqrt(1 - u1));
+      std::size_t best = 0;
+      for (std::size_t c = 1; c < cones.size(); ++c) {
+        if (glm::dot(d, cones[c].direction) > glm::dot(d, cones[best].direction)) best = c;
+      }
+      ++counts[best];
+    }
+  }
+  for (std::size_t c = 0; c < cones.size(); ++c) {
+    cones[c].weight = kPi * float(counts[c]) / float(N * N);
+  }
+  return cones;
+}
+
+float glossyApertureRadians(float roughness) {
+  const float alpha = roughness * roughness;
+  return std::clamp(2.0f * std::atan(alpha), kPi / 180.0f, kPi / 2.0f);
+}
+
+ConeSet parseConeSet(const std::string& name) {
+  if (name == "7") return ConeSet::NormalPlusSix;
+  if (name == "6") return ConeSet::Icosahedron;
+  throw std::invalid_argument("cone set \"" + name +
+                              "\": expected 7 (normal plus six) or 6 (icosahedron)");
+}
+
+ConeTracer::ConeTracer(const gl::ShaderLibrary& shaders)
+    : probe_(shaders.build("cone.probe", {"cone_probe.comp"})) {}
+
+void ConeTracer::bind(const gl::Program& p, const Octree& octree, const RadiancePool& radiance,
+                      const ConeSettings& s) {
+  p.use();
+  const std::vector<Cone> cones = diffuseCones(s.set);
+  std::vector<glm::vec4> packed;
+  for (const Cone& c : cones) packed.emplace_back(c.direction, c.weight);
+  glUniform1ui(p.uniform("coneDepth"), GLuint(octree.depth()));
+  const glm::vec3 texels(radiance.texels());
+  glUniform3f(p.uniform("conePoolTexels"), texels.x, texels.y, texels.z);
+  glUniform1f(p.uniform("coneStepFactor"), s.stepFactor);
+  glUniform1i(p.uniform("coneSkipEmpty"), s.skipEmpty ? 1 : 0);
+  glUniform1f(p.uniform("coneAoFalloff"), s.aoFalloff);
+  glUniform3f(p.uniform("coneGridOrigin"), octree.grid.origin.x, octree.grid.origin.y,
+              octree.grid.origin.z);
+  glUniform1f(p.uniform("coneGridScale"), 1.0f / octree.grid.extent);
+  glUniform1i(p.uniform("coneCount"), GLint(packed.size()));
+  glUniform4fv(p.uniform("coneSet"), GLsizei(packed.size()), &packed[0].x);
+  glUniform1f(p.uniform("coneAperture"), s.apertureDegrees * kPi / 180.0f);
+  glUniform1f(p.uniform("coneOffset"), s.offsetVoxels);
+  glUniform1f(p.uniform("coneMaxDistance"), s.maxDistance);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+  radiance.bindSamplers(8);
+  glBindTextureUnit(14, octree.bricks.textures.opacity.id());
+}
+
+std::vector<ConeProbeResult> ConeTracer::probe(const Octree& octree, const RadiancePool& radiance,
+                                               const ConeSettings& settings,
+                                               const std::vector<ConeProbe>& probes) const {
+  std::vector<ConeProbeResult> out(probes.size());
+  if (probes.empty()) return out;
+  std::vector<ProbeGpu> in;
+  for (const ConeProbe& p : probes) {
+    in.push_back({glm::vec4(p.position, 1), glm::vec4(p.normal, 0),
+                  glm::vec4(p.direction, p.apertureRadians)});
+  }
+  gl::Buffer probeBuffer("cone.probes", in.size() * sizeof(ProbeGpu), in.data());
+  gl::Buffer resultBuffer("cone.probe.results", in.size() * sizeof(ProbeResultGpu));
+  bind(probe_, octree, radiance, settings);
+  glUniform1ui(probe_.uniform("probeCount"), GLuint(in.size()));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, probeBuffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, resultBuffer.id());
+  gl::dispatchThreads(in.size());
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl::checkErrors("cone.probe");
+  const std::vector<ProbeResultGpu> r = resultBuffer.read<ProbeResultGpu>(in.size());
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    out[i] = {glm::vec3(r[i].diffuse), r[i].diffuse.w, glm::vec3(r[i].cone), r[i].cone.w,
+              r[i].counts.x, r[i].counts.y};
+  }
+  return out;
+}
+
+}  // namespace svo

@@ -1,0 +1,104 @@
+#include "gi/RadiancePool.h"
+
+#include <string>
+
+#include "gl/Dispatch.h"
+#include "gl/GlError.h"
+#include "shared/radiance.h"
+
+namespace svo {
+
+void RadiancePool::bindSamplers(GLuint firstUnit) const {
+  for (GLuint d = 0; d < 6; ++d) glBindTextureUnit(firstUnit + d, directions[d].id());
+}
+
+void RadiancePool::bindImages(GLuint firstUnit, GLenum access) const {
+  for (GLuint d = 0; d < 6; ++d) {
+    glBindImageTexture(firstUnit + d, directions[d].id(), 0, GL_TRUE, 0, access,
+                       GL_R11F_G11F_B10F);
+  }
+}
+
+RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
+    : resolve_(shaders.build("radiance.resolve", {"radiance_resolve.comp"})),
+      border_(shaders.build("radiance.border", {"radiance_border.comp"})),
+      mipmap_(shaders.build("radiance.mipmap", {"radiance_mipmap.comp"})) {}
+
+void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
+  const glm::uvec3 grid = octree.bricks.grid;
+  if (grid != pool.grid || !pool.directions[0]) {
+    pool.grid = grid;
+    const glm::uvec3 size = pool.texels();
+    static const char* names[6] = {"radiance.x+", "radiance.x-", "radiance.y+",
+                                   "radiance.y-", "radiance.z+", "radiance.z-"};
+    for (int d = 0; d < 6; ++d) {
+      gl::Texture t(names[d], GL_TEXTURE_3D);
+      glTextureStorage3D(t.id(), 1, GL_R11F_G11F_B10F, GLsizei(size.x), GLsizei(size.y),
+                         GLsizei(size.z));
+      glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+      glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+      for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+        glTextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
+      }
+      const float zero[4] = {0, 0, 0, 0};
+      glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
+      pool.directions[std::size_t(d)] = std::move(t);
+    }
+    pool.injection = gl::Buffer("radiance.injection", std::size_t(octree.bricks.capacity()) *
+                                                          SVO_INJECTION_WORDS * sizeof(int));
+    gl::checkErrors("radiance.allocate");
+  }
+  pool.injection.clearToZero();
+}
+
+void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& profiler) {
+  const int D = octree.depth();
+  const BrickPool& bricks = octree.bricks;
+  auto scope = profiler.scope("radiance");
+  const auto border = [&](int level) {
+    auto s = profiler.scope("radiance.border.level" + std::to_string(level));
+    border_.use();
+    glUniform1ui(border_.uniform("level"), GLuint(level));
+    glUniform1ui(border_.uniform("depth"), GLuint(D));
+    glUniform1ui(border_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+    pool.bindImages(0, GL_READ_WRITE);
+    dispatchLevelNodes(octree, level, border_);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+  };
+  {
+    auto s = profiler.scope("radiance.leaves");
+    resolve_.use();
+    glUniform3ui(resolve_.uniform("brickGrid"), bricks.grid.x, bricks.grid.y, bricks.grid.z);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, pool.injection.id());
+    glBindTextureUnit(0, bricks.textures.albedo.id());
+    glBindTextureUnit(2, bricks.textures.emission.id());
+    pool.bindImages(0, GL_WRITE_ONLY);
+    dispatchLevelNodes(octree, D, resolve_);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+  }
+  border(D);
+  for (int level = D - 1; level >= 1; --level) {
+    {
+      auto s = profiler.scope("radiance.mipmap.level" + std::to_string(level));
+      mipmap_.use();
+      glUniform1ui(mipmap_.uniform("depth"), GLuint(D));
+      glUniform1ui(mipmap_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+      pool.bindSamplers(0);
+      glBindTextureUnit(6, bricks.textures.opacity.id());
+      pool.bindImages(0, GL_WRITE_ONLY);
+      dispatchLevelNodes(octree, level, mipmap_);
+      glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+    }
+    border(level);
+  }
+  gl::checkErrors("radiance");
+}
+
+}  // namespace svo
