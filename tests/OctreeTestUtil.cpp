@@ -5,6 +5,8 @@
 
 #include "GlTestContext.h"
 #include "shared/brick.h"
+#include "octree/BrickReadback.h"
+#include "octree/NodePool.h"
 #include "octree/BorderTransfer.h"
 #include "octree/BrickWriter.h"
 #include "octree/Mipmapper.h"
@@ -62,30 +64,20 @@ std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {
   return where;
 }
 
-namespace {
-std::vector<float> readTexture(const gl::Texture& t, glm::uvec3 size) {
-  std::vector<float> out(std::size_t(size.x) * size.y * size.z * 4);
-  glGetTextureImage(t.id(), 0, GL_RGBA, GL_FLOAT, GLsizei(out.size() * sizeof(float)), out.data());
-  return out;
-}
-
-}  // namespace
-
 BrickComparison compareBricks(const Octree& octree, const ReferenceBricks& cpu) {
   BrickComparison r;
   const BrickPool& pool = octree.bricks;
   const glm::uvec3 size = pool.texels();
-  const std::vector<float> gpu[4] = {
-      readTexture(pool.textures.albedo, size), readTexture(pool.textures.normal, size),
-      readTexture(pool.textures.emission, size), readTexture(pool.textures.opacity, size)};
-  const auto nodes = octree.downloadNodes();
-  const auto where = locateNodes(nodes);
+  const BrickTextureImage gpu[4] = {BrickTextureImage(pool.textures.albedo, size),
+                                    BrickTextureImage(pool.textures.normal, size),
+                                    BrickTextureImage(pool.textures.emission, size),
+                                    BrickTextureImage(pool.textures.opacity, size)};
   const int depth = octree.depth();
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    const int l = where[n].level;
-    if (l < 1 || (nodes[n].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) == 0) continue;
+  for (const IndexedNode& n : enumerateNodePoolIndexed(octree.downloadNodes(), depth)) {
+    const int l = n.node.level;
+    if ((n.node.flags & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) == 0) continue;
     const ReferenceBrickLevel& level = cpu.level(l);
-    const std::uint32_t k = shared::svoPackPosition(glm::uvec3(where[n].position));
+    const std::uint32_t k = n.node.position;
     const ReferenceBrick* expected[4] = {nullptr, nullptr, nullptr, nullptr};
     const std::unordered_map<std::uint32_t, ReferenceBrick>* maps[4] = {
         &level.albedo, &level.normal, &level.emission, &level.opacity};
@@ -99,21 +91,21 @@ BrickComparison compareBricks(const Octree& octree, const ReferenceBricks& cpu) 
       ++r.missing;
       continue;
     }
-    const glm::uvec3 origin = shared::svoUnpackBrick(nodes[n].brick) * 3u;
     for (int t = 0; t < 27; ++t) {
-      const glm::uvec3 at = origin + glm::uvec3(t % 3, (t / 3) % 3, t / 9);
-      const std::size_t i = ((std::size_t(at.z) * size.y + at.y) * size.x + at.x) * 4;
+      glm::vec4 got[4];
+      for (int a = 0; a < 4; ++a) got[a] = gpu[a].brickSample(n.brick, t);
       for (int a = 0; a < 4; ++a) {
         for (int c = 0; c < 4; ++c) {
+          const double g = double(got[a][c]);
           const double e = (*expected[a])[std::size_t(t)][c];
           // RGBA8 values differ by whole units; emission (half float) relative to its size.
-          const double err = a == 2 ? std::abs(gpu[a][i + c] - e) / std::max(1.0, std::abs(e))
-                                    : std::abs(gpu[a][i + c] - e);
+          const double err =
+              a == 2 ? std::abs(g - e) / std::max(1.0, std::abs(e)) : std::abs(g - e);
           r.maxErr[a] = std::max(r.maxErr[a], err);
           r.differing += err > (a == 2 ? 1e-3 : 0.5 / 255.0);
         }
       }
-      if (l < depth && std::abs(gpu[3][i] - gpu[3][i + 1]) > 8.0 / 255.0) ++r.anisotropic;
+      if (l < depth && std::abs(got[3].x - got[3].y) > 8.0f / 255.0f) ++r.anisotropic;
       ++r.compared;
     }
   }

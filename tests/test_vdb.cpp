@@ -1,6 +1,10 @@
-// OpenVDB export of the CPU reference octree: export, read back, compare, bad input.
+// OpenVDB export of the CPU reference octree: export, read back, compare, bad input; the
+// bound check of the reference leaves; the scene transform of svo export-vdb.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <stdexcept>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,14 +14,16 @@
 
 #include <catch2/catch.hpp>
 
+#include "VdbTestUtil.h"
 #include "octree/ReferenceBricks.h"
 #include "octree/ReferenceOctree.h"
 #include "report/OutputFiles.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
 #include "vdb/BoundCheck.h"
-#include "vdb/ReferenceFragments.h"
+#include "scene/SceneTransform.h"
 #include "shared/voxel_fragment.h"
+#include "vdb/ReferenceFragments.h"
 #include "vdb/VdbExport.h"
 #include "voxelize/Grid.h"
 #include "voxelize/ReferenceVoxelizer.h"
@@ -263,4 +269,94 @@ TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the reference leaves", "[cpu
       svo::checkLeafBounds(soup.positions, grid, svo::ReferenceOctree(fragments, kDepth), 1e-3);
   CHECK(stray.farLeaves == 1);
   CHECK(stray.missingInner == 0);
+}
+
+namespace {
+
+void checkReferenceBounds(const svo::Scene& scene, int depth, const char* name) {
+  const svo::Grid grid = svo::makeGrid(scene, depth);
+  const svo::TriangleSoup soup = svo::flatten(scene);
+  const svo::ReferenceOctree octree = svo::referenceOctree(scene, soup, grid);
+  const svo::BoundCheck check = svo::checkLeafBounds(soup.positions, grid, octree);
+  std::printf(
+      "[bounds reference %s %d^3] d <= 0.5: %zu voxels, %zu not leaves; %zu leaves, %zu "
+      "with d > sqrt(3)/2, max d %.4f\n",
+      name, 1 << depth, check.inner, check.missingInner, check.leaves, check.farLeaves,
+      check.maxLeafDistance);
+  INFO(name << " at " << (1 << depth) << "^3: inner " << check.inner << " missing "
+            << check.missingInner << " leaves " << check.leaves << " far " << check.farLeaves
+            << " max d " << check.maxLeafDistance);
+  CHECK(check.leaves == octree.leaves().size());
+  CHECK(check.inner > 0);
+  CHECK(check.missingInner == 0);
+  CHECK(check.farLeaves == 0);
+}
+
+}  // namespace
+
+TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the reference leaves of the test scenes",
+          "[cpu][vdb]") {
+  checkReferenceBounds(svo::loadDefaultScene(), 6, "cornell-box (default)");
+  checkReferenceBounds(svo::test::transformedTorus(), 6, "torus, scaled, rotated, translated");
+  if (const auto obj = svo::test::sharedScene("cornell-box/CornellBox-Original.obj")) {
+    checkReferenceBounds(*obj, 6, "CornellBox-Original.obj");
+  }
+  if (auto bunny = svo::test::sharedScene("bunny/stanford-bunny.obj")) {
+    checkReferenceBounds(*bunny, 6, "bunny");
+    svo::transformScene(*bunny, svo::test::obliqueTransform().matrix());
+    checkReferenceBounds(*bunny, 6, "bunny, scaled, rotated, translated");
+  }
+}
+
+TEST_CASE("Scene transform flags: parsed, applied to the whole scene, bad values rejected",
+          "[cpu][vdb]") {
+  // Scale 2, then 90 degrees about z, then (1, 0, 0): (1, 0, 0) -> (2, 0, 0) -> (0, 2, 0)
+  // -> (1, 2, 0).
+  const svo::SceneTransform t = svo::parseSceneTransform("2", "90,0,0,5", "1,0,0");
+  CHECK(t.scale == glm::vec3(2.0f));
+  CHECK(t.degrees == 90.0f);
+  const glm::vec3 p = glm::vec3(t.matrix() * glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+  CHECK(glm::length(p - glm::vec3(1.0f, 2.0f, 0.0f)) < 1e-5f);
+  CHECK(svo::parseSceneTransform("", "", "").identity());
+  CHECK(svo::parseSceneTransform("1,-2,3", "", "").scale == glm::vec3(1.0f, -2.0f, 3.0f));
+
+  // Every mesh vertex moves through the matrix; named voxel bounds follow the corners.
+  svo::Scene scene = svo::loadDefaultScene();
+  const svo::TriangleSoup before = svo::flatten(scene);
+  const svo::SceneTransform oblique = svo::test::obliqueTransform();
+  svo::transformScene(scene, oblique.matrix());
+  const svo::TriangleSoup after = svo::flatten(scene);
+  REQUIRE(after.positions.size() == before.positions.size());
+  float worst = 0.0f;
+  for (std::size_t i = 0; i < before.positions.size(); ++i) {
+    const glm::vec3 want = glm::vec3(oblique.matrix() * glm::vec4(before.positions[i], 1.0f));
+    worst = std::max(worst, glm::length(after.positions[i] - want));
+  }
+  CHECK(worst < 1e-5f);
+  REQUIRE(scene.voxels.bounds.has_value());
+  const svo::Bounds world = scene.worldBounds();
+  for (int a = 0; a < 3; ++a) {
+    CHECK(scene.voxels.bounds->min[a] <= world.min[a]);
+    CHECK(scene.voxels.bounds->max[a] >= world.max[a]);
+  }
+
+  const auto error = [](const std::string& s, const std::string& r, const std::string& tr) {
+    try {
+      (void)svo::parseSceneTransform(s, r, tr);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(error("0", "", ""), Catch::Contains("--scale 0") && Catch::Contains("none of them 0"));
+  CHECK_THAT(error("1,0,2", "", ""), Catch::Contains("--scale 1,0,2"));
+  CHECK_THAT(error("1,2", "", ""), Catch::Contains("--scale 1,2: 2 numbers"));
+  CHECK_THAT(error("big", "", ""), Catch::Contains("--scale big") && Catch::Contains("'big'"));
+  CHECK_THAT(error("nan", "", ""), Catch::Contains("not a finite number"));
+  CHECK_THAT(error("1,,2", "", ""), Catch::Contains("--scale 1,,2"));
+  CHECK_THAT(error("", "30,0,0,0", ""), Catch::Contains("--rotate 30,0,0,0: the axis is zero"));
+  CHECK_THAT(error("", "30,1", ""),
+             Catch::Contains("--rotate 30,1: 2 numbers") && Catch::Contains("DEG,AX,AY,AZ"));
+  CHECK_THAT(error("", "", "1,2"), Catch::Contains("--translate 1,2: 2 numbers"));
+  CHECK_THAT(error("", "", "1,2,3x"), Catch::Contains("--translate 1,2,3x"));
 }

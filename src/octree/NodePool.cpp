@@ -44,10 +44,10 @@ struct Pending {
 
 }  // namespace
 
-std::vector<NodeRecord> enumerateNodePool(const std::vector<shared::OctreeNode>& pool, int depth,
-                                          std::string* error, PoolCheck* check) {
+std::vector<IndexedNode> enumerateNodePoolIndexed(const std::vector<shared::OctreeNode>& pool,
+                                                  int depth, std::string* error, PoolCheck* check) {
   PoolCheck result;
-  std::vector<NodeRecord> nodes;
+  std::vector<IndexedNode> nodes;
   const auto problem = [&](const std::string& what) {
     if (result.problems++ == 0) result.error = what;
   };
@@ -74,7 +74,8 @@ std::vector<NodeRecord> enumerateNodePool(const std::vector<shared::OctreeNode>&
         const std::size_t index = std::size_t(t.tile) * 8 + c;
         const std::uint32_t word = pool[index].child;
         const std::uint32_t position = childOf(t.parentPosition, c);
-        nodes.push_back(NodeRecord{std::uint8_t(t.level), position, word & kFlagMask});
+        nodes.push_back(IndexedNode{NodeRecord{std::uint8_t(t.level), position, word & kFlagMask},
+                                    std::uint32_t(index), pool[index].brick});
         const auto where = [&] {
           return "node " + std::to_string(index) + " (tile " + std::to_string(t.tile) + " child " +
                  std::to_string(c) + ") at level " + std::to_string(t.level) + " " +
@@ -103,9 +104,20 @@ std::vector<NodeRecord> enumerateNodePool(const std::vector<shared::OctreeNode>&
     result.nodesReached = result.tilesReached * 8;
   }
 
-  std::sort(nodes.begin(), nodes.end(), nodeRecordLess);
+  std::sort(nodes.begin(), nodes.end(), [](const IndexedNode& a, const IndexedNode& b) {
+    return nodeRecordLess(a.node, b.node);
+  });
   if (error != nullptr) *error = result.error;
   if (check != nullptr) *check = std::move(result);
+  return nodes;
+}
+
+std::vector<NodeRecord> enumerateNodePool(const std::vector<shared::OctreeNode>& pool, int depth,
+                                          std::string* error, PoolCheck* check) {
+  const std::vector<IndexedNode> indexed = enumerateNodePoolIndexed(pool, depth, error, check);
+  std::vector<NodeRecord> nodes;
+  nodes.reserve(indexed.size());
+  for (const IndexedNode& n : indexed) nodes.push_back(n.node);
   return nodes;
 }
 

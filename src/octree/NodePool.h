@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,19 @@ struct PoolCheck {
 // is returned either way. `check`, when given, receives the counts.
 std::vector<NodeRecord> enumerateNodePool(const std::vector<shared::OctreeNode>& pool, int depth,
                                           std::string* error = nullptr, PoolCheck* check = nullptr);
+
+// A node of enumerateNodePoolIndexed: the record and where it sits in the pool.
+struct IndexedNode {
+  NodeRecord node;
+  std::uint32_t index = 0;  // tile * 8 + child
+  std::uint32_t brick = 0;  // the node's brick word as stored
+};
+
+// enumerateNodePool, keeping each node's index and brick word (to read its brick from the
+// brick pool). Same order, same problems.
+std::vector<IndexedNode> enumerateNodePoolIndexed(const std::vector<shared::OctreeNode>& pool,
+                                                  int depth, std::string* error = nullptr,
+                                                  PoolCheck* check = nullptr);
 
 // The counts alone (for the pool utilization report).
 PoolCheck checkNodePool(const std::vector<shared::OctreeNode>& pool, int depth);

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/MeshToVolume.h>
@@ -14,6 +16,27 @@ namespace svo {
 
 BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const Grid& grid,
                            const ReferenceOctree& octree, double tolerance) {
+  if (octree.depth() != grid.depth) {
+    throw std::invalid_argument("bound check: the octree's depth " +
+                                std::to_string(octree.depth()) + " is not the grid's " +
+                                std::to_string(grid.depth));
+  }
+  return checkLeafBounds(worldTriangles, grid, octree.occupied(octree.depth()), tolerance);
+}
+
+BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const Grid& grid,
+                           std::vector<std::uint32_t> leaves, double tolerance) {
+  std::sort(leaves.begin(), leaves.end());
+  leaves.erase(std::unique(leaves.begin(), leaves.end()), leaves.end());
+  const int r = grid.resolution();
+  for (std::uint32_t p : leaves) {
+    const glm::uvec3 v = shared::svoUnpackPosition(p);
+    if (v.x >= unsigned(r) || v.y >= unsigned(r) || v.z >= unsigned(r)) {
+      throw std::invalid_argument("bound check: leaf (" + std::to_string(v.x) + "," +
+                                  std::to_string(v.y) + "," + std::to_string(v.z) +
+                                  ") outside the " + std::to_string(r) + "^3 grid");
+    }
+  }
   static std::once_flag once;
   std::call_once(once, [] { openvdb::initialize(); });
   const double s = double(grid.voxelSize());
@@ -38,7 +61,6 @@ BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const G
   out.tolerance = tolerance;
   const double innerBound = 0.5 - tolerance;
   const double leafBound = std::sqrt(3.0) / 2.0 + tolerance;
-  const int r = grid.resolution();
   for (auto it = udf->cbeginValueOn(); it; ++it) {
     const openvdb::Coord c = it.getCoord();
     if (c.x() < 0 || c.y() < 0 || c.z() < 0 || c.x() >= r || c.y() >= r || c.z() >= r) continue;
@@ -46,11 +68,11 @@ BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const G
     ++out.inner;
     const std::uint32_t p =
         shared::svoPackPosition(glm::uvec3(unsigned(c.x()), unsigned(c.y()), unsigned(c.z())));
-    if (octree.findLeaf(p) == nullptr) ++out.missingInner;
+    if (!std::binary_search(leaves.begin(), leaves.end(), p)) ++out.missingInner;
   }
   const auto acc = udf->getConstAccessor();
-  for (const ReferenceOctree::LeafValue& leaf : octree.leaves()) {
-    const glm::uvec3 v = shared::svoUnpackPosition(leaf.position);
+  for (std::uint32_t p : leaves) {
+    const glm::uvec3 v = shared::svoUnpackPosition(p);
     const double d = double(acc.getValue(openvdb::Coord(int(v.x), int(v.y), int(v.z)))) / s;
     ++out.leaves;
     out.maxLeafDistance = std::max(out.maxLeafDistance, d);

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -24,8 +25,13 @@ struct BoundCheck {
   [[nodiscard]] bool ok() const { return missingInner == 0 && farLeaves == 0; }
 };
 
-// `worldTriangles`: three world-space vertices per triangle; the leaves of `octree` are the
-// voxels of `grid` (same depth).
+// `worldTriangles`: three world-space vertices per triangle; `leaves`: the packed positions of
+// the leaf voxels in `grid` (any order, e.g. gpuLeafPositions of a GPU octree). Throws
+// std::invalid_argument for a leaf outside the grid.
+BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const Grid& grid,
+                           std::vector<std::uint32_t> leaves, double tolerance = 1e-3);
+
+// The leaves of `octree` (of the same depth as `grid`).
 BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const Grid& grid,
                            const ReferenceOctree& octree, double tolerance = 1e-3);
 

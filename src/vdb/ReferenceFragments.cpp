@@ -24,4 +24,12 @@ std::vector<shared::VoxelFragment> referenceVoxelFragments(const Scene& scene,
   return out;
 }
 
+ReferenceOctree referenceOctree(const Scene& scene, const TriangleSoup& soup, const Grid& grid,
+                                std::size_t* fragments) {
+  const ReferenceResult ref =
+      voxelizeReference(toGridSpace(soup.positions, grid), grid.resolution(), {});
+  if (fragments != nullptr) *fragments = ref.fragments.size();
+  return ReferenceOctree(referenceVoxelFragments(scene, soup, ref), grid.depth);
+}
+
 }  // namespace svo

@@ -1,13 +1,16 @@
 // Voxel fragments from the CPU reference voxelizer, with attributes from each fragment's
 // triangle: the material's albedo (opacity 1) and emission, and the face normal. What the
-// dense reference export builds its octree from (textures are not sampled).
+// reference export builds its octree from (textures are not sampled).
 #pragma once
 
+#include <cstddef>
 #include <vector>
 
+#include "octree/ReferenceOctree.h"
 #include "scene/Scene.h"
 #include "scene/TriangleSoup.h"
 #include "shared/voxel_fragment.h"
+#include "voxelize/Grid.h"
 #include "voxelize/ReferenceVoxelizer.h"
 
 namespace svo {
@@ -15,5 +18,10 @@ namespace svo {
 std::vector<shared::VoxelFragment> referenceVoxelFragments(const Scene& scene,
                                                            const TriangleSoup& soup,
                                                            const ReferenceResult& reference);
+
+// The CPU reference octree of `soup` (flatten(scene)) in `grid`: the conservative reference
+// voxelization, then referenceVoxelFragments. `fragments`, when given, receives their count.
+ReferenceOctree referenceOctree(const Scene& scene, const TriangleSoup& soup, const Grid& grid,
+                                std::size_t* fragments = nullptr);
 
 }  // namespace svo

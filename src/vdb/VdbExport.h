@@ -1,4 +1,5 @@
-// OpenVDB export and compare of the CPU reference octree (issue 4). One set of grids per
+// OpenVDB export and compare of an octree (issue 4): the CPU reference or, through
+// src/vdb/GpuOctreeExport.h, the GPU build. One set of grids per
 // octree level: occupancy_L{l} (bool), and with bricks albedo_L{l}, opacity_L{l}, normal_L{l},
 // emission_L{l}. Index (i, j, k) of level l is voxel (i, j, k) of that level; the transform
 // puts index centres at world cell centres. See docs/vdb.md. No OpenVDB type appears here, so
@@ -31,9 +32,38 @@ class VdbError : public std::runtime_error {
 // The grid names of one level.
 std::string vdbGridName(const std::string& channel, int level);
 
-// Writes `level` (1..D, or 0 for every level) of `octree`, with the brick centre samples of
-// `bricks` when it is not null. Atomic: a temporary file in the same folder, then a rename;
-// on failure the temporary file is removed and OutputError naming `path` is thrown.
+// The brick centre samples of one node, as the brick pool stores them (premultiplied by
+// opacity; normal as (n * 0.5 + 0.5) * opacity).
+struct BrickCentre {
+  glm::vec4 albedo{0.0f};
+  glm::vec4 normal{0.0f};
+  glm::vec4 emission{0.0f};
+};
+
+// What an export writes, whatever built the octree: per level, the occupied cells and (when
+// `attributes`) their brick centre samples.
+struct OctreeLevels {
+  struct Level {
+    std::vector<std::uint32_t> occupied;  // packed cell positions of the level, sorted
+    std::vector<BrickCentre> centres;     // parallel to `occupied` when `attributes`
+  };
+  int depth = 0;
+  bool attributes = false;
+  std::string source;         // "reference" or "gpu", written as svo_source
+  std::vector<Level> levels;  // [0..depth]; element 0 (the root) is not written
+};
+
+// The levels of the CPU reference octree, with the centre samples of `bricks` when it is not
+// null. Throws std::invalid_argument when the bricks do not match the octree's depth.
+OctreeLevels referenceLevels(const ReferenceOctree& octree, const ReferenceBricks* bricks);
+
+// Writes `level` (1..D, or 0 for every level) of `levels`. Atomic: a temporary file in the
+// same folder, then a rename; on failure the temporary file is removed and OutputError naming
+// `path` is thrown (also for a level out of range or inconsistent input).
+void writeVdb(const std::filesystem::path& path, const OctreeLevels& levels, const Grid& grid,
+              int level, const std::string& provenance);
+
+// writeVdb of referenceLevels(octree, bricks).
 void writeVdb(const std::filesystem::path& path, const ReferenceOctree& octree,
               const ReferenceBricks* bricks, const Grid& grid, int level,
               const std::string& provenance);

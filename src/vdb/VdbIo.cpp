@@ -3,11 +3,13 @@
 #include <cstdio>
 #include <mutex>
 #include <sstream>
+#include <stdexcept>
 #include <system_error>
 #include <unistd.h>
 
 #include <openvdb/openvdb.h>
 
+#include "octree/BrickReadback.h"
 #include "report/OutputFiles.h"
 #include "shared/voxel_fragment.h"
 #include "vdb/VdbExport.h"
@@ -20,8 +22,6 @@ void initOpenVdb() {
   static std::once_flag once;
   std::call_once(once, [] { openvdb::initialize(); });
 }
-
-constexpr std::size_t kCentre = 13;  // sample (1, 1, 1) of a 3^3 brick, x fastest
 
 openvdb::math::Transform::Ptr levelTransform(const Grid& grid, int level) {
   const double voxelSize = double(grid.extent) / double(1 << level);
@@ -50,18 +50,18 @@ glm::vec3 fromVdb(const openvdb::Vec3s& v) {
   return glm::vec3(v.x(), v.y(), v.z());
 }
 
-void addLevel(openvdb::GridPtrVec& grids, const ReferenceOctree& octree,
-              const ReferenceBricks* bricks, const Grid& grid, int level) {
+void addLevel(openvdb::GridPtrVec& grids, const OctreeLevels::Level& cells, bool attributes,
+              const Grid& grid, int level) {
   const double voxelSize = double(grid.extent) / double(1 << level);
   const auto t = levelTransform(grid, level);
   auto occ = makeGrid<openvdb::BoolGrid>(vdbGridName("occupancy", level), t, level, voxelSize);
   auto occAcc = occ->getAccessor();
-  for (std::uint32_t p : octree.occupied(level)) {
+  for (std::uint32_t p : cells.occupied) {
     const glm::uvec3 c = shared::svoUnpackPosition(p);
     occAcc.setValueOn(openvdb::Coord(int(c.x), int(c.y), int(c.z)), true);
   }
   grids.push_back(occ);
-  if (bricks == nullptr) return;
+  if (!attributes) return;
 
   auto albedo = makeGrid<openvdb::Vec3SGrid>(vdbGridName("albedo", level), t, level, voxelSize);
   auto opacity = makeGrid<openvdb::FloatGrid>(vdbGridName("opacity", level), t, level, voxelSize);
@@ -73,26 +73,18 @@ void addLevel(openvdb::GridPtrVec& grids, const ReferenceOctree& octree,
   auto oAcc = opacity->getAccessor();
   auto nAcc = normal->getAccessor();
   auto eAcc = emission->getAccessor();
-  const ReferenceBrickLevel& bl = bricks->level(level);
   const auto unpremultiply = [](const glm::vec4& s) {
     return s.w > 0.0f ? glm::vec3(s) / s.w : glm::vec3(0.0f);
   };
-  for (std::uint32_t p : octree.occupied(level)) {
-    const glm::uvec3 c = shared::svoUnpackPosition(p);
+  for (std::size_t i = 0; i < cells.occupied.size(); ++i) {
+    const glm::uvec3 c = shared::svoUnpackPosition(cells.occupied[i]);
     const openvdb::Coord xyz(int(c.x), int(c.y), int(c.z));
-    if (auto it = bl.albedo.find(p); it != bl.albedo.end()) {
-      const glm::vec4 s = it->second[kCentre];
-      aAcc.setValueOn(xyz, toVdb(unpremultiply(s)));
-      oAcc.setValueOn(xyz, s.w);
-    }
-    if (auto it = bl.normal.find(p); it != bl.normal.end()) {
-      const glm::vec4 s = it->second[kCentre];
-      const glm::vec3 n = s.w > 0.0f ? unpremultiply(s) * 2.0f - 1.0f : glm::vec3(0.0f);
-      nAcc.setValueOn(xyz, toVdb(n));
-    }
-    if (auto it = bl.emission.find(p); it != bl.emission.end()) {
-      eAcc.setValueOn(xyz, toVdb(unpremultiply(it->second[kCentre])));
-    }
+    const BrickCentre& b = cells.centres[i];
+    aAcc.setValueOn(xyz, toVdb(unpremultiply(b.albedo)));
+    oAcc.setValueOn(xyz, b.albedo.w);
+    const glm::vec3 n = b.normal.w > 0.0f ? unpremultiply(b.normal) * 2.0f - 1.0f : glm::vec3(0.0f);
+    nAcc.setValueOn(xyz, toVdb(n));
+    eAcc.setValueOn(xyz, toVdb(unpremultiply(b.emission)));
   }
   grids.push_back(albedo);
   grids.push_back(opacity);
@@ -116,29 +108,84 @@ std::uint64_t vdbKey(int i, int j, int k) {
   return u(i) | (u(j) << 21) | (u(k) << 42);
 }
 
+OctreeLevels referenceLevels(const ReferenceOctree& octree, const ReferenceBricks* bricks) {
+  const int depth = octree.depth();
+  if (bricks != nullptr && bricks->depth() != depth) {
+    throw std::invalid_argument("the reference bricks (depth " + std::to_string(bricks->depth()) +
+                                ") do not match the octree (depth " + std::to_string(depth) + ")");
+  }
+  OctreeLevels out;
+  out.depth = depth;
+  out.attributes = bricks != nullptr;
+  out.source = "reference";
+  out.levels.resize(std::size_t(depth) + 1);
+  for (int l = 1; l <= depth; ++l) {
+    OctreeLevels::Level& level = out.levels[std::size_t(l)];
+    level.occupied = octree.occupied(l);
+    if (bricks == nullptr) continue;
+    const ReferenceBrickLevel& bl = bricks->level(l);
+    const auto centre = [](const std::unordered_map<std::uint32_t, ReferenceBrick>& m,
+                           std::uint32_t p) {
+      const auto it = m.find(p);
+      return it == m.end() ? glm::vec4(0.0f) : it->second[std::size_t(kBrickCentreSample)];
+    };
+    level.centres.reserve(level.occupied.size());
+    for (std::uint32_t p : level.occupied) {
+      level.centres.push_back(
+          BrickCentre{centre(bl.albedo, p), centre(bl.normal, p), centre(bl.emission, p)});
+    }
+  }
+  return out;
+}
+
 void writeVdb(const std::filesystem::path& path, const ReferenceOctree& octree,
               const ReferenceBricks* bricks, const Grid& grid, int level,
               const std::string& provenance) {
-  const int depth = octree.depth();
+  OctreeLevels levels;
+  try {
+    levels = referenceLevels(octree, bricks);
+  } catch (const std::invalid_argument& e) {
+    throw OutputError(path.string() + ": " + e.what());
+  }
+  writeVdb(path, levels, grid, level, provenance);
+}
+
+void writeVdb(const std::filesystem::path& path, const OctreeLevels& input, const Grid& grid,
+              int level, const std::string& provenance) {
+  const int depth = input.depth;
   if (level < 0 || level > depth) {
     throw OutputError(path.string() + ": level " + std::to_string(level) + " not in 0.." +
                       std::to_string(depth));
   }
-  if (bricks != nullptr && bricks->depth() != depth) {
-    throw OutputError(path.string() + ": the bricks do not match the octree depth");
+  if (input.levels.size() != std::size_t(depth) + 1) {
+    throw OutputError(path.string() + ": " + std::to_string(input.levels.size()) +
+                      " levels given for depth " + std::to_string(depth));
+  }
+  if (grid.depth != depth) {
+    throw OutputError(path.string() + ": the grid's depth " + std::to_string(grid.depth) +
+                      " is not the octree's " + std::to_string(depth));
+  }
+  for (int l = 1; l <= depth; ++l) {
+    const OctreeLevels::Level& lv = input.levels[std::size_t(l)];
+    if (input.attributes && lv.centres.size() != lv.occupied.size()) {
+      throw OutputError(path.string() + ": level " + std::to_string(l) + " has " +
+                        std::to_string(lv.occupied.size()) + " cells but " +
+                        std::to_string(lv.centres.size()) + " brick samples");
+    }
   }
   initOpenVdb();
   openvdb::GridPtrVec grids;
   std::string levels;
   for (int l = (level == 0 ? 1 : level); l <= (level == 0 ? depth : level); ++l) {
-    addLevel(grids, octree, bricks, grid, l);
+    addLevel(grids, input.levels[std::size_t(l)], input.attributes, grid, l);
     levels += (levels.empty() ? "" : ",") + std::to_string(l);
   }
   openvdb::MetaMap meta;
   meta.insertMeta("svo_depth", openvdb::Int32Metadata(depth));
   meta.insertMeta("svo_level", openvdb::Int32Metadata(level));
   meta.insertMeta("svo_levels", openvdb::StringMetadata(levels));
-  meta.insertMeta("svo_attributes", openvdb::BoolMetadata(bricks != nullptr));
+  meta.insertMeta("svo_attributes", openvdb::BoolMetadata(input.attributes));
+  meta.insertMeta("svo_source", openvdb::StringMetadata(input.source));
   meta.insertMeta("svo_scene_origin", openvdb::Vec3DMetadata(openvdb::Vec3d(
                                           grid.origin.x, grid.origin.y, grid.origin.z)));
   meta.insertMeta("svo_scene_extent", openvdb::DoubleMetadata(double(grid.extent)));

@@ -1,0 +1,25 @@
+// The GPU octree as export input: downloads the node pool and the brick textures of a built
+// octree and turns them into the same per-level cells and brick centre samples that
+// referenceLevels() makes of the CPU reference, so that both go through writeVdb. Needs the GL
+// context the octree was built in.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "octree/Octree.h"
+#include "vdb/VdbExport.h"
+
+namespace svo {
+
+// The occupied nodes of every level (subdivided nodes above the leaf level, leaves at it),
+// found by walking the node pool from tile 0 (enumerateNodePoolIndexed), and when `attributes`
+// the centre sample of each one's brick in the albedo, normal and emission textures. Throws
+// VdbError naming the problem when the pool is corrupt, a brick lies outside the brick pool,
+// or `attributes` is asked of an octree without bricks.
+OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes);
+
+// The packed positions of the GPU octree's leaves (sorted), for checkLeafBounds.
+std::vector<std::uint32_t> gpuLeafPositions(const Octree& octree);
+
+}  // namespace svo

@@ -1,0 +1,194 @@
+// OpenVDB export of the GPU octree: the file read back against the export of the CPU
+// reference, level by level; the OpenVDB bound check on the GPU leaves; bad input.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include "GlTestContext.h"
+#include "OctreeTestUtil.h"
+#include "VdbTestUtil.h"
+#include "octree/OctreePipeline.h"
+#include "octree/ReferenceBricks.h"
+#include "octree/ReferenceOctree.h"
+#include "scene/SceneLoader.h"
+#include "scene/TriangleSoup.h"
+#include "vdb/BoundCheck.h"
+#include "vdb/GpuOctreeExport.h"
+#include "vdb/ReferenceFragments.h"
+#include "vdb/VdbExport.h"
+
+using namespace svo;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() / ("svo-vdb-gpu-test-" + std::to_string(::getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+SparseVoxels buildPipeline(const Scene& scene, const TriangleSoup& soup, const Grid& grid) {
+  static OctreePipeline pipeline(test::shaderLibrary());
+  Profiler profiler(test::glContext().info().timerQueries);
+  const GpuGeometry geometry(scene, soup);
+  return pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
+}
+
+// The GPU leaves of `scene` at `depth` against OpenVDB's distances: both bounds hold.
+void checkGpuBounds(const Scene& scene, int depth, const char* name) {
+  const Grid grid = makeGrid(scene, depth);
+  const TriangleSoup soup = flatten(scene);
+  const test::Built b = test::buildOnGpu(scene, depth);
+  const std::vector<std::uint32_t> leaves = gpuLeafPositions(b.octree);
+  const BoundCheck check = checkLeafBounds(soup.positions, grid, leaves);
+  std::printf(
+      "[bounds gpu %s %d^3] d <= 0.5: %zu voxels, %zu not leaves; %zu leaves, %zu with "
+      "d > sqrt(3)/2, max d %.4f\n",
+      name, 1 << depth, check.inner, check.missingInner, check.leaves, check.farLeaves,
+      check.maxLeafDistance);
+  INFO(name << " at " << (1 << depth) << "^3: inner " << check.inner << " missing "
+            << check.missingInner << " leaves " << check.leaves << " far " << check.farLeaves
+            << " max d " << check.maxLeafDistance);
+  CHECK(check.leaves == leaves.size());
+  CHECK(check.leaves == b.octree.occupied.back());
+  CHECK(check.inner > 0);
+  CHECK(check.missingInner == 0);
+  CHECK(check.farLeaves == 0);
+  // The same check fails once leaves are missing: every fourth GPU leaf dropped.
+  std::vector<std::uint32_t> holed;
+  for (std::size_t i = 0; i < leaves.size(); ++i) {
+    if (i % 4 != 0) holed.push_back(leaves[i]);
+  }
+  CHECK(checkLeafBounds(soup.positions, grid, holed).missingInner > 0);
+}
+
+}  // namespace
+
+TEST_CASE("GPU octree export equals the reference export on every level: Cornell box 64^3",
+          "[gl][vdb]") {
+  constexpr int kDepth = 6;
+  const TempDir tmp;
+  const Scene scene = loadDefaultScene();
+  const Grid grid = makeGrid(scene, kDepth);
+  const TriangleSoup soup = flatten(scene);
+
+  const SparseVoxels voxels = buildPipeline(scene, soup, grid);
+  const OctreeLevels gpuLevels = gpuOctreeLevels(voxels.octree, true);
+  writeVdb(tmp.path / "gpu.vdb", gpuLevels, grid, 0, "svo test gpu");
+  const ReferenceOctree octree = referenceOctree(scene, soup, grid);
+  const ReferenceBricks bricks(octree);
+  writeVdb(tmp.path / "reference.vdb", octree, &bricks, grid, 0, "svo test reference");
+
+  const VdbFile gpu = readVdb(tmp.path / "gpu.vdb");
+  const VdbFile ref = readVdb(tmp.path / "reference.vdb");
+  CHECK(gpu.metadata.at("svo_source") == "gpu");
+  CHECK(ref.metadata.at("svo_source") == "reference");
+  const std::vector<VdbComparison> rows = compareVdb(gpu, ref);
+  REQUIRE(rows.size() == std::size_t(kDepth));
+  // Tolerances per channel (albedo, opacity, normal, emission): the largest component
+  // difference of the exported values, i.e. un-premultiplied (rgb / a) brick centre samples.
+  // Both sides round to the pool's formats after every step, and a sum landing on a rounding
+  // tie may round one unit apart (see test_mipmap_gpu.cpp). Measured on this scene at 64^3
+  // (llvmpipe): albedo 0, opacity 0, normal 0.0213 (level 4), emission 0.0078.
+  // - opacity is stored as is: one RGBA8 unit, 1/255;
+  // - albedo is rgb / a: one unit of rgb becomes 1/(255 a); 4/255 allows it down to a = 1/4;
+  // - normal is (rgb / a) * 2 - 1: twice that, 8/255 (the measured 0.0213 is one unit at
+  //   a = 94/255);
+  // - emission is RGBA16F, 11 significant bits: radiance up to 17 (the light) is held to
+  //   2^-7 .. 2^-6, so one step of the largest value is 1/64 (measured: half of it).
+  const double tolerance[4] = {4.0 / 255.0, 1.0 / 255.0 + 1e-6, 8.0 / 255.0, 1.0 / 64.0};
+  for (const VdbComparison& c : rows) {
+    std::printf(
+        "[vdb gpu vs reference cornell-box %d^3] level %d: %zu voxels, IoU %.6f; max "
+        "error albedo %.5f opacity %.5f normal %.5f emission %.5f (mean %.2g %.2g %.2g "
+        "%.2g)\n",
+        1 << kDepth, c.level, c.both, c.iou, c.channels[0].max, c.channels[1].max,
+        c.channels[2].max, c.channels[3].max, c.channels[0].mean, c.channels[1].mean,
+        c.channels[2].mean, c.channels[3].mean);
+    INFO("level " << c.level);
+    CHECK(c.iou == 1.0);
+    CHECK(c.onlyA == 0);
+    CHECK(c.onlyB == 0);
+    CHECK(c.both == octree.occupiedCount(c.level));
+    REQUIRE(c.attributes);
+    for (std::size_t i = 0; i < 4; ++i) {
+      INFO(kVdbChannels[i]);
+      CHECK(c.channels[i].max <= tolerance[i]);
+    }
+  }
+}
+
+TEST_CASE("GPU octree export: occupancy only, one level, bad input", "[gl][vdb]") {
+  constexpr int kDepth = 5;
+  const TempDir tmp;
+  const Scene scene = loadDefaultScene();
+  const Grid grid = makeGrid(scene, kDepth);
+  const TriangleSoup soup = flatten(scene);
+  test::Built b = test::buildOnGpu(scene, kDepth);  // node pool only, no bricks yet
+  const ReferenceOctree octree(b.fragments, kDepth);
+
+  const OctreeLevels levels = gpuOctreeLevels(b.octree, false);
+  CHECK_FALSE(levels.attributes);
+  for (int l = 1; l <= kDepth; ++l)
+    CHECK(levels.levels[std::size_t(l)].occupied == octree.occupied(l));
+  writeVdb(tmp.path / "l3.vdb", levels, grid, 3, "svo test");
+  const VdbFile l3 = readVdb(tmp.path / "l3.vdb");
+  REQUIRE(l3.levels.size() == 1);
+  CHECK(l3.levels[0].level == 3);
+  CHECK_FALSE(l3.levels[0].hasAttributes);
+  CHECK(l3.levels[0].voxels.size() == octree.occupiedCount(3));
+
+  // Bricks asked of an octree that has none.
+  CHECK_THROWS_AS(gpuOctreeLevels(b.octree, true), VdbError);
+  CHECK_THROWS_WITH(gpuOctreeLevels(b.octree, true), Catch::Contains("no bricks"));
+  // A grid of another depth, and a level out of range: errors naming the file, no file.
+  CHECK_THROWS_WITH(writeVdb(tmp.path / "d6.vdb", levels, makeGrid(scene, 6), 0, "x"),
+                    Catch::Contains("d6.vdb") && Catch::Contains("depth"));
+  CHECK_THROWS_WITH(writeVdb(tmp.path / "l9.vdb", levels, grid, 9, "x"),
+                    Catch::Contains("l9.vdb") && Catch::Contains("level 9"));
+  CHECK_FALSE(fs::exists(tmp.path / "d6.vdb"));
+  CHECK_FALSE(fs::exists(tmp.path / "l9.vdb"));
+
+  // A corrupt node pool (a child tile out of range): an error naming the node, no crash.
+  std::vector<shared::OctreeNode> nodes = b.octree.downloadNodes();
+  for (shared::OctreeNode& n : nodes) {
+    if ((n.child & SVO_NODE_SUBDIVIDE) != 0u) {
+      n.child = SVO_NODE_SUBDIVIDE | (b.octree.tileCapacity + 5u);
+      break;
+    }
+  }
+  glNamedBufferSubData(b.octree.nodePool.id(), 0, GLsizeiptr(nodes.size() * sizeof(nodes[0])),
+                       nodes.data());
+  CHECK_THROWS_WITH(gpuOctreeLevels(b.octree, false),
+                    Catch::Contains("corrupt") && Catch::Contains("out of range"));
+}
+
+TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the GPU leaves", "[gl][vdb]") {
+  checkGpuBounds(loadDefaultScene(), 6, "cornell-box (default)");
+  checkGpuBounds(test::transformedTorus(), 6, "torus, scaled, rotated, translated");
+  if (const auto obj = test::sharedScene("cornell-box/CornellBox-Original.obj")) {
+    checkGpuBounds(*obj, 6, "CornellBox-Original.obj");
+  }
+  if (auto bunny = test::sharedScene("bunny/stanford-bunny.obj")) {
+    checkGpuBounds(*bunny, 6, "bunny");
+    transformScene(*bunny, test::obliqueTransform().matrix());
+    checkGpuBounds(*bunny, 6, "bunny, scaled, rotated, translated");
+  }
+}
