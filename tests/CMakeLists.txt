@@ -11,11 +11,21 @@ target_compile_definitions(svo_tests PRIVATE
 svo_set_warnings(svo_tests)
 
 # One ctest entry per Catch2 test case, labelled by the tag that says what it needs:
-# [cpu] needs no GL, [gl] needs an OpenGL 4.5 context (llvmpipe is enough).
-catch_discover_tests(svo_tests TEST_SPEC "[cpu]" TEST_PREFIX "cpu: "
+# [cpu] needs no GL, [gl] needs an OpenGL 4.5 context (llvmpipe is enough). The [vdb] cases
+# also get the label vdb (ctest -L vdb runs every OpenVDB test, the CLI ones included): the
+# discovery takes one label only, so a file run after it adds the second.
+catch_discover_tests(svo_tests TEST_SPEC "[cpu]~[vdb]" TEST_PREFIX "cpu: "
   PROPERTIES LABELS cpu TIMEOUT 600)
-catch_discover_tests(svo_tests TEST_SPEC "[gl]" TEST_PREFIX "gl: "
+catch_discover_tests(svo_tests TEST_SPEC "[cpu][vdb]" TEST_PREFIX "cpu: "
+  TEST_LIST svo_cpu_vdb_tests PROPERTIES LABELS cpu TIMEOUT 600)
+catch_discover_tests(svo_tests TEST_SPEC "[gl]~[vdb]" TEST_PREFIX "gl: "
   PROPERTIES LABELS gl TIMEOUT 900)
+catch_discover_tests(svo_tests TEST_SPEC "[gl][vdb]" TEST_PREFIX "gl: "
+  TEST_LIST svo_gl_vdb_tests PROPERTIES LABELS gl TIMEOUT 900)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/svo_vdb_labels.cmake
+  "if(svo_cpu_vdb_tests)\n  set_tests_properties(\${svo_cpu_vdb_tests} PROPERTIES LABELS \"cpu;vdb\")\nendif()\n"
+  "if(svo_gl_vdb_tests)\n  set_tests_properties(\${svo_gl_vdb_tests} PROPERTIES LABELS \"gl;vdb\")\nendif()\n")
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/svo_vdb_labels.cmake)
 
 # The windowed (GLFW) context needs an X server: run it under Xvfb in its own process.
 find_program(XVFB_RUN xvfb-run)
@@ -56,13 +66,68 @@ svo_cli_test("bench-octree runs" "gl;cli" ok "dynamic update vs full rebuild" --
 svo_cli_test("bench-voxelize runs" "gl;cli" ok "gpu frag/s" --
   $<TARGET_FILE:svo> bench-voxelize --depths 4 --repeat 1)
 svo_cli_test("export-vdb writes the default scene" "cpu;cli;vdb" ok "wrote .*default5[.]vdb" --
-  $<TARGET_FILE:svo> export-vdb -d 5 --check-bounds -o ${SVO_CLI_OUT}/default5.vdb)
+  $<TARGET_FILE:svo> export-vdb -d 5 --source reference --check-bounds -o ${SVO_CLI_OUT}/default5.vdb)
 svo_cli_test("compare-vdb of a file with itself" "cpu;cli;vdb" ok "IoU" --
   $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${SVO_CLI_OUT}/default5.vdb
   --max-iou-loss 0 --max-error 0)
 svo_cli_test("compare-vdb of a missing file is an error" "cpu;cli;vdb" fail
   "no-such[.]vdb: no such VDB file" --
   $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${SVO_CLI_OUT}/no-such.vdb)
+svo_cli_test("compare-vdb of a file that is not VDB is an error" "cpu;cli;vdb" fail
+  "CMakeLists[.]txt: not a VDB file" --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 set_tests_properties("cli: compare-vdb of a file with itself"
-  "cli: compare-vdb of a missing file is an error" PROPERTIES
+  "cli: compare-vdb of a missing file is an error"
+  "cli: compare-vdb of a file that is not VDB is an error" PROPERTIES
   DEPENDS "cli: export-vdb writes the default scene")
+
+# The GPU octree exported with the reference in one run; compare-vdb passes on the pair within
+# the largest tolerance of tests/test_vdb_gpu.cpp (normal: 8/255 = 0.0314) and fails (exit 3)
+# on a different scene or depth.
+svo_cli_test("export-vdb --source gpu writes the GPU octree and the reference" "gl;cli;vdb" ok
+  "wrote .*ref5[.]vdb [(]reference" --
+  $<TARGET_FILE:svo> export-vdb -d 5 --source gpu --check-bounds -o ${SVO_CLI_OUT}/gpu5.vdb
+  --reference-out ${SVO_CLI_OUT}/ref5.vdb)
+svo_cli_test("export-vdb of a rotated, scaled, moved scene, occupancy only" "gl;cli;vdb" ok
+  "transform +scale [(]1, 0[.]8, 1[.]2[)], rotate 30 degrees about [(]1, 1, 0[)]" --
+  $<TARGET_FILE:svo> export-vdb -d 5 --check-bounds --no-attributes --scale 1,0.8,1.2 --rotate 30,1,1,0
+  --translate=-0.2,0.1,0 -o ${SVO_CLI_OUT}/rotated5.vdb)
+svo_cli_test("compare-vdb: GPU export against the reference passes" "gl;cli;vdb" ok "IoU" --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/gpu5.vdb ${SVO_CLI_OUT}/ref5.vdb
+  --max-iou-loss 0 --max-error 0.0314)
+svo_cli_test("compare-vdb: a different scene fails with exit 3" "gl;cli;vdb" fail
+  "tolerance was exceeded" --status 3 --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/gpu5.vdb ${SVO_CLI_OUT}/rotated5.vdb
+  --max-iou-loss 0 --max-error 0.0314)
+svo_cli_test("compare-vdb: a different depth fails with exit 3" "gl;cli;vdb" fail
+  "tolerance was exceeded" --status 3 --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/gpu5.vdb ${SVO_CLI_OUT}/default6.vdb
+  --max-error 0.0314)
+svo_cli_test("export-vdb at depth 6" "gl;cli;vdb" ok "wrote .*default6[.]vdb [(]gpu" --
+  $<TARGET_FILE:svo> export-vdb -d 6 -o ${SVO_CLI_OUT}/default6.vdb)
+set_tests_properties("cli: compare-vdb: GPU export against the reference passes"
+  "cli: compare-vdb: a different scene fails with exit 3" PROPERTIES
+  DEPENDS "cli: export-vdb --source gpu writes the GPU octree and the reference;cli: export-vdb of a rotated, scaled, moved scene, occupancy only")
+set_tests_properties("cli: compare-vdb: a different depth fails with exit 3" PROPERTIES
+  DEPENDS "cli: export-vdb --source gpu writes the GPU octree and the reference;cli: export-vdb at depth 6")
+
+# Bad values: clear errors naming the flag, exit 1, no file.
+svo_cli_test("export-vdb --scale 0 is rejected" "cpu;cli;vdb" fail "--scale 0: a scale of 0"
+  --absent ${SVO_CLI_OUT}/bad-scale.vdb --status 1 --
+  $<TARGET_FILE:svo> export-vdb --scale 0 -o ${SVO_CLI_OUT}/bad-scale.vdb)
+svo_cli_test("export-vdb --rotate with a zero axis is rejected" "cpu;cli;vdb" fail
+  "--rotate 30,0,0,0: the axis is zero" --absent ${SVO_CLI_OUT}/bad-rotate.vdb --status 1 --
+  $<TARGET_FILE:svo> export-vdb --rotate 30,0,0,0 -o ${SVO_CLI_OUT}/bad-rotate.vdb)
+svo_cli_test("export-vdb --translate with two numbers is rejected" "cpu;cli;vdb" fail
+  "--translate 1,2: 2 numbers. expected X,Y,Z" --absent ${SVO_CLI_OUT}/bad-translate.vdb --
+  $<TARGET_FILE:svo> export-vdb --translate 1,2 -o ${SVO_CLI_OUT}/bad-translate.vdb)
+svo_cli_test("export-vdb --source of an unknown kind is rejected" "cpu;cli;vdb" fail
+  "--source.*cpu" --absent ${SVO_CLI_OUT}/bad-source.vdb --
+  $<TARGET_FILE:svo> export-vdb --source cpu -o ${SVO_CLI_OUT}/bad-source.vdb)
+svo_cli_test("export-vdb --reference-out needs the GPU source" "cpu;cli;vdb" fail
+  "--reference-out .*only with --source gpu" --absent ${SVO_CLI_OUT}/bad-ref.vdb --
+  $<TARGET_FILE:svo> export-vdb --source reference -o ${SVO_CLI_OUT}/a.vdb
+  --reference-out ${SVO_CLI_OUT}/bad-ref.vdb)
+svo_cli_test("export-vdb to an unwritable path is an error" "gl;cli;vdb" fail
+  "/proc/svo-cannot-write/x[.]vdb: cannot write" --absent /proc/svo-cannot-write/x.vdb --
+  $<TARGET_FILE:svo> export-vdb -d 4 -o /proc/svo-cannot-write/x.vdb)

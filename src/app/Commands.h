@@ -47,13 +47,21 @@ struct BenchOctreeArgs {
 };
 int runBenchOctree(const BenchOctreeArgs& args);
 
+enum class VdbSource { Gpu, Reference };
+
 struct ExportVdbArgs {
   std::string scene;  // empty: the embedded default scene
   int depth = 0;      // 0: the scene's voxel depth
   int level = 0;      // 1..depth, or 0 for every level
-  std::string output = "out/reference.vdb";
-  std::string provenance;    // "svo <version> <command line>"
-  bool checkBounds = false;  // also check the leaves against OpenVDB's mesh-to-volume
+  VdbSource source = VdbSource::Gpu;
+  std::string output = "out/octree.vdb";
+  std::string referenceOutput;  // with the GPU source: also write the CPU reference here
+  std::string provenance;       // "svo <version> <command line>"
+  bool checkBounds = false;     // also check the leaves against OpenVDB's mesh-to-volume
+  bool attributes = true;       // false: occupancy grids only (no bricks, no brick download)
+  // The whole scene's transform (parseSceneTransform); empty: none.
+  std::string scale, rotate, translate;
+  bool debug = false;  // debug GL context
 };
 int runExportVdb(const ExportVdbArgs& args);
 

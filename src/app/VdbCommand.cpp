@@ -1,17 +1,25 @@
-// `svo export-vdb` (the CPU reference octree of a scene as .vdb) and `svo compare-vdb`.
+// `svo export-vdb` (the GPU octree or the CPU reference octree of a scene as .vdb) and
+// `svo compare-vdb`.
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
 #include "app/SceneSetup.h"
+#include "gl/Context.h"
+#include "gl/ShaderLoader.h"
+#include "octree/OctreePipeline.h"
 #include "octree/ReferenceBricks.h"
 #include "octree/ReferenceOctree.h"
 #include "report/OutputFiles.h"
+#include "report/Profiler.h"
+#include "scene/SceneTransform.h"
 #include "scene/TriangleSoup.h"
 #include "vdb/BoundCheck.h"
+#include "vdb/GpuOctreeExport.h"
 #include "vdb/ReferenceFragments.h"
 #include "vdb/VdbExport.h"
 #include "voxelize/Grid.h"
@@ -24,51 +32,129 @@ double msSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Prints the check's line; false when a bound is violated.
+bool reportBounds(const char* source, const BoundCheck& check, double ms) {
+  std::printf(
+      "bound check      %s: d <= 0.5: %zu voxels, %zu not leaves; d > sqrt(3)/2: %zu of %zu "
+      "leaves; max leaf d %.4f (tolerance %.g voxels, %.1f ms, OpenVDB "
+      "meshToUnsignedDistanceField)\n",
+      source, check.inner, check.missingInner, check.farLeaves, check.leaves, check.maxLeafDistance,
+      check.tolerance, ms);
+  if (!check.ok()) {
+    std::fprintf(stderr, "svo: error: the %s leaves violate the distance bounds\n", source);
+  }
+  return check.ok();
+}
+
+void reportWritten(const std::string& path, const char* source, int level) {
+  std::printf("wrote %s (%s, %.2f MiB, %s)\n", path.c_str(), source,
+              double(std::filesystem::file_size(path)) / 1048576.0,
+              level == 0 ? "every level" : ("level " + std::to_string(level)).c_str());
+}
+
 }  // namespace
 
 int runExportVdb(const ExportVdbArgs& args) {
+  const SceneTransform transform = parseSceneTransform(args.scale, args.rotate, args.translate);
+  const bool gpu = args.source == VdbSource::Gpu;
+  if (!gpu && !args.referenceOutput.empty()) {
+    std::fprintf(stderr,
+                 "svo: error: --reference-out %s: only with --source gpu (--source reference "
+                 "writes the reference to -o already)\n",
+                 args.referenceOutput.c_str());
+    return 1;
+  }
+  if (!args.referenceOutput.empty() && std::filesystem::weakly_canonical(args.referenceOutput) ==
+                                           std::filesystem::weakly_canonical(args.output)) {
+    std::fprintf(stderr, "svo: error: --reference-out %s is the same file as -o %s\n",
+                 args.referenceOutput.c_str(), args.output.c_str());
+    return 1;
+  }
   const auto t0 = std::chrono::steady_clock::now();
-  const Scene scene = loadSceneOrDefault(args.scene);
+  Scene scene = loadSceneOrDefault(args.scene);
   const int depth = args.depth > 0 ? args.depth : scene.voxels.depth;
   if (args.level < 0 || args.level > depth) {
     std::fprintf(stderr, "svo: error: --level %d not in 0..%d (0: every level)\n", args.level,
                  depth);
     return 1;
   }
+  if (!transform.identity()) {
+    transformScene(scene, transform.matrix());
+    std::printf(
+        "transform        scale (%g, %g, %g), rotate %g degrees about (%g, %g, %g), "
+        "translate (%g, %g, %g)\n",
+        double(transform.scale.x), double(transform.scale.y), double(transform.scale.z),
+        double(transform.degrees), double(transform.axis.x), double(transform.axis.y),
+        double(transform.axis.z), double(transform.translate.x), double(transform.translate.y),
+        double(transform.translate.z));
+  }
   const Grid grid = makeGrid(scene, depth);
   const TriangleSoup soup = flatten(scene);
-  const ReferenceResult ref =
-      voxelizeReference(toGridSpace(soup.positions, grid), grid.resolution(), {});
-  const ReferenceOctree octree(referenceVoxelFragments(scene, soup, ref), depth);
-  const ReferenceBricks bricks(octree);
-  const double buildMs = msSince(t0);
-  const auto t1 = std::chrono::steady_clock::now();
-  writeVdb(args.output, octree, &bricks, grid, args.level, args.provenance);
-  const double writeMs = msSince(t1);
+  const double loadMs = msSince(t0);
   std::printf("grid             %d^3 voxels of %.5g, origin (%.4g, %.4g, %.4g)\n",
               grid.resolution(), double(grid.voxelSize()), double(grid.origin.x),
               double(grid.origin.y), double(grid.origin.z));
-  std::printf("fragments        %zu (CPU reference, conservative), %zu leaves\n",
-              ref.fragments.size(), octree.leaves().size());
-  std::printf("time             %.1f ms to build, %.1f ms to write\n", buildMs, writeMs);
-  if (args.checkBounds) {
+  std::printf("scene            %zu triangles, %.1f ms to load\n", soup.size(), loadMs);
+  bool boundsOk = true;
+
+  if (gpu) {
+    const auto t1 = std::chrono::steady_clock::now();
+    gl::ContextOptions options;
+    options.debug = args.debug;
+    gl::HeadlessContext context(options);
+    Profiler profiler(context.info().timerQueries);
+    const gl::ShaderLibrary shaders;
+    const GpuGeometry geometry(scene, soup);
+    OctreePipeline pipeline(shaders);
+    const SparseVoxels voxels = pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
+    glFinish();
+    const double buildMs = msSince(t1);
     const auto t2 = std::chrono::steady_clock::now();
-    const BoundCheck check = checkLeafBounds(soup.positions, grid, octree);
-    std::printf(
-        "bound check      d <= 0.5: %zu voxels, %zu not leaves; d > sqrt(3)/2: %zu of %zu "
-        "leaves; max leaf d %.4f (tolerance %.g voxels, %.1f ms, OpenVDB "
-        "meshToUnsignedDistanceField)\n",
-        check.inner, check.missingInner, check.farLeaves, check.leaves, check.maxLeafDistance,
-        check.tolerance, msSince(t2));
-    if (!check.ok()) {
-      std::fprintf(stderr, "svo: error: the leaves violate the distance bounds\n");
-      return 2;
+    const OctreeLevels levels = gpuOctreeLevels(voxels.octree, args.attributes);
+    const double downloadMs = msSince(t2);
+    const auto t3 = std::chrono::steady_clock::now();
+    writeVdb(args.output, levels, grid, args.level, args.provenance);
+    const double writeMs = msSince(t3);
+    std::printf("gpu octree       %u fragments (conservative), %zu leaves, %u bricks (%s)\n",
+                voxels.fragments.count, levels.levels.back().occupied.size(),
+                voxels.octree.bricks.used, context.info().renderer.c_str());
+    std::printf("time             %.1f ms to build, %.1f ms to download%s, %.1f ms to write\n",
+                buildMs, downloadMs, args.attributes ? " nodes and bricks" : " nodes", writeMs);
+    if (args.checkBounds) {
+      const auto t4 = std::chrono::steady_clock::now();
+      const BoundCheck check = checkLeafBounds(soup.positions, grid, levels.levels.back().occupied);
+      boundsOk = reportBounds("gpu", check, msSince(t4)) && boundsOk;
     }
+    reportWritten(args.output, "gpu", args.level);
   }
-  std::printf("wrote %s (%.2f MiB, %s)\n", args.output.c_str(),
-              double(std::filesystem::file_size(args.output)) / 1048576.0,
-              args.level == 0 ? "every level" : ("level " + std::to_string(args.level)).c_str());
-  return 0;
+
+  if (!gpu || !args.referenceOutput.empty()) {
+    const std::string& out = gpu ? args.referenceOutput : args.output;
+    const auto t1 = std::chrono::steady_clock::now();
+    std::size_t fragments = 0;
+    const ReferenceOctree octree = referenceOctree(scene, soup, grid, &fragments);
+    const double octreeMs = msSince(t1);
+    const auto t2 = std::chrono::steady_clock::now();
+    std::optional<ReferenceBricks> bricks;
+    if (args.attributes) bricks.emplace(octree);
+    const double bricksMs = msSince(t2);
+    const auto t3 = std::chrono::steady_clock::now();
+    writeVdb(out, octree, bricks ? &*bricks : nullptr, grid, args.level, args.provenance);
+    const double writeMs = msSince(t3);
+    std::printf("reference octree %zu fragments (CPU reference, conservative), %zu leaves\n",
+                fragments, octree.leaves().size());
+    std::printf(
+        "time             %.1f ms to voxelize and build the octree, %.1f ms for the "
+        "bricks, %.1f ms to write\n",
+        octreeMs, bricksMs, writeMs);
+    if (args.checkBounds) {
+      const auto t4 = std::chrono::steady_clock::now();
+      const BoundCheck check = checkLeafBounds(soup.positions, grid, octree);
+      boundsOk = reportBounds("reference", check, msSince(t4)) && boundsOk;
+    }
+    reportWritten(out, "reference", args.level);
+  }
+  return boundsOk ? 0 : 2;
 }
 
 int runCompareVdb(const CompareVdbArgs& args) {
@@ -106,10 +192,13 @@ int runCompareVdb(const CompareVdbArgs& args) {
     std::printf("wrote %s\n", args.json.c_str());
   }
   if (exceeded) {
-    std::fprintf(stderr,
-                 "svo: compare-vdb: a tolerance was exceeded (IoU loss > %g or error "
-                 "> %g)\n",
-                 args.maxIouLoss, args.maxError);
+    std::string limits;
+    if (args.maxIouLoss >= 0.0) limits += "IoU loss > " + std::to_string(args.maxIouLoss);
+    if (args.maxError >= 0.0) {
+      limits +=
+          (limits.empty() ? "" : " or ") + std::string("error > ") + std::to_string(args.maxError);
+    }
+    std::fprintf(stderr, "svo: compare-vdb: a tolerance was exceeded (%s)\n", limits.c_str());
     return 3;
   }
   return 0;

@@ -98,7 +98,9 @@ int main(int argc, char** argv) {
 
   app::ExportVdbArgs exportVdb;
   CLI::App* exportVdbCmd = cli.add_subcommand(
-      "export-vdb", "Write the CPU reference octree of a scene (occupancy, bricks) as OpenVDB");
+      "export-vdb",
+      "Write a scene's octree (occupancy, brick centre samples) as OpenVDB: the GPU build or the "
+      "CPU reference");
   exportVdbCmd
       ->add_option("scene", exportVdb.scene, "Scene file; default: the embedded Cornell box")
       ->check(CLI::ExistingFile);
@@ -107,10 +109,28 @@ int main(int argc, char** argv) {
   exportVdbCmd->add_option("--level", exportVdb.level, "Octree level 1..D, or 0 for every level")
       ->check(CLI::Range(0, kMaxDepth))
       ->capture_default_str();
+  const std::map<std::string, app::VdbSource> sources{{"gpu", app::VdbSource::Gpu},
+                                                      {"reference", app::VdbSource::Reference}};
+  exportVdbCmd
+      ->add_option("--source", exportVdb.source,
+                   "gpu (the octree the GPU passes build, read back from the node and brick "
+                   "pools) or reference (the CPU reference octree); default gpu")
+      ->transform(CLI::CheckedTransformer(sources, CLI::ignore_case));
   exportVdbCmd->add_option("-o,--output", exportVdb.output, "The .vdb file")->capture_default_str();
+  exportVdbCmd->add_option("--reference-out", exportVdb.referenceOutput,
+                           "With --source gpu: also write the CPU reference octree to this .vdb");
   exportVdbCmd->add_flag("--check-bounds", exportVdb.checkBounds,
                          "Check the leaves against OpenVDB's meshToUnsignedDistanceField: "
                          "exit 2 on a violation");
+  exportVdbCmd->add_flag("!--no-attributes", exportVdb.attributes,
+                         "Occupancy grids only: no brick values (and no CPU reference bricks)");
+  exportVdbCmd->add_option("--scale", exportVdb.scale,
+                           "Scale the whole scene: S or SX,SY,SZ (about the world origin)");
+  exportVdbCmd->add_option("--rotate", exportVdb.rotate,
+                           "Then rotate it: DEG,AX,AY,AZ (degrees about the axis through the "
+                           "world origin)");
+  exportVdbCmd->add_option("--translate", exportVdb.translate, "Then translate it: X,Y,Z");
+  exportVdbCmd->add_flag("--debug", exportVdb.debug, "Debug GL context (GPU source)");
   exportVdb.provenance = std::string("svo ") + SVO_VERSION;
   for (int i = 0; i < argc; ++i) exportVdb.provenance += std::string(" ") + argv[i];
 
