@@ -82,8 +82,8 @@ set_tests_properties("cli: compare-vdb of a file with itself"
   DEPENDS "cli: export-vdb writes the default scene")
 
 # The GPU octree exported with the reference in one run; compare-vdb passes on the pair within
-# the largest tolerance of tests/test_vdb_gpu.cpp (normal: 8/255 = 0.0314) and fails (exit 3)
-# on a different scene or depth.
+# the largest tolerances of tests/test_vdb_gpu.cpp (as exported: normal 8/255 = 0.0314;
+# premultiplied: emission 1/64) and fails (exit 3) on a different scene or depth.
 svo_cli_test("export-vdb --source gpu writes the GPU octree and the reference" "gl;cli;vdb" ok
   "wrote .*ref5[.]vdb [(]reference" --
   $<TARGET_FILE:svo> export-vdb -d 5 --source gpu --check-bounds -o ${SVO_CLI_OUT}/gpu5.vdb
@@ -94,7 +94,7 @@ svo_cli_test("export-vdb of a rotated, scaled, moved scene, occupancy only" "gl;
   --translate=-0.2,0.1,0 -o ${SVO_CLI_OUT}/rotated5.vdb)
 svo_cli_test("compare-vdb: GPU export against the reference passes" "gl;cli;vdb" ok "IoU" --
   $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/gpu5.vdb ${SVO_CLI_OUT}/ref5.vdb
-  --max-iou-loss 0 --max-error 0.0314)
+  --max-iou-loss 0 --max-error 0.0314 --max-stored-error 0.0157)
 svo_cli_test("compare-vdb: a different scene fails with exit 3" "gl;cli;vdb" fail
   "tolerance was exceeded" --status 3 --
   $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/gpu5.vdb ${SVO_CLI_OUT}/rotated5.vdb
@@ -102,7 +102,7 @@ svo_cli_test("compare-vdb: a different scene fails with exit 3" "gl;cli;vdb" fai
 svo_cli_test("compare-vdb: a different depth fails with exit 3" "gl;cli;vdb" fail
   "tolerance was exceeded" --status 3 --
   $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/gpu5.vdb ${SVO_CLI_OUT}/default6.vdb
-  --max-error 0.0314)
+  --max-stored-error 0.0157)
 svo_cli_test("export-vdb at depth 6" "gl;cli;vdb" ok "wrote .*default6[.]vdb [(]gpu" --
   $<TARGET_FILE:svo> export-vdb -d 6 -o ${SVO_CLI_OUT}/default6.vdb)
 set_tests_properties("cli: compare-vdb: GPU export against the reference passes"
@@ -128,6 +128,11 @@ svo_cli_test("export-vdb --reference-out needs the GPU source" "cpu;cli;vdb" fai
   "--reference-out .*only with --source gpu" --absent ${SVO_CLI_OUT}/bad-ref.vdb --
   $<TARGET_FILE:svo> export-vdb --source reference -o ${SVO_CLI_OUT}/a.vdb
   --reference-out ${SVO_CLI_OUT}/bad-ref.vdb)
+svo_cli_test("compare-vdb --max-error below 0 is rejected" "cpu;cli;vdb" fail "--max-error" --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${SVO_CLI_OUT}/default5.vdb
+  --max-error=-1)
+set_tests_properties("cli: compare-vdb --max-error below 0 is rejected" PROPERTIES
+  DEPENDS "cli: export-vdb writes the default scene")
 svo_cli_test("export-vdb to an unwritable path is an error" "gl;cli;vdb" fail
   "/proc/svo-cannot-write/x[.]vdb: cannot write" --absent /proc/svo-cannot-write/x.vdb --
   $<TARGET_FILE:svo> export-vdb -d 4 -o /proc/svo-cannot-write/x.vdb)

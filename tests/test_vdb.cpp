@@ -160,9 +160,10 @@ TEST_CASE("VDB compare: identical files and a subset", "[cpu][vdb]") {
     CHECK(c.onlyB == 0);
     CHECK(c.both == octreeA.occupiedCount(c.level));
     CHECK(c.attributes);
-    for (const svo::ChannelError& e : c.channels) {
-      CHECK(e.mean == 0.0);
-      CHECK(e.max == 0.0);
+    for (std::size_t i = 0; i < 4; ++i) {
+      CHECK(c.channels[i].mean == 0.0);
+      CHECK(c.channels[i].max == 0.0);
+      CHECK(c.stored[i].max == 0.0);
     }
   }
 
@@ -180,6 +181,13 @@ TEST_CASE("VDB compare: identical files and a subset", "[cpu][vdb]") {
     if (c.level < kDepth) coarseError = std::max(coarseError, c.channels[1].max);
   }
   CHECK(coarseError > 0.0);
+  // Premultiplied by opacity the differences remain, and opacity reads the same both ways.
+  double storedError = 0.0;
+  for (const svo::VdbComparison& c : diff) {
+    storedError = std::max(storedError, c.stored[0].max);
+    CHECK(c.stored[1].max == c.channels[1].max);
+  }
+  CHECK(storedError > 0.0);
 }
 
 TEST_CASE("VDB bad input gives clear errors and no partial file", "[cpu][vdb]") {

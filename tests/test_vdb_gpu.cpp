@@ -102,26 +102,28 @@ TEST_CASE("GPU octree export equals the reference export on every level: Cornell
   CHECK(ref.metadata.at("svo_source") == "reference");
   const std::vector<VdbComparison> rows = compareVdb(gpu, ref);
   REQUIRE(rows.size() == std::size_t(kDepth));
-  // Tolerances per channel (albedo, opacity, normal, emission): the largest component
-  // difference of the exported values, i.e. un-premultiplied (rgb / a) brick centre samples.
-  // Both sides round to the pool's formats after every step, and a sum landing on a rounding
-  // tie may round one unit apart (see test_mipmap_gpu.cpp). Measured on this scene at 64^3
-  // (llvmpipe): albedo 0, opacity 0, normal 0.0213 (level 4), emission 0.0078.
-  // - opacity is stored as is: one RGBA8 unit, 1/255;
-  // - albedo is rgb / a: one unit of rgb becomes 1/(255 a); 4/255 allows it down to a = 1/4;
-  // - normal is (rgb / a) * 2 - 1: twice that, 8/255 (the measured 0.0213 is one unit at
-  //   a = 94/255);
-  // - emission is RGBA16F, 11 significant bits: radiance up to 17 (the light) is held to
-  //   2^-7 .. 2^-6, so one step of the largest value is 1/64 (measured: half of it).
+  // Tolerances per channel (albedo, opacity, normal, emission). Both sides round to the pool's
+  // formats after every step, and a sum landing on a rounding tie may round one unit apart
+  // (see test_mipmap_gpu.cpp); on this scene GPU and reference have the same fragments.
+  // Premultiplied by opacity, as the pool stores them: one RGBA8 unit, 1/255, for albedo,
+  // opacity and normal; emission is RGBA16F with 11 significant bits, so radiance up to 17
+  // (the light) is held to steps of 2^-7 .. 2^-6: one step of the largest value, 1/64.
+  // Measured (llvmpipe, 64^3): albedo 0, opacity 0, normal 1/255 (level 4), emission 0.0078.
+  const double storedTolerance[4] = {1.0 / 255.0 + 1e-6, 1.0 / 255.0 + 1e-6, 1.0 / 255.0 + 1e-6,
+                                     1.0 / 64.0};
+  // As exported (rgb / a), a unit of rgb becomes 1/(255 a): 4/255 for albedo allows it down to
+  // a = 1/4; the normal's * 2 - 1 doubles that, 8/255; opacity and emission as above. These hold
+  // for this scene only (a smaller a magnifies the unit further). Measured: albedo 0, opacity 0,
+  // normal 0.0213 (level 4: one unit at a = 94/255), emission 0.0078.
   const double tolerance[4] = {4.0 / 255.0, 1.0 / 255.0 + 1e-6, 8.0 / 255.0, 1.0 / 64.0};
   for (const VdbComparison& c : rows) {
     std::printf(
         "[vdb gpu vs reference cornell-box %d^3] level %d: %zu voxels, IoU %.6f; max "
-        "error albedo %.5f opacity %.5f normal %.5f emission %.5f (mean %.2g %.2g %.2g "
-        "%.2g)\n",
+        "error albedo %.5f opacity %.5f normal %.5f emission %.5f; premultiplied %.5f "
+        "%.5f %.5f %.5f\n",
         1 << kDepth, c.level, c.both, c.iou, c.channels[0].max, c.channels[1].max,
-        c.channels[2].max, c.channels[3].max, c.channels[0].mean, c.channels[1].mean,
-        c.channels[2].mean, c.channels[3].mean);
+        c.channels[2].max, c.channels[3].max, c.stored[0].max, c.stored[1].max, c.stored[2].max,
+        c.stored[3].max);
     INFO("level " << c.level);
     CHECK(c.iou == 1.0);
     CHECK(c.onlyA == 0);
@@ -131,6 +133,7 @@ TEST_CASE("GPU octree export equals the reference export on every level: Cornell
     for (std::size_t i = 0; i < 4; ++i) {
       INFO(kVdbChannels[i]);
       CHECK(c.channels[i].max <= tolerance[i]);
+      CHECK(c.stored[i].max <= storedTolerance[i]);
     }
   }
 }

@@ -67,9 +67,10 @@ int runExportVdb(const ExportVdbArgs& args);
 
 struct CompareVdbArgs {
   std::string a, b;
-  std::string json;          // empty: no JSON
-  double maxIouLoss = -1.0;  // < 0: not checked
-  double maxError = -1.0;    // < 0: not checked
+  std::string json;              // empty: no JSON
+  double maxIouLoss = -1.0;      // < 0: not checked
+  double maxError = -1.0;        // < 0: not checked; of the values as exported
+  double maxStoredError = -1.0;  // < 0: not checked; of the values premultiplied by opacity
 };
 // Exit code 3 when a tolerance is exceeded.
 int runCompareVdb(const CompareVdbArgs& args);

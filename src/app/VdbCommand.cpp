@@ -162,28 +162,43 @@ int runCompareVdb(const CompareVdbArgs& args) {
   const VdbFile b = readVdb(args.b);
   const std::vector<VdbComparison> rows = compareVdb(a, b);
   std::printf("A: %s\nB: %s\n", args.a.c_str(), args.b.c_str());
-  std::printf("%5s %10s %10s %10s %9s", "level", "both", "only A", "only B", "IoU");
-  for (const char* ch : kVdbChannels) std::printf("  %11s mean/max ", ch);
-  std::printf("\n");
   bool exceeded = false;
   nlohmann::json json = {{"a", args.a}, {"b", args.b}, {"levels", nlohmann::json::array()}};
+  // Two tables: the values as exported, then premultiplied by opacity (as stored).
+  for (int table = 0; table < 2; ++table) {
+    std::printf(table == 0 ? "values as exported (rgb / a):\n"
+                           : "premultiplied by each file's opacity (as the brick pool stores "
+                             "them):\n");
+    std::printf("%5s %10s %10s %10s %9s", "level", "both", "only A", "only B", "IoU");
+    for (const char* ch : kVdbChannels) std::printf("  %11s mean/max ", ch);
+    std::printf("\n");
+    for (const VdbComparison& c : rows) {
+      std::printf("%5d %10zu %10zu %10zu %9.6f", c.level, c.both, c.onlyA, c.onlyB, c.iou);
+      const std::array<ChannelError, 4>& errors = table == 0 ? c.channels : c.stored;
+      const double limit = table == 0 ? args.maxError : args.maxStoredError;
+      for (const ChannelError& e : errors) {
+        if (c.attributes) {
+          std::printf("  %9.3g / %-9.3g", e.mean, e.max);
+        } else {
+          std::printf("  %21s", "-");
+        }
+        if (limit >= 0.0 && c.attributes && e.max > limit) exceeded = true;
+      }
+      if (args.maxIouLoss >= 0.0 && 1.0 - c.iou > args.maxIouLoss) exceeded = true;
+      std::printf("\n");
+    }
+  }
   for (const VdbComparison& c : rows) {
-    std::printf("%5d %10zu %10zu %10zu %9.6f", c.level, c.both, c.onlyA, c.onlyB, c.iou);
     nlohmann::json row = {{"level", c.level},  {"both", c.both}, {"only_a", c.onlyA},
                           {"only_b", c.onlyB}, {"iou", c.iou},   {"attributes", c.attributes}};
-    for (std::size_t i = 0; i < c.channels.size(); ++i) {
-      if (c.attributes) {
-        std::printf("  %9.3g / %-9.3g", c.channels[i].mean, c.channels[i].max);
-        row[kVdbChannels[i]] = {{"mean", c.channels[i].mean}, {"max", c.channels[i].max}};
-      } else {
-        std::printf("  %21s", "-");
-      }
-      if (args.maxError >= 0.0 && c.attributes && c.channels[i].max > args.maxError) {
-        exceeded = true;
+    if (c.attributes) {
+      for (std::size_t i = 0; i < c.channels.size(); ++i) {
+        row[kVdbChannels[i]] = {{"mean", c.channels[i].mean},
+                                {"max", c.channels[i].max},
+                                {"stored_mean", c.stored[i].mean},
+                                {"stored_max", c.stored[i].max}};
       }
     }
-    if (args.maxIouLoss >= 0.0 && 1.0 - c.iou > args.maxIouLoss) exceeded = true;
-    std::printf("\n");
     json["levels"].push_back(row);
   }
   json["tolerance_exceeded"] = exceeded;
@@ -193,11 +208,13 @@ int runCompareVdb(const CompareVdbArgs& args) {
   }
   if (exceeded) {
     std::string limits;
-    if (args.maxIouLoss >= 0.0) limits += "IoU loss > " + std::to_string(args.maxIouLoss);
-    if (args.maxError >= 0.0) {
-      limits +=
-          (limits.empty() ? "" : " or ") + std::string("error > ") + std::to_string(args.maxError);
-    }
+    const auto add = [&](const char* what, double v) {
+      if (v < 0.0) return;
+      limits += (limits.empty() ? "" : " or ") + std::string(what) + " > " + std::to_string(v);
+    };
+    add("IoU loss", args.maxIouLoss);
+    add("error", args.maxError);
+    add("stored error", args.maxStoredError);
     std::fprintf(stderr, "svo: compare-vdb: a tolerance was exceeded (%s)\n", limits.c_str());
     return 3;
   }

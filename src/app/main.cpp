@@ -140,10 +140,19 @@ int main(int argc, char** argv) {
   compareVdbCmd->add_option("a", compareVdb.a, "First .vdb file")->required();
   compareVdbCmd->add_option("b", compareVdb.b, "Second .vdb file")->required();
   compareVdbCmd->add_option("--json", compareVdb.json, "Write the comparison as JSON here");
-  compareVdbCmd->add_option("--max-iou-loss", compareVdb.maxIouLoss,
-                            "Exit 3 when 1 - IoU of a level exceeds this");
-  compareVdbCmd->add_option("--max-error", compareVdb.maxError,
-                            "Exit 3 when the largest error of a channel exceeds this");
+  compareVdbCmd
+      ->add_option("--max-iou-loss", compareVdb.maxIouLoss,
+                   "Exit 3 when 1 - IoU of a level exceeds this")
+      ->check(CLI::NonNegativeNumber);
+  compareVdbCmd
+      ->add_option("--max-error", compareVdb.maxError,
+                   "Exit 3 when the largest error of a channel exceeds this")
+      ->check(CLI::NonNegativeNumber);
+  compareVdbCmd
+      ->add_option("--max-stored-error", compareVdb.maxStoredError,
+                   "Exit 3 when the largest error of a channel premultiplied by "
+                   "opacity (as the brick pool stores it) exceeds this")
+      ->check(CLI::NonNegativeNumber);
 
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");

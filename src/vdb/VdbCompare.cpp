@@ -17,7 +17,7 @@ VdbComparison compareLevel(const VdbLevel& a, const VdbLevel& b) {
   VdbComparison c;
   c.level = a.level;
   c.attributes = a.hasAttributes && b.hasAttributes;
-  std::array<double, 4> sum{};
+  std::array<double, 4> sum{}, storedSum{};
   for (const auto& [key, va] : a.voxels) {
     const auto it = b.voxels.find(key);
     if (it == b.voxels.end()) {
@@ -30,16 +30,26 @@ VdbComparison compareLevel(const VdbLevel& a, const VdbLevel& b) {
     const std::array<double, 4> err{
         maxDiff(va.albedo, vb.albedo), double(std::fabs(va.opacity - vb.opacity)),
         maxDiff(va.normal, vb.normal), maxDiff(va.emission, vb.emission)};
+    const float wa = va.opacity, wb = vb.opacity;
+    const std::array<double, 4> storedErr{
+        maxDiff(va.albedo * wa, vb.albedo * wb), err[1],
+        maxDiff((va.normal * 0.5f + 0.5f) * wa, (vb.normal * 0.5f + 0.5f) * wb),
+        maxDiff(va.emission * wa, vb.emission * wb)};
     for (std::size_t i = 0; i < 4; ++i) {
       sum[i] += err[i];
       c.channels[i].max = std::max(c.channels[i].max, err[i]);
+      storedSum[i] += storedErr[i];
+      c.stored[i].max = std::max(c.stored[i].max, storedErr[i]);
     }
   }
   c.onlyB = b.voxels.size() - c.both;
   const std::size_t all = c.both + c.onlyA + c.onlyB;
   c.iou = all == 0 ? 1.0 : double(c.both) / double(all);
   if (c.both > 0) {
-    for (std::size_t i = 0; i < 4; ++i) c.channels[i].mean = sum[i] / double(c.both);
+    for (std::size_t i = 0; i < 4; ++i) {
+      c.channels[i].mean = sum[i] / double(c.both);
+      c.stored[i].mean = storedSum[i] / double(c.both);
+    }
   }
   return c;
 }

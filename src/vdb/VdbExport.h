@@ -107,8 +107,12 @@ struct VdbComparison {
   std::size_t both = 0, onlyA = 0, onlyB = 0;
   double iou = 1.0;         // both / (both + onlyA + onlyB); 1 when both are empty
   bool attributes = false;  // whether both files had attribute grids at this level
-  // albedo, opacity, normal, emission
+  // albedo, opacity, normal, emission: of the values as exported (un-premultiplied)
   std::array<ChannelError, 4> channels{};
+  // The same, premultiplied again by each file's own opacity: albedo * a,
+  // (normal * 0.5 + 0.5) * a, emission * a, a; what the brick pool stores, so that one unit of
+  // its RGBA8 rounding is 1/255 here however small a is (the exported values divide it by a).
+  std::array<ChannelError, 4> stored{};
 };
 
 inline constexpr std::array<const char*, 4> kVdbChannels{"albedo", "opacity", "normal", "emission"};
