@@ -34,5 +34,5 @@ void main() {
   ConeResult c = traceFromSurface(p.position.xyz, n, normalize(p.direction.xyz), p.direction.w);
   results[i].diffuse = vec4(g.irradiance, g.ao);
   results[i].cone = vec4(c.radiance, c.opacity);
-  results[i].counts = uvec4(g.samples + c.samples, g.skips + c.skips, 0u, 0u);
+  results[i].counts = uvec4(g.samples + c.samples, g.skips + c.skips, c.samples, c.skips);
 }

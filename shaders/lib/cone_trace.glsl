@@ -6,13 +6,22 @@
 // direction components, and opacity from the brick pool's directional opacity; samples are
 // composed front to back with opacity corrected for the step length. Where the descent meets
 // an empty node at or above the sample's coarser level, the cone jumps to where it leaves
-// that node (empty-space skipping), unless switched off.
+// that node (empty-space skipping), unless switched off: to the first position of its step
+// sequence past the exit, so the samples it does take are the ones it takes without skipping.
 //
 // Needs the node pool (binding 1, OctreeNode nodes[]) declared by the including shader.
 #include "shared/brick.h"
 #include "shared/octree.h"
 
-layout(binding = 8) uniform sampler3D coneRadiance[6];  // units 8..13
+// The six radiance directions, units 8..13, by name: the one a sample reads depends on the
+// cone's direction, which differs between invocations, and a sampler array may only be
+// indexed uniformly.
+layout(binding = 8) uniform sampler3D coneXp;
+layout(binding = 9) uniform sampler3D coneXn;
+layout(binding = 10) uniform sampler3D coneYp;
+layout(binding = 11) uniform sampler3D coneYn;
+layout(binding = 12) uniform sampler3D coneZp;
+layout(binding = 13) uniform sampler3D coneZn;
 layout(binding = 14) uniform sampler3D coneOpacity;     // the brick pool's opacity
 
 uniform uint coneDepth;         // D
@@ -62,16 +71,19 @@ vec4 coneSampleNode(uint node, uint level, vec3 u, vec3 dir) {
   vec3 t = texel / conePoolTexels;
   vec3 w = dir * dir;
   vec3 a = textureLod(coneOpacity, t, 0.0).xyz;
-  vec3 rx = textureLod(coneRadiance[dir.x < 0.0 ? 1 : 0], t, 0.0).rgb;
-  vec3 ry = textureLod(coneRadiance[dir.y < 0.0 ? 3 : 2], t, 0.0).rgb;
-  vec3 rz = textureLod(coneRadiance[dir.z < 0.0 ? 5 : 4], t, 0.0).rgb;
+  vec3 rx = dir.x < 0.0 ? textureLod(coneXn, t, 0.0).rgb : textureLod(coneXp, t, 0.0).rgb;
+  vec3 ry = dir.y < 0.0 ? textureLod(coneYn, t, 0.0).rgb : textureLod(coneYp, t, 0.0).rgb;
+  vec3 rz = dir.z < 0.0 ? textureLod(coneZn, t, 0.0).rgb : textureLod(coneZp, t, 0.0).rgb;
   return vec4(w.x * rx + w.y * ry + w.z * rz, dot(w, a));
 }
 
-// Distance along dir from u to where it leaves the cell of `level` that holds u.
-float coneCellExit(vec3 u, vec3 dir, uint level) {
-  float size = 1.0 / float(1u << level);
-  vec3 lo = floor(u / size) * size;
+// Distance along dir from u to where it leaves the cell of `level` that holds leaf position
+// p (the cell the lookup used).
+float coneCellExit(vec3 u, vec3 dir, uvec3 p, uint level) {
+  float cellLeaves = float(1u << (coneDepth - level));
+  float R = float(1u << coneDepth);
+  vec3 lo = floor(vec3(p) / cellLeaves) * cellLeaves / R;
+  float size = cellLeaves / R;
   vec3 t;
   for (int i = 0; i < 3; ++i) {
     if (dir[i] > 1e-8) {
@@ -117,15 +129,28 @@ ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float m
     float coarseWeight = fine == coarse ? 0.0 : float(fine) - level;
     if (fine == 1u) coarseWeight = 0.0;
     vec3 u = origin + t * dir;
-    uvec3 p = uvec3(clamp(u * R, vec3(0.0), vec3(R - 1.0)));
+    // A point on a cell face belongs to the cell ahead of it along the cone.
+    vec3 ahead = vec3(lessThan(dir, vec3(0.0))) * 1e-4;
+    uvec3 p = uvec3(clamp(u * R - ahead, vec3(0.0), vec3(R - 1.0)));
     uint nodeCoarse, nodeFine;
     uint empty = coneLookup(p, coarse, fine, nodeCoarse, nodeFine);
+    float stepLength = min(diameter * coneStepFactor, end - t);
     if (coneSkipEmpty != 0 && empty != 0u && empty <= coarse) {
-      t += coneCellExit(u, dir, empty) + 1e-4 * leaf;
+      // Both samples would read empty space (0): jump past the empty node. The cone resumes
+      // at the first position of its regular step sequence beyond the node's exit, so that
+      // skipping changes which samples are taken, not where they are.
+      // The skip also stops where the cone has grown wider than the empty node, because its
+      // samples there read a coarser, non-empty node.
+      float exit = t + coneCellExit(u, dir, p, empty);
+      while (t < exit && t < end) {
+        float d = max(2.0 * t * tanHalf, leaf);
+        float l = clamp(float(coneDepth) - log2(d / leaf), 1.0, float(coneDepth));
+        if (max(uint(ceil(l)), 2u) - 1u < empty) break;
+        t += min(d * coneStepFactor, end - t);
+      }
       ++r.skips;
       continue;
     }
-    float stepLength = min(diameter * coneStepFactor, end - t);
     vec4 s = mix(coneSampleNode(nodeFine, fine, u, dir), coneSampleNode(nodeCoarse, coarse, u, dir),
                  coarseWeight);
     ++r.samples;

@@ -36,24 +36,23 @@ std::vector<Cone> diffuseCones(ConeSet set) {
     const float theta = std::atan(2.0f);  // the icosahedron's vertices next to a pole
     for (int k = 0; k < 5; ++k) cones.push_back({polar(theta, float(k) * 2 * kPi / 5), 0});
   }
-  // Cosine-weighted points (Malley's method on a midpoint grid): each counts pi / N^2.
-  constexpr int N = 256;
-  std::vector<int> counts(cones.size(), 0);
-  for (int i = 0; i < N; ++i) {
-    for (int j = 0; j < N; ++j) {
-      const float u1 = (float(i) + 0.5f) / N, u2 = (float(j) + 0.5f) / N;
-      const float r = std::sqrt(u1), phi = 2 * kPi * u2;
-      const glm::vec3 d(r * std::cos(phi), r * std::sin(phi), std::sqrt(1 - u1));
-      std::size_t best = 0;
-      for (std::size_t c = 1; c < cones.size(); ++c) {
-        if (glm::dot(d, cones[c].direction) > glm::dot(d, cones[best].direction)) best = c;
-      }
-      ++counts[best];
-    }
+  // The normal cone's share: the directions nearer the normal than any ring cone. For a ring
+  // cone at polar angle c and azimuth difference p, that is tan(theta) < (1 - cos c) /
+  // (sin c cos p); the cosine-weighted integral of the cap up to theta_b is sin^2(theta_b) / 2
+  // per radian of azimuth. The ring cones split the rest equally (they are symmetric).
+  const std::size_t ring = cones.size() - 1;
+  const float c = std::acos(cones[1].direction.z);
+  const double half = kPi / double(ring);  // azimuth from a ring cone to the next boundary
+  constexpr int steps = 100000;
+  double normal = 0.0;
+  for (int i = 0; i < steps; ++i) {
+    const double p = (double(i) + 0.5) / steps * half;
+    const double thetaB = std::atan((1.0 - std::cos(c)) / (std::sin(c) * std::cos(p)));
+    normal += 0.5 * std::sin(thetaB) * std::sin(thetaB) * (half / steps);
   }
-  for (std::size_t c = 0; c < cones.size(); ++c) {
-    cones[c].weight = kPi * float(counts[c]) / float(N * N);
-  }
+  normal *= 2.0 * double(ring);  // both sides of every ring cone
+  cones[0].weight = float(normal);
+  for (std::size_t i = 1; i < cones.size(); ++i) cones[i].weight = float((kPi - normal) / double(ring));
   return cones;
 }
 
@@ -119,7 +118,7 @@ std::vector<ConeProbeResult> ConeTracer::probe(const Octree& octree, const Radia
   const std::vector<ProbeResultGpu> r = resultBuffer.read<ProbeResultGpu>(in.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
     out[i] = {glm::vec3(r[i].diffuse), r[i].diffuse.w, glm::vec3(r[i].cone), r[i].cone.w,
-              r[i].counts.x, r[i].counts.y};
+              r[i].counts.x, r[i].counts.y, r[i].counts.z, r[i].counts.w};
   }
   return out;
 }

@@ -38,7 +38,7 @@ struct Cone {
 
 // The set's directions and weights: each cone's weight is the integral of cos(theta) over the
 // part of the hemisphere nearer its axis than any other's (so the weights sum to pi, and
-// uniform radiance L gives irradiance pi L), by a deterministic cosine-weighted quadrature.
+// uniform radiance L gives irradiance pi L).
 std::vector<Cone> diffuseCones(ConeSet set);
 
 // The full aperture of the glossy cone for a perceptual roughness r: twice the half-angle
@@ -59,8 +59,10 @@ struct ConeProbeResult {
   float ao = 1.0f;
   glm::vec3 coneRadiance{0.0f};  // along the extra cone
   float coneOpacity = 0.0f;
-  std::uint32_t samples = 0;
+  std::uint32_t samples = 0;  // all cones
   std::uint32_t skips = 0;
+  std::uint32_t coneSamples = 0;  // the extra cone's
+  std::uint32_t coneSkips = 0;
 };
 
 class ConeTracer {
