@@ -96,4 +96,14 @@ void Query::reset() {
   id_ = 0;
 }
 
+Sampler::Sampler(std::string_view name) {
+  glCreateSamplers(1, &id_);
+  setLabel(GL_SAMPLER, id_, name);
+}
+
+void Sampler::reset() {
+  if (id_ != 0) glDeleteSamplers(1, &id_);
+  id_ = 0;
+}
+
 }  // namespace svo::gl

@@ -143,6 +143,17 @@ class Query : public Handle {
   GLenum target_ = 0;
 };
 
+class Sampler : public Handle {
+ public:
+  Sampler() = default;
+  explicit Sampler(std::string_view label);
+  SVO_GL_MOVE_ASSIGN(Sampler)
+  void reset();
+
+ private:
+  void moveExtra(Sampler&) {}
+};
+
 #undef SVO_GL_MOVE_ASSIGN
 
 }  // namespace svo::gl

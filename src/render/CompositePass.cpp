@@ -1,0 +1,55 @@
+#include "render/CompositePass.h"
+
+#include <cmath>
+
+#include "gl/GlError.h"
+
+namespace svo {
+namespace {
+
+gl::Texture constantTexture(const char* label, float value) {
+  gl::Texture t(label, GL_TEXTURE_2D);
+  glTextureStorage2D(t.id(), 1, GL_RGBA16F, 1, 1);
+  const float texel[4] = {value, value, value, 1.0f};
+  glTextureSubImage2D(t.id(), 0, 0, 0, 1, 1, GL_RGBA, GL_FLOAT, texel);
+  return t;
+}
+
+}  // namespace
+
+CompositePass::CompositePass(const gl::ShaderLibrary& shaders)
+    : program_(shaders.build("composite", {"render/composite.comp"})),
+      bilinear_("composite.bilinear"),
+      black_(constantTexture("composite.black", 0.0f)),
+      white_(constantTexture("composite.white", 1.0f)) {
+  glSamplerParameteri(bilinear_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glSamplerParameteri(bilinear_.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glSamplerParameteri(bilinear_.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glSamplerParameteri(bilinear_.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
+                        const gl::Texture& linear, const gl::Texture& display, int width,
+                        int height, Profiler& profiler) {
+  auto scope = profiler.scope("composite");
+  glBindTextureUnit(0, in.direct);
+  glBindTextureUnit(1, in.emission);
+  glBindTextureUnit(2, in.albedo);
+  glBindTextureUnit(3, in.indirect.diffuse ? in.indirect.diffuse : black_.id());
+  glBindTextureUnit(4, in.indirect.glossy ? in.indirect.glossy : black_.id());
+  glBindTextureUnit(5, in.indirect.ao ? in.indirect.ao : white_.id());
+  for (GLuint unit = 3; unit <= 5; ++unit) glBindSampler(unit, bilinear_.id());
+  glBindImageTexture(0, linear.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  glBindImageTexture(1, display.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  program_.use();
+  glProgramUniform4f(program_.id(), 0, s.direct, s.indirectDiffuse, s.glossy, s.ao);
+  glProgramUniform1f(program_.id(), 1, std::exp2(s.exposureEv));
+  glProgramUniform1i(program_.id(), 2, int(s.toneMap));
+  glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                  GL_TEXTURE_UPDATE_BARRIER_BIT);
+  for (GLuint unit = 3; unit <= 5; ++unit) glBindSampler(unit, 0);
+  gl::checkErrors("composite");
+}
+
+}  // namespace svo

@@ -1,0 +1,41 @@
+// Compositing: direct light, the cone tracer's indirect diffuse, glossy and ambient occlusion
+// (defaults 0, 0 and 1 until it supplies them), emission; then exposure, the tone map and
+// sRGB. Writes the linear result (RGBA32F) and the display image (RGBA8, sRGB-encoded).
+#pragma once
+
+#include "gl/Handles.h"
+#include "gl/ShaderLoader.h"
+#include "render/GBufferPass.h"
+#include "render/RenderSettings.h"
+#include "report/Profiler.h"
+
+namespace svo {
+
+struct CompositeInputs {
+  GLuint direct = 0;    // RGBA32F, the output size: direct radiance (DirectLightPass)
+  GLuint emission = 0;  // RGBA16F, the output size: the G-buffer's emission
+  GLuint albedo = 0;    // RGBA16F, the output size: the G-buffer's albedo
+  IndirectInputs indirect;
+};
+
+class CompositePass {
+ public:
+  explicit CompositePass(const gl::ShaderLibrary& shaders);
+
+  // Writes `linear` (RGBA32F) and `display` (RGBA8), both width x height (pass "composite").
+  void run(const CompositeInputs& inputs, const CompositeSettings& settings,
+           const gl::Texture& linear, const gl::Texture& display, int width, int height,
+           Profiler& profiler);
+
+  // The 1x1 textures that stand in for missing indirect inputs: 0 (diffuse, glossy), 1 (ao).
+  [[nodiscard]] GLuint black() const { return black_.id(); }
+  [[nodiscard]] GLuint white() const { return white_.id(); }
+
+ private:
+  gl::Program program_;
+  gl::Sampler bilinear_;
+  gl::Texture black_;
+  gl::Texture white_;
+};
+
+}  // namespace svo

@@ -1,0 +1,56 @@
+#include "render/DirectLightPass.h"
+
+#include "gl/GlError.h"
+
+namespace svo {
+namespace {
+
+void dispatchPixels(int width, int height) {
+  glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
+}
+
+}  // namespace
+
+DirectLightPass::DirectLightPass(const gl::ShaderLibrary& shaders)
+    : init_(shaders.build("direct_light_init", {"render/direct_light_init.comp"})),
+      params_("direct_light.params", sizeof(shared::LightParams)) {
+  const char* names[3] = {"direct_light.point", "direct_light.spot", "direct_light.directional"};
+  for (int t = 0; t < 3; ++t) {
+    perType_[t] = shaders.build(names[t], {"render/direct_light.comp"},
+                                {{"SVO_LIGHT_TYPE", std::to_string(t)}});
+  }
+}
+
+void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights,
+                          const RenderSettings& settings, const gl::Texture& target,
+                          Profiler& profiler) {
+  auto scope = profiler.scope("direct");
+  glBindTextureUnit(0, g.position.id());
+  glBindTextureUnit(1, g.normal.id());
+  glBindTextureUnit(2, g.albedo.id());
+  glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+
+  init_.use();
+  const glm::vec3 ambient = settings.ambient ? settings.ambientRadiance : glm::vec3(0.0f);
+  glProgramUniform3fv(init_.id(), 0, 1, &ambient[0]);
+  dispatchPixels(g.width, g.height);
+
+  for (const LightView& view : lights) {
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    const shared::LightParams p = view.params(settings.shadows);
+    params_.upload(&p, sizeof p);
+    const gl::Program& program = perType_[p.type];
+    program.use();
+    glProgramUniform3fv(program.id(), 0, 1, &g.cameraPosition[0]);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
+    // A view without maps (shadows off) is not looked up: p.shadows is 0.
+    glBindTextureUnit(3, view.depth ? view.depth.id() : 0);
+    dispatchPixels(g.width, g.height);
+  }
+  glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
+                  GL_TEXTURE_UPDATE_BARRIER_BIT);
+  glBindTextureUnit(3, 0);
+  gl::checkErrors("direct");
+}
+
+}  // namespace svo

@@ -1,0 +1,76 @@
+// What one frame of the deferred renderer is asked to do, and the interface through which
+// the cone tracer hands its results to the compositing pass (docs/rendering.md).
+#pragma once
+
+#include <glad/gl.h>
+#include <glm/glm.hpp>
+
+namespace svo {
+
+// Tone-mapping operators applied after exposure, before sRGB encoding.
+enum class ToneMap {
+  AcesFitted,  // Narkowicz's 2015 rational fit of the ACES reference rendering transform
+  Reinhard,    // x / (1 + x) per channel (Reinhard et al. 2002, the simple global form)
+  Clamp,       // no curve: linear values clamped to [0, 1]
+};
+
+struct ShadowSettings {
+  bool enabled = true;
+  int resolution = 512;            // texels per side of each shadow map (per cube face)
+  int pcfRadius = 1;               // (2r+1)^2 hardware-filtered comparison taps
+  float normalOffsetTexels = 1.5f; // receiver moved along its normal by this many texels
+  float slopeBias = 2.0f;          // glPolygonOffset factor while rendering the maps
+  float constantBias = 2.0f;       // glPolygonOffset units
+};
+
+// Blend factors of the compositing pass (docs/rendering.md, "Compositing"):
+//   final = emission + ao' * (direct * wDirect + indirectDiffuse * albedo * wIndirect
+//                             + glossy * wGlossy),   ao' = mix(1, ao, wAo)
+// then exposure (2^exposureEv), the tone map and sRGB.
+struct CompositeSettings {
+  float direct = 1.0f;
+  float indirectDiffuse = 1.0f;
+  float glossy = 1.0f;
+  float ao = 1.0f;
+  float exposureEv = 0.0f;
+  ToneMap toneMap = ToneMap::AcesFitted;
+};
+
+// Settings the cone tracer will read once it exists. The renderer itself does not use them
+// yet, and `svo render` does not offer them as flags until they take effect.
+struct ConeTraceSettings {
+  int depth = 0;                         // octree depth; 0: the scene's voxel depth
+  int diffuseCones = 6;                  // cones per pixel for indirect diffuse light
+  float diffuseApertureDegrees = 60.0f;  // full opening angle of each diffuse cone
+  bool emptySpaceSkipping = true;        // `--no-skip` will turn it off
+  bool indirectDiffuse = true;           // `--no-indirect`
+  bool glossy = true;                    // `--no-glossy`
+  bool ambientOcclusion = true;          // `--no-ao`
+  bool softShadows = false;              // shadow cones instead of the shadow maps
+};
+
+struct RenderSettings {
+  int width = 512;
+  int height = 512;
+  bool ambient = true;                    // the constant sky term (below)
+  glm::vec3 ambientRadiance{0.03f};       // W/(m^2 sr), incident from every direction
+  ShadowSettings shadows;
+  CompositeSettings composite;
+  ConeTraceSettings cones;
+};
+
+// The cone tracer's results, handed to Renderer::setIndirect. Each is a 2D texture of any
+// size (sampled bilinearly at the pixel centres of the frame), or 0 for the default:
+//   diffuse: rgb = indirect irradiance / pi, W/(m^2 sr); multiplied by the G-buffer albedo.
+//            Default 0.
+//   glossy:  rgb = reflected indirect radiance, already weighted by the specular BRDF and
+//            Fresnel, W/(m^2 sr). Default 0.
+//   ao:      r = ambient visibility in [0, 1] (1: unoccluded). Default 1.
+// The textures stay owned by the caller and must live until Renderer::composite returns.
+struct IndirectInputs {
+  GLuint diffuse = 0;
+  GLuint glossy = 0;
+  GLuint ao = 0;
+};
+
+}  // namespace svo

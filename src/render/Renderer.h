@@ -1,0 +1,76 @@
+// Orders one frame of the deferred renderer:
+//   shadow maps -> G-buffer -> direct light -> [cone tracer: setIndirect] -> composite
+// and owns the targets in between. The steps are public so that light injection (which reads
+// lightViews()) and the cone tracer (which reads gbuffer() and calls setIndirect) can run
+// between them; renderFrame runs them all, with an optional indirect stage.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+#include "gl/Handles.h"
+#include "gl/ShaderLoader.h"
+#include "render/CompositePass.h"
+#include "render/DirectLightPass.h"
+#include "render/GBufferPass.h"
+#include "render/RenderSettings.h"
+#include "render/ShadowMaps.h"
+#include "report/Profiler.h"
+#include "scene/Scene.h"
+#include "voxelize/GpuGeometry.h"
+
+namespace svo {
+
+class Renderer {
+ public:
+  // Allocates the targets at settings.width x settings.height. Throws std::invalid_argument
+  // naming the setting when a size is not positive or exceeds the driver's limit.
+  Renderer(const gl::ShaderLibrary& shaders, const RenderSettings& settings);
+
+  [[nodiscard]] const RenderSettings& settings() const { return settings_; }
+
+  // 1. One LightView per light (pass "shadow.maps").
+  void renderShadows(const GpuGeometry& geometry, const std::vector<Light>& lights,
+                     const Bounds& sceneBounds, Profiler& profiler);
+  // 2. The G-buffer from `camera` (pass "gbuffer").
+  void renderGBuffer(const GpuGeometry& geometry, const Camera& camera, Profiler& profiler);
+  // 3. Ambient and the lights of step 1 into direct() (pass "direct").
+  void renderDirect(Profiler& profiler);
+  // The cone tracer's results for step 4; zero ids fall back to the defaults (0, 0, 1).
+  void setIndirect(const IndirectInputs& inputs) { indirect_ = inputs; }
+  // 4. linear() and display() (pass "composite").
+  void composite(Profiler& profiler);
+
+  // Runs between renderDirect and composite and returns what it traced.
+  using IndirectStage = std::function<IndirectInputs(const Renderer&, Profiler&)>;
+  void renderFrame(const GpuGeometry& geometry, const Camera& camera,
+                   const std::vector<Light>& lights, const Bounds& sceneBounds,
+                   Profiler& profiler, const IndirectStage& indirect = {});
+
+  [[nodiscard]] const GBuffer& gbuffer() const { return gbuffer_; }
+  [[nodiscard]] const std::vector<LightView>& lightViews() const { return lights_; }
+  [[nodiscard]] const gl::Texture& direct() const { return direct_; }    // RGBA32F radiance
+  [[nodiscard]] const gl::Texture& linear() const { return linear_; }    // RGBA32F final radiance
+  [[nodiscard]] const gl::Texture& display() const { return display_; }  // RGBA8 sRGB
+  // The indirect textures composite() used, with the defaults filled in.
+  [[nodiscard]] IndirectInputs resolvedIndirect() const;
+
+  [[nodiscard]] std::size_t targetBytes() const;     // G-buffer, direct, linear, display
+  [[nodiscard]] std::size_t lightViewBytes() const;  // all shadow and RSM maps
+
+ private:
+  RenderSettings settings_;
+  ShadowMapPass shadowPass_;
+  GBufferPass gbufferPass_;
+  DirectLightPass directPass_;
+  CompositePass compositePass_;
+  GBuffer gbuffer_;
+  std::vector<LightView> lights_;
+  gl::Texture direct_;
+  gl::Texture linear_;
+  gl::Texture display_;
+  IndirectInputs indirect_;
+};
+
+}  // namespace svo
