@@ -1,0 +1,138 @@
+// The compositing pass against its CPU reference (src/render/ToneMap.h): exposure, each tone
+// map and sRGB on a ramp of radiance values; and the blend of direct, indirect diffuse,
+// glossy, AO and emission through the interface the cone tracer will use (IndirectInputs,
+// textures of other sizes than the frame).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+
+#include "GlTestContext.h"
+#include "render/CompositePass.h"
+#include "render/Image.h"
+#include "render/ToneMap.h"
+
+using namespace svo;
+
+namespace {
+
+gl::Texture texture(const char* label, GLenum format, int w, int h, const std::vector<float>& rgba) {
+  gl::Texture t(label, GL_TEXTURE_2D);
+  glTextureStorage2D(t.id(), 1, format, w, h);
+  glTextureSubImage2D(t.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
+  return t;
+}
+
+gl::Texture constant(const char* label, GLenum format, int w, int h, float v) {
+  return texture(label, format, w, h, std::vector<float>(std::size_t(w * h * 4), v));
+}
+
+struct Output {
+  ImageF linear;
+  ImageRgb8 display;
+};
+
+Output composite(const CompositeInputs& in, const CompositeSettings& s, int w, int h) {
+  static CompositePass pass(test::shaderLibrary());
+  const gl::Texture linear = constant("test.linear", GL_RGBA32F, w, h, 0.0f);
+  const gl::Texture display = constant("test.display", GL_RGBA8, w, h, 0.0f);
+  Profiler profiler(false);
+  pass.run(in, s, linear, display, w, h, profiler);
+  return {readTexture(linear.id()), readTextureRgb8(display.id())};
+}
+
+}  // namespace
+
+TEST_CASE("exposure, tone maps and sRGB match the CPU reference", "[gl][render]") {
+  test::glContext();
+  const int w = 64, h = 4;
+  // Radiance from 2^-10 to 2^6 along x (and 0 in the first pixel), one ramp per channel.
+  std::vector<float> ramp(std::size_t(w * h * 4), 1.0f);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const float v = x == 0 ? 0.0f : std::exp2(-10.0f + 16.0f * float(x) / float(w - 1));
+      const std::size_t i = std::size_t((y * w + x) * 4);
+      ramp[i] = v;
+      ramp[i + 1] = 0.5f * v;
+      ramp[i + 2] = 2.0f * v;
+    }
+  }
+  const gl::Texture direct = texture("test.direct", GL_RGBA32F, w, h, ramp);
+  const gl::Texture zero = constant("test.zero", GL_RGBA16F, w, h, 0.0f);
+  CompositeInputs in;
+  in.direct = direct.id();
+  in.emission = zero.id();
+  in.albedo = zero.id();
+  for (ToneMap op : {ToneMap::AcesFitted, ToneMap::Reinhard, ToneMap::Clamp}) {
+    for (float ev : {0.0f, 1.5f, -2.0f}) {
+      CompositeSettings s;
+      s.toneMap = op;
+      s.exposureEv = ev;
+      const Output out = composite(in, s, w, h);
+      int worst = 0;
+      for (int y = 0; y < h; ++y) {
+        for (int x = 0; x < w; ++x) {
+          for (int k = 0; k < 3; ++k) {
+            const std::size_t i = std::size_t((y * w + x) * 4 + k);
+            // The linear output before exposure is the input itself (weights 1, AO 1).
+            REQUIRE(out.linear.rgba[i] == ramp[i]);
+            const int expected = displayValue(ramp[i], ev, op);
+            const int got = out.display.rgb[std::size_t((y * w + x) * 3 + k)];
+            worst = std::max(worst, std::abs(got - expected));
+          }
+        }
+      }
+      INFO("tone map " << int(op) << ", ev " << ev);
+      // One step of 255: float rounding in pow() may put a value on the other side of a
+      // quantization boundary; anything larger is a different curve.
+      CHECK(worst <= 1);
+    }
+  }
+}
+
+TEST_CASE("compositing blends direct, indirect, glossy, AO and emission with their weights",
+          "[gl][render]") {
+  test::glContext();
+  const int w = 8, h = 8;
+  const gl::Texture direct = constant("test.direct", GL_RGBA32F, w, h, 0.375f);
+  const gl::Texture emission = constant("test.emission", GL_RGBA16F, w, h, 0.25f);
+  const gl::Texture albedo = constant("test.albedo", GL_RGBA16F, w, h, 0.5f);
+  // The cone tracer's outputs may be smaller than the frame: sampled at the pixel centres.
+  const gl::Texture diffuse = constant("test.indirect", GL_RGBA16F, 4, 4, 0.1875f);
+  const gl::Texture glossy = constant("test.glossy", GL_RGBA16F, 2, 2, 0.125f);
+  const gl::Texture ao = constant("test.ao", GL_RGBA16F, 1, 1, 0.5f);
+  CompositeInputs in;
+  in.direct = direct.id();
+  in.emission = emission.id();
+  in.albedo = albedo.id();
+
+  struct Case {
+    bool indirect;
+    CompositeSettings s;
+    float expected;
+  };
+  CompositeSettings half;
+  half.direct = 0.5f;
+  half.indirectDiffuse = 2.0f;
+  half.glossy = 0.0f;
+  half.ao = 0.0f;
+  const Case cases[] = {
+      // Defaults (no indirect inputs): emission + direct.
+      {false, CompositeSettings{}, 0.25f + 0.375f},
+      // 0.25 + 0.5 (0.375 + 0.1875 * 0.5 + 0.125)
+      {true, CompositeSettings{}, 0.25f + 0.5f * (0.375f + 0.09375f + 0.125f)},
+      // 0.25 + 1 (0.5 * 0.375 + 2 * 0.1875 * 0.5 + 0): AO weight 0 turns AO off
+      {true, half, 0.25f + 0.1875f + 0.1875f},
+  };
+  for (const Case& c : cases) {
+    in.indirect = c.indirect ? IndirectInputs{diffuse.id(), glossy.id(), ao.id()} : IndirectInputs{};
+    const Output out = composite(in, c.s, w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        INFO("pixel " << x << "," << y);
+        // Every input is exactly representable in half floats (multiples of 1/64).
+        CHECK(out.linear.at(x, y).x == Approx(c.expected).epsilon(1e-6));
+      }
+    }
+  }
+}
