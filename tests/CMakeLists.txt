@@ -66,3 +66,21 @@ svo_cli_test("compare-vdb of a missing file is an error" "cpu;cli;vdb" fail
 set_tests_properties("cli: compare-vdb of a file with itself"
   "cli: compare-vdb of a missing file is an error" PROPERTIES
   DEPENDS "cli: export-vdb writes the default scene")
+svo_cli_test("render writes the PNG, PFM, parts and JSON" "gl;cli;render" ok
+  "wrote +.*render-parts/.*ao.*[.]pfm" --
+  $<TARGET_FILE:svo> render --width 64 --height 64 --shadow-res 64 -o ${SVO_CLI_OUT}/render.png
+  --pfm ${SVO_CLI_OUT}/render.pfm --parts-dir ${SVO_CLI_OUT}/render-parts
+  --json ${SVO_CLI_OUT}/render.json)
+svo_cli_test("render rejects a bad width" "cpu;cli;render" fail "--width: Value 0 not in range 16 to 8192" --
+  $<TARGET_FILE:svo> render --width 0)
+svo_cli_test("render rejects a missing scene file" "cpu;cli;render" fail "no-such-scene[.]json" --
+  $<TARGET_FILE:svo> render ${SVO_CLI_OUT}/no-such-scene.json)
+svo_cli_test("render rejects an unknown tone map" "cpu;cli;render" fail "--tonemap: .*fuzzy" --
+  $<TARGET_FILE:svo> render --tonemap fuzzy)
+svo_cli_test("render rejects an unwritable output path" "cpu;cli;render" fail
+  "error: -o: /proc/svo-cannot-write/r[.]png: cannot write" --absent /proc/svo-cannot-write/r.png --
+  $<TARGET_FILE:svo> render -o /proc/svo-cannot-write/r.png)
+svo_cli_test("render writes nothing when one output path is unwritable" "cpu;cli;render" fail
+  "error: --pfm: /proc/svo-cannot-write/r[.]pfm: cannot write" --absent ${SVO_CLI_OUT}/render-none.png --
+  $<TARGET_FILE:svo> render --width 16 --height 16 -o ${SVO_CLI_OUT}/render-none.png
+  --pfm /proc/svo-cannot-write/r.pfm)

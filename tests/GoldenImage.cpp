@@ -22,7 +22,8 @@ GoldenResult compareWithGolden(const std::string& name, const ImageRgb8& actual,
     return r;
   }
   if (!fs::exists(golden)) {
-    r.message = golden.string() + " does not exist; run the test with SVO_UPDATE_GOLDEN=1 to make it";
+    r.message =
+        golden.string() + " does not exist; run the test with SVO_UPDATE_GOLDEN=1 to make it";
     return r;
   }
   const ImageRgb8 expected = readPng(golden);

@@ -7,11 +7,12 @@
 
 namespace svo::test {
 
-QuadSceneBuilder::QuadSceneBuilder() { scene.source = "<test quads>"; }
+QuadSceneBuilder::QuadSceneBuilder() {
+  scene.source = "<test quads>";
+}
 
-QuadSceneBuilder& QuadSceneBuilder::quad(const glm::vec3& a, const glm::vec3& b,
-                                         const glm::vec3& c, const glm::vec3& d,
-                                         const Material& material) {
+QuadSceneBuilder& QuadSceneBuilder::quad(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c,
+                                         const glm::vec3& d, const Material& material) {
   Mesh mesh;
   mesh.name = "quad" + std::to_string(scene.meshes.size());
   mesh.positions = {a, b, c, d};

@@ -29,8 +29,7 @@ struct RenderedFrame {
 };
 
 // Renders one frame of `scene` (its lights) from `camera` and reads every target back.
-RenderedFrame renderFrame(const Scene& scene, const Camera& camera,
-                          const RenderSettings& settings);
+RenderedFrame renderFrame(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 
 // Settings for exact comparisons: no ambient term, shadows on, exposure 0.
 RenderSettings testSettings(int width, int height);

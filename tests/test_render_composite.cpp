@@ -16,7 +16,8 @@ using namespace svo;
 
 namespace {
 
-gl::Texture texture(const char* label, GLenum format, int w, int h, const std::vector<float>& rgba) {
+gl::Texture texture(const char* label, GLenum format, int w, int h,
+                    const std::vector<float>& rgba) {
   gl::Texture t(label, GL_TEXTURE_2D);
   glTextureStorage2D(t.id(), 1, format, w, h);
   glTextureSubImage2D(t.id(), 0, 0, 0, w, h, GL_RGBA, GL_FLOAT, rgba.data());
@@ -43,7 +44,7 @@ Output composite(const CompositeInputs& in, const CompositeSettings& s, int w, i
 
 }  // namespace
 
-TEST_CASE("exposure, tone maps and sRGB match the CPU reference", "[gl][render]") {
+TEST_CASE("render: exposure, tone maps and sRGB match the CPU reference", "[gl][render]") {
   test::glContext();
   const int w = 64, h = 4;
   // Radiance from 2^-10 to 2^6 along x (and 0 in the first pixel), one ramp per channel.
@@ -90,7 +91,7 @@ TEST_CASE("exposure, tone maps and sRGB match the CPU reference", "[gl][render]"
   }
 }
 
-TEST_CASE("compositing blends direct, indirect, glossy, AO and emission with their weights",
+TEST_CASE("render: compositing blends direct, indirect, glossy, AO and emission with their weights",
           "[gl][render]") {
   test::glContext();
   const int w = 8, h = 8;
@@ -125,7 +126,8 @@ TEST_CASE("compositing blends direct, indirect, glossy, AO and emission with the
       {true, half, 0.25f + 0.1875f + 0.1875f},
   };
   for (const Case& c : cases) {
-    in.indirect = c.indirect ? IndirectInputs{diffuse.id(), glossy.id(), ao.id()} : IndirectInputs{};
+    in.indirect =
+        c.indirect ? IndirectInputs{diffuse.id(), glossy.id(), ao.id()} : IndirectInputs{};
     const Output out = composite(in, c.s, w, h);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {

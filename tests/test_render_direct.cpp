@@ -45,7 +45,7 @@ SurfacePoint surfaceAt(const test::RenderedFrame& f, int x, int y) {
 
 struct ReferenceComparison {
   int covered = 0;
-  int lit = 0;         // pixels whose reference is above 1% of the largest
+  int lit = 0;  // pixels whose reference is above 1% of the largest
   double maxRelative = 0.0;
 };
 
@@ -58,7 +58,8 @@ ReferenceComparison compareWithReference(const test::RenderedFrame& f, const Sce
     for (int x = 0; x < f.direct.width; ++x) {
       if (f.position.at(x, y).w == 0.0f) continue;
       glm::dvec3 sum(0.0);
-      for (const Light& l : scene.lights) sum += referenceDirect(l, surfaceAt(f, x, y), f.cameraPosition);
+      for (const Light& l : scene.lights)
+        sum += referenceDirect(l, surfaceAt(f, x, y), f.cameraPosition);
       ref[std::size_t(y * f.direct.width + x)] = sum;
       largest = std::max({largest, sum.x, sum.y, sum.z});
     }
@@ -82,8 +83,9 @@ ReferenceComparison compareWithReference(const test::RenderedFrame& f, const Sce
 
 }  // namespace
 
-TEST_CASE("a Lambertian plane under a point light reflects rho/pi * I / h^2 at the foot point",
-          "[gl][render]") {
+TEST_CASE(
+    "render: a Lambertian plane under a point light reflects rho/pi * I / h^2 at the foot point",
+    "[gl][render]") {
   const glm::vec3 rho(0.5f, 0.25f, 0.75f);
   const float h = 0.8f;
   Light light;
@@ -95,9 +97,8 @@ TEST_CASE("a Lambertian plane under a point light reflects rho/pi * I / h^2 at t
   b.horizontal(0.0f, 0.0f, 0.0f, 3.0f, lambert(rho));
   b.scene.lights.push_back(light);
   // An odd image size: the centre pixel's ray is the camera's axis, through the foot point.
-  const test::RenderedFrame f =
-      test::renderFrame(b.scene, lookingAt({0.0f, 2.0f, 1.2f}, {0.0f, 0.0f, 0.0f}),
-                        test::testSettings(65, 65));
+  const test::RenderedFrame f = test::renderFrame(
+      b.scene, lookingAt({0.0f, 2.0f, 1.2f}, {0.0f, 0.0f, 0.0f}), test::testSettings(65, 65));
   const glm::vec3 foot = glm::vec3(f.position.at(32, 32));
   CHECK(glm::length(foot) < 1e-4f);
   const glm::vec3 got = glm::vec3(f.direct.at(32, 32));
@@ -118,7 +119,7 @@ TEST_CASE("a Lambertian plane under a point light reflects rho/pi * I / h^2 at t
   CHECK(c.maxRelative < 2e-3);
 }
 
-TEST_CASE("a spot light gives zero outside its outer cone and the reference inside",
+TEST_CASE("render: a spot light gives zero outside its outer cone and the reference inside",
           "[gl][render]") {
   Light spot;
   spot.type = LightType::Spot;
@@ -130,15 +131,14 @@ TEST_CASE("a spot light gives zero outside its outer cone and the reference insi
   test::QuadSceneBuilder b;
   b.horizontal(0.0f, 0.0f, 0.0f, 3.0f, lambert(glm::vec3(0.7f)));
   b.scene.lights.push_back(spot);
-  const test::RenderedFrame f =
-      test::renderFrame(b.scene, lookingAt({0.0f, 2.5f, 0.6f}, {0.2f, 0.0f, 0.0f}),
-                        test::testSettings(96, 96));
+  const test::RenderedFrame f = test::renderFrame(
+      b.scene, lookingAt({0.0f, 2.5f, 0.6f}, {0.2f, 0.0f, 0.0f}), test::testSettings(96, 96));
   int outside = 0, inside = 0, between = 0;
   for (int y = 0; y < 96; ++y) {
     for (int x = 0; x < 96; ++x) {
       const glm::vec3 p = glm::vec3(f.position.at(x, y));
-      const float angle = glm::degrees(
-          std::acos(glm::dot(glm::normalize(p - spot.position), spot.direction)));
+      const float angle =
+          glm::degrees(std::acos(glm::dot(glm::normalize(p - spot.position), spot.direction)));
       const glm::vec3 d = glm::vec3(f.direct.at(x, y));
       if (angle > spot.outerAngleDegrees + 0.05f) {
         ++outside;
@@ -160,7 +160,8 @@ TEST_CASE("a spot light gives zero outside its outer cone and the reference insi
   CHECK(c.maxRelative < 2e-3);
 }
 
-TEST_CASE("a directional light and a glossy material match the CPU reference", "[gl][render]") {
+TEST_CASE("render: a directional light and a glossy material match the CPU reference",
+          "[gl][render]") {
   Light sun;
   sun.type = LightType::Directional;
   sun.direction = glm::normalize(glm::vec3(0.4f, -1.0f, -0.3f));

@@ -11,7 +11,7 @@
 
 using namespace svo;
 
-TEST_CASE("direct light of the default Cornell box at 128x128 matches its golden image",
+TEST_CASE("render: direct light of the default Cornell box at 128x128 matches its golden image",
           "[gl][render][image]") {
   const Scene scene = loadDefaultScene();
   REQUIRE(scene.camera);

@@ -8,6 +8,8 @@
 #include <random>
 #include <sstream>
 
+#include <unistd.h>
+
 #include "render/Image.h"
 #include "report/OutputFiles.h"
 
@@ -24,7 +26,8 @@ fs::path tempDir() {
 
 }  // namespace
 
-TEST_CASE("PFM round trip is exact and rows go bottom to top in the file", "[cpu][render]") {
+TEST_CASE("render: PFM round trip is exact and rows go bottom to top in the file",
+          "[cpu][render]") {
   ImageF image{5, 3, {}};
   std::mt19937 rng(3);
   std::uniform_real_distribution<float> value(-10.0f, 1000.0f);
@@ -54,7 +57,7 @@ TEST_CASE("PFM round trip is exact and rows go bottom to top in the file", "[cpu
   fs::remove_all(path.parent_path());
 }
 
-TEST_CASE("bad PFM files and paths are errors that name them", "[cpu][render]") {
+TEST_CASE("render: bad PFM files and paths are errors that name them", "[cpu][render]") {
   const fs::path dir = tempDir();
   const fs::path notPfm = dir / "not.pfm";
   writeFileAtomic(notPfm, "P6\n1 1\n255\nabc");

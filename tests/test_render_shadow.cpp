@@ -83,7 +83,7 @@ float squareDistance(float u, float v, float h) {
 
 }  // namespace
 
-TEST_CASE("an occluder darkens the floor; PCF gives partial values only at the edge",
+TEST_CASE("render: an occluder darkens the floor; PCF gives partial values only at the edge",
           "[gl][render]") {
   const float occluderY = 0.5f, half = 0.2f;
   struct Case {
@@ -115,26 +115,27 @@ TEST_CASE("an occluder darkens the floor; PCF gives partial values only at the e
           test::renderFrame(b.scene, camera({0.0f, 0.35f, 1.6f}, {0.0f, 0.0f, 0.0f}), s);
       // The band around the edge where PCF may blur: 2.5 (r + 1) shadow-map texels at the
       // floor (the kernel is 2r + 1 taps, each bilinear, plus the normal offset).
-      const LightView view = makeLightViewGeometry(light, b.scene.worldBounds(), s.shadows.resolution);
+      const LightView view =
+          makeLightViewGeometry(light, b.scene.worldBounds(), s.shadows.resolution);
       const float texel = k.type == LightType::Directional ? view.texelSize : view.texelSize * 1.2f;
       const float band = 2.5f * float(s.shadows.pcfRadius + 1) * texel;
       const ShadowCounts c = classify(
           f, b.scene, [](const glm::vec3& p) { return std::abs(p.y) < 1e-4f; },
           [&](const glm::vec3& p) { return squareDistance(p.x, p.z, k.shadowHalf); }, band);
-      INFO(k.name << ": band " << band << ", deep " << c.deep << " (worst " << c.worstDeep << "), lit " << c.lit
-                  << " (worst " << c.worstLit << "), partial " << c.partial << " ("
-                  << c.partialFarFromEdge << " away from the edge)");
+      INFO(k.name << ": band " << band << ", deep " << c.deep << " (worst " << c.worstDeep
+                  << "), lit " << c.lit << " (worst " << c.worstLit << "), partial " << c.partial
+                  << " (" << c.partialFarFromEdge << " away from the edge)");
       CHECK(c.deep > 20);
       CHECK(c.lit > 500);
-      CHECK(c.worstDeep < 0.01);  // in shadow: no light
-      CHECK(c.worstLit > 0.99);   // lit: the unshadowed value, no acne
-      CHECK(c.partial > 5);       // the penumbra exists...
+      CHECK(c.worstDeep < 0.01);         // in shadow: no light
+      CHECK(c.worstLit > 0.99);          // lit: the unshadowed value, no acne
+      CHECK(c.partial > 5);              // the penumbra exists...
       CHECK(c.partialFarFromEdge == 0);  // ...and only at the edge
     }
   }
 }
 
-TEST_CASE("a point light's cube map shadows a wall beside it", "[gl][render]") {
+TEST_CASE("render: a point light's cube map shadows a wall beside it", "[gl][render]") {
   // Light at the origin, a wall at x = 1 facing it, an occluder at x = 0.5: the shadow on the
   // wall is the occluder's square scaled by 2, seen through the +X face of the cube map.
   Light light;
@@ -156,7 +157,9 @@ TEST_CASE("a point light's cube map shadows a wall beside it", "[gl][render]") {
       test::renderFrame(b.scene, camera({-0.2f, 0.3f, 0.4f}, {1.0f, 0.1f, -0.1f}), s);
   const ShadowCounts c = classify(
       f, b.scene, [](const glm::vec3& p) { return std::abs(p.x - 1.0f) < 1e-4f; },
-      [&](const glm::vec3& p) { return squareDistance(p.y - 2.0f * cy, p.z - 2.0f * cz, 2.0f * h); },
+      [&](const glm::vec3& p) {
+        return squareDistance(p.y - 2.0f * cy, p.z - 2.0f * cz, 2.0f * h);
+      },
       0.06f);
   INFO("deep " << c.deep << " (worst " << c.worstDeep << "), lit " << c.lit << " (worst "
                << c.worstLit << "), partial " << c.partial << " (" << c.partialFarFromEdge

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "render/RenderSettings.h"
 #include "voxelize/ReferenceVoxelizer.h"
 
 namespace svo::app {
@@ -65,6 +66,28 @@ struct CompareVdbArgs {
 };
 // Exit code 3 when a tolerance is exceeded.
 int runCompareVdb(const CompareVdbArgs& args);
+
+struct RenderArgs {
+  std::string scene;                  // empty: the embedded default scene
+  std::vector<float> cameraPosition;  // 3 values, or empty: the scene's camera
+  std::vector<float> cameraTarget;    // 3 values, or empty: the scene's camera
+  float fovDegrees = 0.0f;            // vertical; 0: the scene camera's
+  int width = 512;
+  int height = 512;
+  float exposureEv = 0.0f;
+  ToneMap toneMap = ToneMap::AcesFitted;
+  bool ambient = true;
+  float ambientRadiance = 0.03f;  // W/(m^2 sr), grey
+  bool shadows = true;
+  int shadowResolution = 512;
+  int pcfRadius = 1;
+  std::string output = "out/render.png";  // empty: no PNG
+  std::string pfm;                        // empty: no PFM of the final linear image
+  std::string partsDir;                   // empty: no part images
+  std::string json;                       // empty: no JSON stats
+  bool debug = false;
+};
+int runRender(const RenderArgs& args);
 
 // The embedded default scene ("") and the shared bunny, where it exists.
 std::vector<std::string> defaultScenes();

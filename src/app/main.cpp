@@ -125,6 +125,58 @@ int main(int argc, char** argv) {
   compareVdbCmd->add_option("--max-error", compareVdb.maxError,
                             "Exit 3 when the largest error of a channel exceeds this");
 
+  app::RenderArgs render;
+  const std::map<std::string, ToneMap> toneMaps{{"aces", ToneMap::AcesFitted},
+                                                {"reinhard", ToneMap::Reinhard},
+                                                {"clamp", ToneMap::Clamp}};
+  CLI::App* renderCmd = cli.add_subcommand(
+      "render",
+      "Render one frame headless: shadow maps, G-buffer, direct light, compositing (the cone "
+      "tracer's indirect light, glossy and AO are not in yet: they are 0, 0 and 1)");
+  renderCmd
+      ->add_option("scene", render.scene,
+                   "Scene file (.json, .obj, .gltf, .glb); default: the embedded Cornell box")
+      ->check(CLI::ExistingFile);
+  renderCmd->add_option("--camera-position", render.cameraPosition, "Camera position x,y,z")
+      ->delimiter(',')
+      ->expected(3);
+  renderCmd->add_option("--camera-target", render.cameraTarget, "Point the camera looks at x,y,z")
+      ->delimiter(',')
+      ->expected(3);
+  renderCmd->add_option("--fov", render.fovDegrees, "Vertical field of view in degrees")
+      ->check(CLI::Range(1.0f, 179.0f));
+  renderCmd->add_option("--width", render.width, "Image width")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  renderCmd->add_option("--height", render.height, "Image height")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  renderCmd->add_option("--exposure", render.exposureEv, "Exposure in stops: radiance x 2^EV")
+      ->check(CLI::Range(-20.0f, 20.0f))
+      ->capture_default_str();
+  renderCmd->add_option("--tonemap", render.toneMap, "aces (Narkowicz fit), reinhard or clamp")
+      ->transform(CLI::CheckedTransformer(toneMaps, CLI::ignore_case));
+  renderCmd->add_flag("!--no-ambient", render.ambient, "Switch the constant sky term off");
+  renderCmd->add_option("--ambient", render.ambientRadiance, "Sky radiance, W/(m^2 sr)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  renderCmd->add_flag("!--no-shadows", render.shadows, "Switch the shadow maps off");
+  renderCmd->add_option("--shadow-res", render.shadowResolution,
+                        "Shadow map texels per side (per cube face)")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  renderCmd->add_option("--pcf", render.pcfRadius, "PCF radius r: (2r+1)^2 taps")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  renderCmd->add_option("-o,--output", render.output, "PNG of the final image (sRGB)")
+      ->capture_default_str();
+  renderCmd->add_option("--pfm", render.pfm, "PFM of the final linear radiance");
+  renderCmd->add_option("--parts-dir", render.partsDir,
+                        "Folder for the parts: direct, indirect-diffuse, glossy, ao (PNG and "
+                        "PFM), normal and albedo (PNG)");
+  renderCmd->add_option("--json", render.json, "Write the settings, timings and memory as JSON");
+  renderCmd->add_flag("--debug", render.debug, "Debug GL context; KHR_debug messages to stderr");
+
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
@@ -137,6 +189,7 @@ int main(int argc, char** argv) {
     if (*benchOctreeCmd) return app::runBenchOctree(benchOctree);
     if (*exportVdbCmd) return app::runExportVdb(exportVdb);
     if (*compareVdbCmd) return app::runCompareVdb(compareVdb);
+    if (*renderCmd) return app::runRender(render);
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());

@@ -63,8 +63,8 @@ void writePfm(const fs::path& path, const ImageF& image) {
       image.rgba.size() != std::size_t(image.width) * std::size_t(image.height) * 4) {
     throw OutputError(path.string() + ": bad image dimensions for PFM");
   }
-  std::string bytes = "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) +
-                      "\n-1.0\n";
+  std::string bytes =
+      "PF\n" + std::to_string(image.width) + " " + std::to_string(image.height) + "\n-1.0\n";
   const std::size_t header = bytes.size();
   bytes.resize(header + std::size_t(image.width) * std::size_t(image.height) * 12);
   char* out = bytes.data() + header;
@@ -86,8 +86,9 @@ ImageF readPfm(const fs::path& path) {
   double scale = 0.0;
   in >> magic >> width >> height >> scale;
   if (!in || (magic != "PF" && magic != "Pf") || width <= 0 || height <= 0 || scale == 0.0) {
-    throw OutputError(path.string() + ": not a PFM file (expected 'PF' or 'Pf', width, height, "
-                                      "scale)");
+    throw OutputError(path.string() +
+                      ": not a PFM file (expected 'PF' or 'Pf', width, height, "
+                      "scale)");
   }
   in.get();  // the single whitespace character after the scale
   const int channels = magic == "PF" ? 3 : 1;
@@ -97,7 +98,8 @@ ImageF readPfm(const fs::path& path) {
   if ((scale > 0.0) != (std::endian::native == std::endian::big)) {
     for (float& f : data) {
       const auto u = std::bit_cast<std::uint32_t>(f);
-      f = std::bit_cast<float>((u >> 24) | ((u >> 8) & 0xFF00u) | ((u << 8) & 0xFF0000u) | (u << 24));
+      f = std::bit_cast<float>((u >> 24) | ((u >> 8) & 0xFF00u) | ((u << 8) & 0xFF0000u) |
+                               (u << 24));
     }
   }
   ImageF image{width, height, {}};
@@ -105,9 +107,11 @@ ImageF readPfm(const fs::path& path) {
   for (int y = 0; y < height; ++y) {
     const int row = height - 1 - y;
     for (int x = 0; x < width; ++x) {
-      const std::size_t s = (std::size_t(row) * std::size_t(width) + std::size_t(x)) * std::size_t(channels);
+      const std::size_t s =
+          (std::size_t(row) * std::size_t(width) + std::size_t(x)) * std::size_t(channels);
       const std::size_t d = (std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4;
-      for (int k = 0; k < 3; ++k) image.rgba[d + std::size_t(k)] = data[s + (channels == 3 ? std::size_t(k) : 0)];
+      for (int k = 0; k < 3; ++k)
+        image.rgba[d + std::size_t(k)] = data[s + (channels == 3 ? std::size_t(k) : 0)];
       image.rgba[d + 3] = 1.0f;
     }
   }
@@ -121,7 +125,8 @@ ImageRgb8 readPng(const fs::path& path) {
     const char* reason = stbi_failure_reason();
     throw OutputError(path.string() + ": cannot read the PNG: " + (reason ? reason : "unknown"));
   }
-  ImageRgb8 image{w, h, std::vector<std::uint8_t>(pixels, pixels + std::size_t(w) * std::size_t(h) * 3)};
+  ImageRgb8 image{w, h,
+                  std::vector<std::uint8_t>(pixels, pixels + std::size_t(w) * std::size_t(h) * 3)};
   stbi_image_free(pixels);
   return image;
 }

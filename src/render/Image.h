@@ -51,7 +51,8 @@ ImageRgb8 toRgb8(const ImageF& image, F&& f) {
   ImageRgb8 out{image.width, image.height, {}};
   out.rgb.resize(std::size_t(image.width) * std::size_t(image.height) * 3);
   for (std::size_t p = 0; p < std::size_t(image.width) * std::size_t(image.height); ++p) {
-    const glm::vec3 c = f(glm::vec3(image.rgba[4 * p], image.rgba[4 * p + 1], image.rgba[4 * p + 2]));
+    const glm::vec3 c =
+        f(glm::vec3(image.rgba[4 * p], image.rgba[4 * p + 1], image.rgba[4 * p + 2]));
     for (int k = 0; k < 3; ++k) {
       const float v = c[k] < 0.0f ? 0.0f : (c[k] > 1.0f ? 1.0f : c[k]);
       out.rgb[3 * p + std::size_t(k)] = std::uint8_t(v * 255.0f + 0.5f);

@@ -16,11 +16,11 @@ enum class ToneMap {
 
 struct ShadowSettings {
   bool enabled = true;
-  int resolution = 512;            // texels per side of each shadow map (per cube face)
-  int pcfRadius = 1;               // (2r+1)^2 hardware-filtered comparison taps
-  float normalOffsetTexels = 1.5f; // receiver moved along its normal by this many texels
-  float slopeBias = 2.0f;          // glPolygonOffset factor while rendering the maps
-  float constantBias = 2.0f;       // glPolygonOffset units
+  int resolution = 512;             // texels per side of each shadow map (per cube face)
+  int pcfRadius = 1;                // (2r+1)^2 hardware-filtered comparison taps
+  float normalOffsetTexels = 1.5f;  // receiver moved along its normal by this many texels
+  float slopeBias = 2.0f;           // glPolygonOffset factor while rendering the maps
+  float constantBias = 2.0f;        // glPolygonOffset units
 };
 
 // Blend factors of the compositing pass (docs/rendering.md, "Compositing"):
@@ -52,8 +52,8 @@ struct ConeTraceSettings {
 struct RenderSettings {
   int width = 512;
   int height = 512;
-  bool ambient = true;                    // the constant sky term (below)
-  glm::vec3 ambientRadiance{0.03f};       // W/(m^2 sr), incident from every direction
+  bool ambient = true;               // the constant sky term (below)
+  glm::vec3 ambientRadiance{0.03f};  // W/(m^2 sr), incident from every direction
   ShadowSettings shadows;
   CompositeSettings composite;
   ConeTraceSettings cones;

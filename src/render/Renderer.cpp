@@ -79,8 +79,8 @@ void Renderer::composite(Profiler& profiler) {
   in.emission = gbuffer_.emission.id();
   in.albedo = gbuffer_.albedo.id();
   in.indirect = indirect_;
-  compositePass_.run(in, settings_.composite, linear_, display_, settings_.width,
-                     settings_.height, profiler);
+  compositePass_.run(in, settings_.composite, linear_, display_, settings_.width, settings_.height,
+                     profiler);
 }
 
 void Renderer::renderFrame(const GpuGeometry& geometry, const Camera& camera,

@@ -45,8 +45,8 @@ class Renderer {
   // Runs between renderDirect and composite and returns what it traced.
   using IndirectStage = std::function<IndirectInputs(const Renderer&, Profiler&)>;
   void renderFrame(const GpuGeometry& geometry, const Camera& camera,
-                   const std::vector<Light>& lights, const Bounds& sceneBounds,
-                   Profiler& profiler, const IndirectStage& indirect = {});
+                   const std::vector<Light>& lights, const Bounds& sceneBounds, Profiler& profiler,
+                   const IndirectStage& indirect = {});
 
   [[nodiscard]] const GBuffer& gbuffer() const { return gbuffer_; }
   [[nodiscard]] const std::vector<LightView>& lightViews() const { return lights_; }

@@ -43,7 +43,8 @@ gl::Texture makeTarget(const std::string& label, GLenum target, GLenum format, i
   const GLint filter = shadowCompare ? GL_LINEAR : GL_NEAREST;
   glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, filter);
   glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, filter);
-  const GLint wrap = (shadowCompare && target == GL_TEXTURE_2D) ? GL_CLAMP_TO_BORDER : GL_CLAMP_TO_EDGE;
+  const GLint wrap =
+      (shadowCompare && target == GL_TEXTURE_2D) ? GL_CLAMP_TO_BORDER : GL_CLAMP_TO_EDGE;
   glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, wrap);
   glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, wrap);
   glTextureParameteri(t.id(), GL_TEXTURE_WRAP_R, wrap);
@@ -59,9 +60,12 @@ gl::Texture makeTarget(const std::string& label, GLenum target, GLenum format, i
 
 std::size_t texelBytes(GLenum format) {
   switch (format) {
-    case GL_RGBA32F: return 16;
-    case GL_RGBA16F: return 8;
-    default: return 4;  // GL_DEPTH_COMPONENT32F
+    case GL_RGBA32F:
+      return 16;
+    case GL_RGBA16F:
+      return 8;
+    default:
+      return 4;  // GL_DEPTH_COMPONENT32F
   }
 }
 
@@ -70,8 +74,8 @@ std::size_t texelBytes(GLenum format) {
 std::size_t LightView::bytes() const {
   if (!depth) return 0;
   const std::size_t texels = std::size_t(resolution) * std::size_t(resolution) * std::size_t(faces);
-  return texels * (texelBytes(GL_DEPTH_COMPONENT32F) + texelBytes(GL_RGBA32F) +
-                   2 * texelBytes(GL_RGBA16F));
+  return texels *
+         (texelBytes(GL_DEPTH_COMPONENT32F) + texelBytes(GL_RGBA32F) + 2 * texelBytes(GL_RGBA16F));
 }
 
 LightView makeLightViewGeometry(const Light& light, const Bounds& sceneBounds, int resolution) {
@@ -87,8 +91,10 @@ LightView makeLightViewGeometry(const Light& light, const Bounds& sceneBounds, i
       depthRange(v, light.position, scene);
       // The GL cube-map faces: looking along +X -X +Y -Y +Z -Z, with the up vectors that
       // make a face's rendered image match the cube map's (s, t) texel layout.
-      const glm::vec3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-      const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+      const glm::vec3 dirs[6] = {{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
+                                 {0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
+      const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1},
+                                {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
       for (std::size_t f = 0; f < 6; ++f) {
         v.view[f] = glm::lookAt(light.position, light.position + dirs[f], ups[f]);
         v.projection[f] = glm::perspective(glm::radians(90.0f), 1.0f, v.nearPlane, v.farPlane);

@@ -26,11 +26,11 @@ namespace svo {
 
 struct LightView {
   Light light;
-  int resolution = 0;  // texels per side (of each cube face)
-  int faces = 1;       // 6 for a point light, in GL cube-map order +X -X +Y -Y +Z -Z
-  std::array<glm::mat4, 6> view{};        // world to light view, per face ([0] for 1 face)
+  int resolution = 0;               // texels per side (of each cube face)
+  int faces = 1;                    // 6 for a point light, in GL cube-map order +X -X +Y -Y +Z -Z
+  std::array<glm::mat4, 6> view{};  // world to light view, per face ([0] for 1 face)
   std::array<glm::mat4, 6> projection{};  // light view to clip, per face
-  float nearPlane = 0.0f;  // perspective depth range (point, spot)
+  float nearPlane = 0.0f;                 // perspective depth range (point, spot)
   float farPlane = 0.0f;
   float texelSize = 0.0f;  // world size of a texel: at unit distance (perspective), or the
                            // size itself (orthographic)

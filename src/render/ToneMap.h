@@ -23,9 +23,12 @@ inline float toneMapAcesFitted(float x) {
 inline float toneMap(float x, ToneMap op) {
   x = std::max(x, 0.0f);
   switch (op) {
-    case ToneMap::AcesFitted: return toneMapAcesFitted(x);
-    case ToneMap::Reinhard: return x / (1.0f + x);
-    case ToneMap::Clamp: break;
+    case ToneMap::AcesFitted:
+      return toneMapAcesFitted(x);
+    case ToneMap::Reinhard:
+      return x / (1.0f + x);
+    case ToneMap::Clamp:
+      break;
   }
   return std::min(x, 1.0f);
 }

@@ -1,0 +1,276 @@
+// `svo render`: one headless frame of the deferred renderer (shadow maps, G-buffer, direct
+// light, compositing), written as PNG, PFM and part images, with per-pass timings, memory
+// and JSON stats. The cone tracer's inputs are at their defaults (0, 0, 1) until it exists.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "app/Commands.h"
+#include "app/SceneSetup.h"
+#include "gl/Context.h"
+#include "gl/ShaderLoader.h"
+#include "render/Image.h"
+#include "render/Renderer.h"
+#include "render/ToneMap.h"
+#include "report/OutputFiles.h"
+#include "report/Profiler.h"
+#include "scene/TriangleSoup.h"
+#include "voxelize/GpuGeometry.h"
+
+namespace svo::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+// Fails before anything is rendered when `path` cannot be written: its folder is made if
+// missing (as writeFileAtomic would), and a probe file is created and removed.
+void checkWritable(const fs::path& path, const char* flag) {
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    throw OutputError(std::string(flag) + ": " + path.string() + " is a folder, expected a file");
+  }
+  fs::create_directories(dir, ec);
+  if (!fs::is_directory(dir, ec)) {
+    throw OutputError(std::string(flag) + ": " + path.string() + ": cannot write, the folder " +
+                      dir.string() + " does not exist and cannot be made");
+  }
+  const fs::path probe = dir / (".svo-write-probe" + std::to_string(std::random_device{}()));
+  {
+    std::ofstream out(probe);
+    if (!out) {
+      throw OutputError(std::string(flag) + ": " + path.string() +
+                        ": cannot write, the folder is not writable");
+    }
+  }
+  fs::remove(probe, ec);
+}
+
+const char* toneMapName(ToneMap op) {
+  switch (op) {
+    case ToneMap::AcesFitted:
+      return "aces";
+    case ToneMap::Reinhard:
+      return "reinhard";
+    case ToneMap::Clamp:
+      return "clamp";
+  }
+  return "?";
+}
+
+const char* lightTypeName(LightType t) {
+  return t == LightType::Point ? "point" : (t == LightType::Spot ? "spot" : "directional");
+}
+
+glm::vec3 vec3Of(const std::vector<float>& v) {
+  return {v[0], v[1], v[2]};
+}
+
+// Nearest-neighbour resampling of an indirect input (any size) to the frame size.
+ImageF resample(const ImageF& in, int width, int height) {
+  if (in.width == width && in.height == height) return in;
+  ImageF out{width, height, std::vector<float>(std::size_t(width) * std::size_t(height) * 4)};
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const int sx = std::min(in.width - 1, x * in.width / width);
+      const int sy = std::min(in.height - 1, y * in.height / height);
+      const glm::vec4 v = in.at(sx, sy);
+      for (int k = 0; k < 4; ++k)
+        out.rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(k)] =
+            v[k];
+    }
+  }
+  return out;
+}
+
+struct PendingPng {
+  fs::path path;
+  ImageRgb8 image;
+};
+
+}  // namespace
+
+int runRender(const RenderArgs& args) {
+  // Everything that can be checked before the GPU work is checked first, so that a bad
+  // argument or path leaves no output at all.
+  if (!args.cameraPosition.empty() && args.cameraPosition.size() != 3) {
+    throw std::invalid_argument("--camera-position: expected 3 numbers x,y,z");
+  }
+  if (!args.cameraTarget.empty() && args.cameraTarget.size() != 3) {
+    throw std::invalid_argument("--camera-target: expected 3 numbers x,y,z");
+  }
+  if (args.output.empty() && args.pfm.empty() && args.partsDir.empty() && args.json.empty()) {
+    throw std::invalid_argument("-o: nothing to write (give -o, --pfm, --parts-dir or --json)");
+  }
+  static const char* kParts[] = {"direct", "indirect-diffuse", "glossy", "ao"};
+  if (!args.output.empty()) checkWritable(args.output, "-o");
+  if (!args.pfm.empty()) checkWritable(args.pfm, "--pfm");
+  if (!args.json.empty()) checkWritable(args.json, "--json");
+  if (!args.partsDir.empty()) checkWritable(fs::path(args.partsDir) / "direct.png", "--parts-dir");
+
+  const Scene scene = loadSceneOrDefault(args.scene);
+  Camera camera = cameraFor(scene);
+  if (!args.cameraPosition.empty()) camera.position = vec3Of(args.cameraPosition);
+  if (!args.cameraTarget.empty()) camera.target = vec3Of(args.cameraTarget);
+  if (args.fovDegrees > 0.0f) camera.fovYDegrees = args.fovDegrees;
+  if (glm::length(camera.target - camera.position) <= 0.0f) {
+    throw std::invalid_argument("--camera-target: the camera target equals its position");
+  }
+  if (scene.lights.empty()) {
+    std::fprintf(stderr, "warning: %s has no lights: only emission and the ambient term show\n",
+                 scene.source.c_str());
+  }
+
+  RenderSettings settings;
+  settings.width = args.width;
+  settings.height = args.height;
+  settings.ambient = args.ambient;
+  settings.ambientRadiance = glm::vec3(args.ambientRadiance);
+  settings.shadows.enabled = args.shadows;
+  settings.shadows.resolution = args.shadowResolution;
+  settings.shadows.pcfRadius = args.pcfRadius;
+  settings.composite.exposureEv = args.exposureEv;
+  settings.composite.toneMap = args.toneMap;
+
+  gl::ContextOptions options;
+  options.debug = args.debug;
+  gl::HeadlessContext context(options);
+  Profiler profiler(context.info().timerQueries);
+  gl::ShaderLibrary shaders;
+
+  const TriangleSoup soup = flatten(scene);
+  std::unique_ptr<GpuGeometry> geometry;
+  {
+    auto scope = profiler.scope("upload.geometry");
+    geometry = std::make_unique<GpuGeometry>(scene, soup);
+  }
+  Renderer renderer(shaders, settings);
+  {
+    auto scope = profiler.scope("frame");
+    renderer.renderFrame(*geometry, camera, scene.lights, scene.worldBounds(), profiler);
+  }
+
+  // Read back and encode everything, then write.
+  ImageF linear, direct, normal, albedo;
+  ImageRgb8 display;
+  ImageF parts[4];
+  {
+    auto scope = profiler.scope("readback");
+    display = readTextureRgb8(renderer.display().id());
+    linear = readTexture(renderer.linear().id());
+    if (!args.partsDir.empty()) {
+      const IndirectInputs in = renderer.resolvedIndirect();
+      parts[0] = readTexture(renderer.direct().id());
+      parts[1] = resample(readTexture(in.diffuse), args.width, args.height);
+      parts[2] = resample(readTexture(in.glossy), args.width, args.height);
+      parts[3] = resample(readTexture(in.ao), args.width, args.height);
+      normal = readTexture(renderer.gbuffer().normal.id());
+      albedo = readTexture(renderer.gbuffer().albedo.id());
+    }
+  }
+  const float ev = args.exposureEv;
+  const ToneMap op = args.toneMap;
+  std::vector<PendingPng> pngs;
+  if (!args.output.empty()) pngs.push_back({args.output, display});
+  if (!args.partsDir.empty()) {
+    const fs::path dir = args.partsDir;
+    auto radiance = [&](const glm::vec3& c) {
+      const float s = std::exp2(ev);
+      return glm::vec3(srgbEncode(toneMap(c.x * s, op)), srgbEncode(toneMap(c.y * s, op)),
+                       srgbEncode(toneMap(c.z * s, op)));
+    };
+    for (int i = 0; i < 3; ++i)
+      pngs.push_back({dir / (std::string(kParts[i]) + ".png"), toRgb8(parts[i], radiance)});
+    pngs.push_back(
+        {dir / "ao.png", toRgb8(parts[3], [](const glm::vec3& c) { return glm::vec3(c.x); })});
+    pngs.push_back(
+        {dir / "normal.png", toRgb8(normal, [](const glm::vec3& n) { return n * 0.5f + 0.5f; })});
+    pngs.push_back({dir / "albedo.png", toRgb8(albedo, [](const glm::vec3& c) {
+                      return glm::vec3(srgbEncode(c.x), srgbEncode(c.y), srgbEncode(c.z));
+                    })});
+  }
+
+  const std::size_t gpuBytes =
+      geometry->bytes() + renderer.targetBytes() + renderer.lightViewBytes();
+  glm::dvec3 mean(0.0);
+  for (std::size_t i = 0; i + 3 < linear.rgba.size(); i += 4) {
+    mean += glm::dvec3(linear.rgba[i], linear.rgba[i + 1], linear.rgba[i + 2]);
+  }
+  mean /= double(std::max<std::size_t>(1, linear.rgba.size() / 4));
+
+  std::printf("image            %dx%d, exposure %+.2f EV, tone map %s, ambient %s, shadows %s\n",
+              args.width, args.height, double(ev), toneMapName(op), args.ambient ? "on" : "off",
+              args.shadows ? "on" : "off");
+  std::printf("lights           %zu\n", renderer.lightViews().size());
+  for (const LightView& v : renderer.lightViews()) {
+    std::printf("  %-11s      %d^2 x %d face%s, %.2f MiB\n", lightTypeName(v.light.type),
+                v.resolution, v.faces, v.faces == 1 ? "" : "s", double(v.bytes()) / 1048576.0);
+  }
+  std::printf("indirect inputs  defaults (diffuse 0, glossy 0, AO 1): no cone tracer yet\n");
+  std::printf("mean radiance    %.4g %.4g %.4g W/(m^2 sr)\n", mean.x, mean.y, mean.z);
+  std::printf(
+      "memory           %.2f MiB on the GPU: geometry %.2f, G-buffer and targets %.2f, "
+      "light views %.2f\n",
+      double(gpuBytes) / 1048576.0, double(geometry->bytes()) / 1048576.0,
+      double(renderer.targetBytes()) / 1048576.0, double(renderer.lightViewBytes()) / 1048576.0);
+  std::printf("timings:\n%s", profiler.table().c_str());
+
+  nlohmann::json stats = {{"scene", scene.source},
+                          {"renderer", context.info().renderer},
+                          {"width", args.width},
+                          {"height", args.height},
+                          {"exposure_ev", ev},
+                          {"tone_map", toneMapName(op)},
+                          {"ambient", args.ambient},
+                          {"ambient_radiance", args.ambientRadiance},
+                          {"shadows", args.shadows},
+                          {"shadow_resolution", args.shadowResolution},
+                          {"pcf_radius", args.pcfRadius},
+                          {"camera",
+                           {{"position", {camera.position.x, camera.position.y, camera.position.z}},
+                            {"target", {camera.target.x, camera.target.y, camera.target.z}},
+                            {"fov_y_degrees", camera.fovYDegrees}}},
+                          {"triangles", soup.size()},
+                          {"lights", nlohmann::json::array()},
+                          {"indirect_inputs", "defaults"},
+                          {"mean_linear_rgb", {mean.x, mean.y, mean.z}},
+                          {"memory_bytes",
+                           {{"geometry", geometry->bytes()},
+                            {"targets", renderer.targetBytes()},
+                            {"light_views", renderer.lightViewBytes()},
+                            {"total", gpuBytes}}},
+                          {"clock", context.info().timerQueries ? "GPU timer" : "CPU+glFinish"}};
+  for (const LightView& v : renderer.lightViews()) {
+    stats["lights"].push_back({{"type", lightTypeName(v.light.type)},
+                               {"resolution", v.resolution},
+                               {"faces", v.faces},
+                               {"bytes", v.bytes()}});
+  }
+  for (const PassTiming& p : profiler.passes()) stats["timings_ms"][p.name] = p.milliseconds;
+
+  for (const PendingPng& p : pngs) {
+    writePng(p.path, p.image.width, p.image.height, 3, p.image.rgb);
+    std::printf("wrote            %s\n", p.path.string().c_str());
+  }
+  if (!args.pfm.empty()) {
+    writePfm(args.pfm, linear);
+    std::printf("wrote            %s (linear radiance, before exposure)\n", args.pfm.c_str());
+  }
+  if (!args.partsDir.empty()) {
+    for (int i = 0; i < 4; ++i)
+      writePfm(fs::path(args.partsDir) / (std::string(kParts[i]) + ".pfm"), parts[i]);
+    std::printf("wrote            %s/{direct,indirect-diffuse,glossy,ao}.pfm\n",
+                args.partsDir.c_str());
+  }
+  if (!args.json.empty()) {
+    writeFileAtomic(args.json, stats.dump(2) + "\n");
+    std::printf("wrote            %s\n", args.json.c_str());
+  }
+  return 0;
+}
+
+}  // namespace svo::app
