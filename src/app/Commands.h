@@ -81,6 +81,7 @@ struct RenderArgs {
   bool shadows = true;
   int shadowResolution = 512;
   int pcfRadius = 1;
+  int frames = 1;                         // frames rendered; outputs and timings of the last
   std::string output = "out/render.png";  // empty: no PNG
   std::string pfm;                        // empty: no PFM of the final linear image
   std::string partsDir;                   // empty: no part images

@@ -149,7 +149,7 @@ int runRender(const RenderArgs& args) {
     geometry = std::make_unique<GpuGeometry>(scene, soup);
   }
   Renderer renderer(shaders, settings);
-  {
+  for (int frame = 0; frame < args.frames; ++frame) {
     auto scope = profiler.scope("frame");
     renderer.renderFrame(*geometry, camera, scene.lights, scene.worldBounds(), profiler);
   }
@@ -217,7 +217,8 @@ int runRender(const RenderArgs& args) {
       "light views %.2f\n",
       double(gpuBytes) / 1048576.0, double(geometry->bytes()) / 1048576.0,
       double(renderer.targetBytes()) / 1048576.0, double(renderer.lightViewBytes()) / 1048576.0);
-  std::printf("timings:\n%s", profiler.table().c_str());
+  std::printf("timings (frame %d of %d; the first allocates the shadow maps):\n%s", args.frames,
+              args.frames, profiler.table().c_str());
 
   nlohmann::json stats = {{"scene", scene.source},
                           {"renderer", context.info().renderer},
@@ -230,6 +231,7 @@ int runRender(const RenderArgs& args) {
                           {"shadows", args.shadows},
                           {"shadow_resolution", args.shadowResolution},
                           {"pcf_radius", args.pcfRadius},
+                          {"frames", args.frames},
                           {"camera",
                            {{"position", {camera.position.x, camera.position.y, camera.position.z}},
                             {"target", {camera.target.x, camera.target.y, camera.target.z}},

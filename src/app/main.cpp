@@ -168,6 +168,11 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--pcf", render.pcfRadius, "PCF radius r: (2r+1)^2 taps")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
+  renderCmd->add_option("--frames", render.frames,
+                        "Frames to render; timings are the last frame's (the first one also "
+                        "allocates the shadow maps)")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
   renderCmd->add_option("-o,--output", render.output, "PNG of the final image (sRGB)")
       ->capture_default_str();
   renderCmd->add_option("--pfm", render.pfm, "PFM of the final linear radiance");

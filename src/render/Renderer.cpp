@@ -53,7 +53,7 @@ Renderer::Renderer(const gl::ShaderLibrary& shaders, const RenderSettings& setti
 
 void Renderer::renderShadows(const GpuGeometry& geometry, const std::vector<Light>& lights,
                              const Bounds& sceneBounds, Profiler& profiler) {
-  lights_ = shadowPass_.render(geometry, lights, sceneBounds, settings_.shadows, profiler);
+  shadowPass_.render(geometry, lights, sceneBounds, settings_.shadows, lights_, profiler);
 }
 
 void Renderer::renderGBuffer(const GpuGeometry& geometry, const Camera& camera,

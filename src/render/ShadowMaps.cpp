@@ -207,27 +207,42 @@ void ShadowMapPass::draw(const GpuGeometry& geometry, const LightView& v, int fa
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-std::vector<LightView> ShadowMapPass::render(const GpuGeometry& geometry,
-                                             const std::vector<Light>& lights,
-                                             const Bounds& sceneBounds,
-                                             const ShadowSettings& settings, Profiler& profiler) {
+void ShadowMapPass::render(const GpuGeometry& geometry, const std::vector<Light>& lights,
+                           const Bounds& sceneBounds, const ShadowSettings& settings,
+                           std::vector<LightView>& views, Profiler& profiler) {
   auto scope = profiler.scope("shadow.maps");
-  std::vector<LightView> views;
-  for (std::size_t i = 0; i < lights.size(); ++i) {
-    LightView v = makeLightViewGeometry(lights[i], sceneBounds, settings.resolution);
-    if (settings.enabled) {
-      const std::string name = "light" + std::to_string(i);
-      const GLenum target = v.target();
-      v.depth = makeTarget(name + ".depth", target, GL_DEPTH_COMPONENT32F, v.resolution, true);
-      v.position = makeTarget(name + ".position", target, GL_RGBA32F, v.resolution, false);
-      v.normal = makeTarget(name + ".normal", target, GL_RGBA16F, v.resolution, false);
-      v.albedo = makeTarget(name + ".albedo", target, GL_RGBA16F, v.resolution, false);
+  std::vector<LightView> previous = std::move(views);
+  views.clear();
+  {
+    auto allocate = profiler.scope("shadow.maps.allocate");
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      LightView v = makeLightViewGeometry(lights[i], sceneBounds, settings.resolution);
+      if (i < previous.size() && previous[i].depth && settings.enabled &&
+          previous[i].faces == v.faces && previous[i].resolution == v.resolution) {
+        // Same kind of map as last frame: keep its textures.
+        v.depth = std::move(previous[i].depth);
+        v.position = std::move(previous[i].position);
+        v.normal = std::move(previous[i].normal);
+        v.albedo = std::move(previous[i].albedo);
+      } else if (settings.enabled) {
+        const std::string name = "light" + std::to_string(i);
+        const GLenum target = v.target();
+        v.depth = makeTarget(name + ".depth", target, GL_DEPTH_COMPONENT32F, v.resolution, true);
+        v.position = makeTarget(name + ".position", target, GL_RGBA32F, v.resolution, false);
+        v.normal = makeTarget(name + ".normal", target, GL_RGBA16F, v.resolution, false);
+        v.albedo = makeTarget(name + ".albedo", target, GL_RGBA16F, v.resolution, false);
+      }
+      views.push_back(std::move(v));
+    }
+  }
+  {
+    auto drawScope = profiler.scope("shadow.maps.draw");
+    for (const LightView& v : views) {
+      if (!v.depth) continue;
       for (int f = 0; f < v.faces; ++f) draw(geometry, v, f, settings);
     }
-    views.push_back(std::move(v));
   }
   gl::checkErrors("shadow.maps");
-  return views;
 }
 
 }  // namespace svo

@@ -57,11 +57,13 @@ class ShadowMapPass {
  public:
   explicit ShadowMapPass(const gl::ShaderLibrary& shaders);
 
-  // One LightView per light, rendered (pass "shadow.maps"). With shadows disabled the views
-  // still have their matrices but no textures.
-  std::vector<LightView> render(const GpuGeometry& geometry, const std::vector<Light>& lights,
-                                const Bounds& sceneBounds, const ShadowSettings& settings,
-                                Profiler& profiler);
+  // Makes `views` one LightView per light and renders them (pass "shadow.maps"; steps
+  // "shadow.maps.allocate" and "shadow.maps.draw"). Textures of the views passed in are kept
+  // where a light's map has the same shape, so a frame loop allocates only once. With
+  // shadows disabled the views have their matrices but no textures.
+  void render(const GpuGeometry& geometry, const std::vector<Light>& lights,
+              const Bounds& sceneBounds, const ShadowSettings& settings,
+              std::vector<LightView>& views, Profiler& profiler);
 
  private:
   void draw(const GpuGeometry& geometry, const LightView& view, int face,
