@@ -2,6 +2,9 @@
 // f(l, v) E cos(theta_l) V to the direct target, one thread per pixel. E = I / d^2 (point,
 // spot, times the spot falloff) or the directional irradiance; V = PCF shadow-map visibility.
 // SVO_LIGHT_TYPE selects the shadow sampler: 0 point (cube map), 1 spot, 2 directional.
+#ifndef SVO_LIGHT_TYPE
+#error "direct_light.comp needs SVO_LIGHT_TYPE (0 point, 1 spot, 2 directional)"
+#endif
 #include "render/brdf.glsl"
 #include "shared/light_params.h"
 
