@@ -136,3 +136,22 @@ set_tests_properties("cli: compare-vdb --max-error below 0 is rejected" PROPERTI
 svo_cli_test("export-vdb to an unwritable path is an error" "gl;cli;vdb" fail
   "/proc/svo-cannot-write/x[.]vdb: cannot write" --absent /proc/svo-cannot-write/x.vdb --
   $<TARGET_FILE:svo> export-vdb -d 4 -o /proc/svo-cannot-write/x.vdb)
+
+svo_cli_test("render writes the PNG, PFM, parts and JSON" "gl;cli;render" ok
+  "wrote +.*render-parts/.*ao.*[.]pfm" --
+  $<TARGET_FILE:svo> render --width 64 --height 64 --shadow-res 64 -o ${SVO_CLI_OUT}/render.png
+  --pfm ${SVO_CLI_OUT}/render.pfm --parts-dir ${SVO_CLI_OUT}/render-parts
+  --json ${SVO_CLI_OUT}/render.json)
+svo_cli_test("render rejects a bad width" "cpu;cli;render" fail "--width: Value 0 not in range 16 to 8192" --
+  $<TARGET_FILE:svo> render --width 0)
+svo_cli_test("render rejects a missing scene file" "cpu;cli;render" fail "no-such-scene[.]json" --
+  $<TARGET_FILE:svo> render ${SVO_CLI_OUT}/no-such-scene.json)
+svo_cli_test("render rejects an unknown tone map" "cpu;cli;render" fail "--tonemap: .*fuzzy" --
+  $<TARGET_FILE:svo> render --tonemap fuzzy)
+svo_cli_test("render rejects an unwritable output path" "cpu;cli;render" fail
+  "error: -o: /proc/svo-cannot-write/r[.]png: cannot write" --absent /proc/svo-cannot-write/r.png --
+  $<TARGET_FILE:svo> render -o /proc/svo-cannot-write/r.png)
+svo_cli_test("render writes nothing when one output path is unwritable" "cpu;cli;render" fail
+  "error: --pfm: /proc/svo-cannot-write/r[.]pfm: cannot write" --absent ${SVO_CLI_OUT}/render-none.png --
+  $<TARGET_FILE:svo> render --width 16 --height 16 -o ${SVO_CLI_OUT}/render-none.png
+  --pfm /proc/svo-cannot-write/r.pfm)
