@@ -21,6 +21,11 @@ layout(binding = 3) uniform sampler2DShadow shadowMap;
 #endif
 layout(rgba32f, binding = 0) uniform restrict image2D directImage;
 layout(location = 0) uniform vec3 uCameraPosition;
+// Cone soft shadows (ConeTracePass): this light's visibility is channel uConeShadow of
+// coneVisibility (sampled at the pixel centre; it may be smaller than the frame) instead of
+// the shadow map; -1: the shadow map.
+layout(location = 1) uniform int uConeShadow;
+layout(binding = 4) uniform sampler2D coneVisibility;
 
 // Window depth of the face projection (glm::perspective, 90 degrees) for a point whose
 // largest coordinate relative to the light is `major`.
@@ -96,6 +101,11 @@ void main() {
   if (NoL <= 0.0 || all(equal(irradiance, vec3(0.0)))) return;
   vec3 radiance = evaluateBrdf(n, v, l, albedoF0.rgb, albedoF0.a, normalRoughness.a) *
                   irradiance * NoL;
-  if (light.shadows == 1u) radiance *= visibility(p, n, distanceToLight);
+  if (uConeShadow >= 0) {
+    vec2 uv = (vec2(px) + 0.5) / vec2(imageSize(directImage));
+    radiance *= textureLod(coneVisibility, uv, 0.0)[uConeShadow];
+  } else if (light.shadows == 1u) {
+    radiance *= visibility(p, n, distanceToLight);
+  }
   imageStore(directImage, px, imageLoad(directImage, px) + vec4(radiance, 0.0));
 }

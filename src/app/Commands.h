@@ -90,6 +90,20 @@ struct RenderArgs {
   bool shadows = true;
   int shadowResolution = 512;
   int pcfRadius = 1;
+  // Voxel cone tracing (docs/cone-tracing.md).
+  int depth = 0;                  // octree depth; 0: the scene's
+  std::string coneSet = "7";      // "7" (normal plus six) or "6" (icosahedron)
+  float apertureDegrees = 60.0f;  // diffuse cones' full angle
+  float stepFactor = 0.5f;        // step / cone diameter
+  bool skipEmpty = true;          // empty-space skipping
+  bool indirect = true;           // indirect diffuse light (and AO) by cones
+  bool glossy = true;             // the glossy cone
+  bool ao = true;                 // ambient occlusion in the composite
+  float aoFalloff = 2.0f;         // per grid unit
+  bool softShadows = false;       // shadow cones instead of the shadow maps
+  float shadowApertureDegrees = 6.0f;
+  int indirectScale = 1;          // the cone targets are the image / this per axis
+  float weightDirect = 1.0f, weightIndirect = 1.0f, weightGlossy = 1.0f, weightAo = 1.0f;
   int frames = 1;                         // frames rendered; outputs and timings of the last
   std::string output = "out/render.png";  // empty: no PNG
   std::string pfm;                        // empty: no PFM of the final linear image

@@ -1,6 +1,8 @@
-// `svo render`: one headless frame of the deferred renderer (shadow maps, G-buffer, direct
-// light, compositing), written as PNG, PFM and part images, with per-pass timings, memory
-// and JSON stats. The cone tracer's inputs are at their defaults (0, 0, 1) until it exists.
+// `svo render`: one headless frame of the renderer: the octree of the scene (voxelized and
+// built once), shadow maps, light injection and the radiance mipmap, the G-buffer, cone
+// tracing (indirect diffuse, glossy, AO, optional soft shadows), direct light and the
+// composite; written as PNG, PFM and part images, with per-pass timings, memory and JSON.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -12,7 +14,11 @@
 #include "app/Commands.h"
 #include "app/SceneSetup.h"
 #include "gl/Context.h"
+#include "gi/ConeTracePass.h"
+#include "gi/LightInjection.h"
+#include "gi/RadiancePool.h"
 #include "gl/ShaderLoader.h"
+#include "octree/OctreePipeline.h"
 #include "render/Image.h"
 #include "render/Renderer.h"
 #include "render/ToneMap.h"
@@ -135,6 +141,26 @@ int runRender(const RenderArgs& args) {
   settings.shadows.pcfRadius = args.pcfRadius;
   settings.composite.exposureEv = args.exposureEv;
   settings.composite.toneMap = args.toneMap;
+  settings.composite.direct = args.weightDirect;
+  settings.composite.indirectDiffuse = args.weightIndirect;
+  settings.composite.glossy = args.weightGlossy;
+  settings.composite.ao = args.ao ? args.weightAo : 0.0f;
+  IndirectSettings cones;
+  cones.cones.set = parseConeSet(args.coneSet);
+  cones.cones.apertureDegrees = args.apertureDegrees;
+  cones.cones.stepFactor = args.stepFactor;
+  cones.cones.skipEmpty = args.skipEmpty;
+  cones.cones.aoFalloff = args.aoFalloff;
+  cones.diffuse = args.indirect;
+  cones.glossy = args.glossy;
+  cones.softShadows = args.softShadows;
+  cones.shadowApertureDegrees = args.shadowApertureDegrees;
+  cones.scale = args.indirectScale;
+  const int depth = args.depth > 0 ? args.depth : scene.voxels.depth;
+  if (!args.shadows && !scene.lights.empty()) {
+    std::fprintf(stderr, "warning: --no-shadows: without light views no light is injected into "
+                         "the octree; indirect light comes from emission only\n");
+  }
 
   gl::ContextOptions options;
   options.debug = args.debug;
@@ -148,10 +174,35 @@ int runRender(const RenderArgs& args) {
     auto scope = profiler.scope("upload.geometry");
     geometry = std::make_unique<GpuGeometry>(scene, soup);
   }
+  // The octree: static geometry, voxelized and built once.
+  OctreePipeline pipeline(shaders);
+  SparseVoxels voxels;
+  {
+    auto scope = profiler.scope("octree");
+    voxels = pipeline.build(*geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
+  }
+  RadiancePool radiance;
+  RadianceBuilder::prepare(voxels.octree, radiance);
+  RadianceBuilder radianceBuilder(shaders);
+  LightInjection injection(shaders);
+  ConeTracePass conePass(shaders);
   Renderer renderer(shaders, settings);
+  IndirectStats coneStats;
+  double coneMs = 0.0;
   for (int frame = 0; frame < args.frames; ++frame) {
     auto scope = profiler.scope("frame");
-    renderer.renderFrame(*geometry, camera, scene.lights, scene.worldBounds(), profiler);
+    renderer.renderShadows(*geometry, scene.lights, scene.worldBounds(), profiler);
+    injection.run(voxels.octree, radiance, renderer.lightViews(), settings.shadows, profiler);
+    radianceBuilder.run(voxels.octree, radiance, profiler);
+    renderer.renderGBuffer(*geometry, camera, profiler);
+    const auto t0 = std::chrono::steady_clock::now();
+    const IndirectInputs in = conePass.run(renderer.gbuffer(), voxels.octree, radiance,
+                                           scene.lights, cones, profiler, &coneStats);
+    coneMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    renderer.setConeVisibility(cones.softShadows ? conePass.visibility().id() : 0);
+    renderer.renderDirect(profiler);
+    renderer.setIndirect(in);
+    renderer.composite(profiler);
   }
 
   // Read back and encode everything, then write.
@@ -178,13 +229,13 @@ int runRender(const RenderArgs& args) {
   if (!args.output.empty()) pngs.push_back({args.output, display});
   if (!args.partsDir.empty()) {
     const fs::path dir = args.partsDir;
-    auto radiance = [&](const glm::vec3& c) {
+    auto displayed = [&](const glm::vec3& c) {
       const float s = std::exp2(ev);
       return glm::vec3(srgbEncode(toneMap(c.x * s, op)), srgbEncode(toneMap(c.y * s, op)),
                        srgbEncode(toneMap(c.z * s, op)));
     };
     for (int i = 0; i < 3; ++i)
-      pngs.push_back({dir / (std::string(kParts[i]) + ".png"), toRgb8(parts[i], radiance)});
+      pngs.push_back({dir / (std::string(kParts[i]) + ".png"), toRgb8(parts[i], displayed)});
     pngs.push_back(
         {dir / "ao.png", toRgb8(parts[3], [](const glm::vec3& c) { return glm::vec3(c.x); })});
     pngs.push_back(
@@ -194,8 +245,15 @@ int runRender(const RenderArgs& args) {
                     })});
   }
 
-  const std::size_t gpuBytes =
-      geometry->bytes() + renderer.targetBytes() + renderer.lightViewBytes();
+  std::uint64_t octreeBytes = 0;
+  for (const PoolFigure& f : poolFigures(voxels)) {
+    if (f.name != "fragment list") octreeBytes += f.allocatedBytes;
+  }
+  const std::uint64_t radianceBytes = radiance.textureBytes() + radiance.injectionBytes();
+  const std::size_t gpuBytes = geometry->bytes() + renderer.targetBytes() +
+                               renderer.lightViewBytes() + std::size_t(octreeBytes) +
+                               std::size_t(radianceBytes) + conePass.bytes();
+  const double samplesPerSecond = coneMs > 0.0 ? double(coneStats.coneSamples) / (coneMs / 1000.0) : 0.0;
   glm::dvec3 mean(0.0);
   for (std::size_t i = 0; i + 3 < linear.rgba.size(); i += 4) {
     mean += glm::dvec3(linear.rgba[i], linear.rgba[i + 1], linear.rgba[i + 2]);
@@ -210,13 +268,25 @@ int runRender(const RenderArgs& args) {
     std::printf("  %-11s      %d^2 x %d face%s, %.2f MiB\n", lightTypeName(v.light.type),
                 v.resolution, v.faces, v.faces == 1 ? "" : "s", double(v.bytes()) / 1048576.0);
   }
-  std::printf("indirect inputs  defaults (diffuse 0, glossy 0, AO 1): no cone tracer yet\n");
+  std::printf("octree           %d^3, %u tiles, %u bricks, %.2f MiB; radiance pool %.2f MiB\n",
+              1 << depth, voxels.octree.tilesUsed, voxels.octree.bricks.used,
+              double(octreeBytes) / 1048576.0, double(radianceBytes) / 1048576.0);
+  std::printf("cones            %s set, %.0f deg, step %.2f, skipping %s, indirect %s, glossy %s, "
+              "AO %s, shadows %s; %llu samples, %llu empty nodes skipped, %.3g samples/s\n",
+              args.coneSet == "7" ? "normal + 6" : "icosahedron 6", double(args.apertureDegrees),
+              double(args.stepFactor), args.skipEmpty ? "on" : "off", args.indirect ? "on" : "off",
+              args.glossy ? "on" : "off", args.ao ? "on" : "off",
+              args.softShadows ? "cones" : "maps",
+              static_cast<unsigned long long>(coneStats.coneSamples),
+              static_cast<unsigned long long>(coneStats.skips), samplesPerSecond);
   std::printf("mean radiance    %.4g %.4g %.4g W/(m^2 sr)\n", mean.x, mean.y, mean.z);
   std::printf(
       "memory           %.2f MiB on the GPU: geometry %.2f, G-buffer and targets %.2f, "
-      "light views %.2f\n",
+      "light views %.2f, octree %.2f, radiance %.2f, cone targets %.2f\n",
       double(gpuBytes) / 1048576.0, double(geometry->bytes()) / 1048576.0,
-      double(renderer.targetBytes()) / 1048576.0, double(renderer.lightViewBytes()) / 1048576.0);
+      double(renderer.targetBytes()) / 1048576.0, double(renderer.lightViewBytes()) / 1048576.0,
+      double(octreeBytes) / 1048576.0, double(radianceBytes) / 1048576.0,
+      double(conePass.bytes()) / 1048576.0);
   std::printf("timings (frame %d of %d; the first allocates the shadow maps):\n%s", args.frames,
               args.frames, profiler.table().c_str());
 
@@ -238,12 +308,29 @@ int runRender(const RenderArgs& args) {
                             {"fov_y_degrees", camera.fovYDegrees}}},
                           {"triangles", soup.size()},
                           {"lights", nlohmann::json::array()},
-                          {"indirect_inputs", "defaults"},
+                          {"octree", {{"depth", depth},
+                                      {"tiles", voxels.octree.tilesUsed},
+                                      {"bricks", voxels.octree.bricks.used}}},
+                          {"cones", {{"set", args.coneSet},
+                                     {"aperture_degrees", args.apertureDegrees},
+                                     {"step", args.stepFactor},
+                                     {"skip_empty", args.skipEmpty},
+                                     {"indirect", args.indirect},
+                                     {"glossy", args.glossy},
+                                     {"ao", args.ao},
+                                     {"soft_shadows", args.softShadows},
+                                     {"indirect_scale", args.indirectScale},
+                                     {"samples", coneStats.coneSamples},
+                                     {"skips", coneStats.skips},
+                                     {"samples_per_second", samplesPerSecond}}},
                           {"mean_linear_rgb", {mean.x, mean.y, mean.z}},
                           {"memory_bytes",
                            {{"geometry", geometry->bytes()},
                             {"targets", renderer.targetBytes()},
                             {"light_views", renderer.lightViewBytes()},
+                            {"octree", octreeBytes},
+                            {"radiance", radianceBytes},
+                            {"cone_targets", conePass.bytes()},
                             {"total", gpuBytes}}},
                           {"clock", context.info().timerQueries ? "GPU timer" : "CPU+glFinish"}};
   for (const LightView& v : renderer.lightViews()) {

@@ -197,6 +197,35 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--pcf", render.pcfRadius, "PCF radius r: (2r+1)^2 taps")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
+  renderCmd->add_option("-d,--depth", render.depth, "Octree depth D (default: the scene's)")
+      ->check(CLI::Range(kMinDepth, kMaxDepth));
+  renderCmd->add_option("--cones", render.coneSet, "Diffuse cone set: 7 (normal plus six) or 6 (icosahedron)")
+      ->check(CLI::IsMember({"6", "7"}))
+      ->capture_default_str();
+  renderCmd->add_option("--aperture", render.apertureDegrees, "Diffuse cones' full angle, degrees")
+      ->check(CLI::Range(5.0f, 120.0f))
+      ->capture_default_str();
+  renderCmd->add_option("--step", render.stepFactor, "Cone step length / cone diameter")
+      ->check(CLI::Range(0.1f, 2.0f))
+      ->capture_default_str();
+  renderCmd->add_flag("!--no-skip", render.skipEmpty, "Switch empty-space skipping off");
+  renderCmd->add_flag("!--no-indirect", render.indirect, "No indirect diffuse cones (and no AO)");
+  renderCmd->add_flag("!--no-glossy", render.glossy, "No glossy cone");
+  renderCmd->add_flag("!--no-ao", render.ao, "No ambient occlusion in the composite");
+  renderCmd->add_option("--ao-falloff", render.aoFalloff, "AO distance falloff k: weight 1/(1+k d), d in grid units")
+      ->check(CLI::Range(0.0f, 100.0f))
+      ->capture_default_str();
+  renderCmd->add_flag("--soft-shadows", render.softShadows, "Shadow cones instead of the shadow maps");
+  renderCmd->add_option("--shadow-aperture", render.shadowApertureDegrees, "Shadow cones' full angle, degrees")
+      ->check(CLI::Range(0.5f, 60.0f))
+      ->capture_default_str();
+  renderCmd->add_option("--indirect-scale", render.indirectScale, "Trace cones at the image size / this")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  renderCmd->add_option("--w-direct", render.weightDirect, "Blend factor of the direct light")->capture_default_str();
+  renderCmd->add_option("--w-indirect", render.weightIndirect, "Blend factor of the indirect diffuse light")->capture_default_str();
+  renderCmd->add_option("--w-glossy", render.weightGlossy, "Blend factor of the glossy light")->capture_default_str();
+  renderCmd->add_option("--w-ao", render.weightAo, "Blend factor of the ambient occlusion")->capture_default_str();
   renderCmd->add_option("--frames", render.frames,
                         "Frames to render; timings are the last frame's (the first one also "
                         "allocates the shadow maps)")

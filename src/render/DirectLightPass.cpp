@@ -23,7 +23,7 @@ DirectLightPass::DirectLightPass(const gl::ShaderLibrary& shaders)
 
 void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights,
                           const RenderSettings& settings, const gl::Texture& target,
-                          Profiler& profiler) {
+                          Profiler& profiler, GLuint coneVisibility) {
   auto scope = profiler.scope("direct");
   glBindTextureUnit(0, g.position.id());
   glBindTextureUnit(1, g.normal.id());
@@ -35,6 +35,8 @@ void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights
   glProgramUniform3fv(init_.id(), 0, 1, &ambient[0]);
   dispatchPixels(g.width, g.height);
 
+  glBindTextureUnit(4, coneVisibility);
+  int index = 0;
   for (const LightView& view : lights) {
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     const shared::LightParams p = view.params(settings.shadows);
@@ -42,6 +44,8 @@ void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights
     const gl::Program& program = perType_[p.type];
     program.use();
     glProgramUniform3fv(program.id(), 0, 1, &g.cameraPosition[0]);
+    glProgramUniform1i(program.id(), 1, coneVisibility != 0 && index < 4 ? index : -1);
+    ++index;
     glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
     // A view without maps (shadows off) is not looked up: p.shadows is 0.
     glBindTextureUnit(3, view.depth ? view.depth.id() : 0);

@@ -19,8 +19,10 @@ class DirectLightPass {
 
   // Writes the direct radiance of every pixel of `g` into `target` (RGBA32F, g's size):
   // ambient (when settings.ambient) plus each light of `lights` (pass "direct").
+  // With `coneVisibility` (ConeTracePass::visibility(), one channel per light for the first
+  // four), those lights' visibility comes from it instead of their shadow maps.
   void run(const GBuffer& g, const std::vector<LightView>& lights, const RenderSettings& settings,
-           const gl::Texture& target, Profiler& profiler);
+           const gl::Texture& target, Profiler& profiler, GLuint coneVisibility = 0);
 
  private:
   gl::Program init_;

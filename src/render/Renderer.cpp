@@ -62,7 +62,7 @@ void Renderer::renderGBuffer(const GpuGeometry& geometry, const Camera& camera,
 }
 
 void Renderer::renderDirect(Profiler& profiler) {
-  directPass_.run(gbuffer_, lights_, settings_, direct_, profiler);
+  directPass_.run(gbuffer_, lights_, settings_, direct_, profiler, coneVisibility_);
 }
 
 IndirectInputs Renderer::resolvedIndirect() const {

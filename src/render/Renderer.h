@@ -37,6 +37,8 @@ class Renderer {
   void renderGBuffer(const GpuGeometry& geometry, const Camera& camera, Profiler& profiler);
   // 3. Ambient and the lights of step 1 into direct() (pass "direct").
   void renderDirect(Profiler& profiler);
+  // Cone soft shadows for step 3: the visibility texture of ConeTracePass (0: shadow maps).
+  void setConeVisibility(GLuint texture) { coneVisibility_ = texture; }
   // The cone tracer's results for step 4; zero ids fall back to the defaults (0, 0, 1).
   void setIndirect(const IndirectInputs& inputs) { indirect_ = inputs; }
   // 4. linear() and display() (pass "composite").
@@ -71,6 +73,7 @@ class Renderer {
   gl::Texture linear_;
   gl::Texture display_;
   IndirectInputs indirect_;
+  GLuint coneVisibility_ = 0;
 };
 
 }  // namespace svo

@@ -1,0 +1,86 @@
+// Light injection (Crassin et al. 2011): one thread per texel of a light's view (its
+// reflective shadow map: the world position and normal of the surface each texel sees)
+// computes the light's irradiance at that point, finds the octree leaf holding it, and adds
+// the irradiance to the leaf's sums with integer atomics. The radiance pass later takes the
+// mean over a leaf's texels, so texels that share a voxel are averaged, not added: a voxel's
+// radiance does not depend on how many texels see it. What the light does not see gets
+// nothing, so a light outside a closed box injects nothing inside it.
+#include "shared/dispatch.h"
+#include "shared/light_params.h"
+#include "shared/octree.h"
+#include "shared/brick.h"
+#include "shared/radiance.h"
+
+layout(local_size_x = 64) in;
+
+layout(std140, binding = 0) uniform LightBlock { LightParams light; };
+layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = 16) restrict buffer Injection { int injection[]; };
+#ifdef SVO_CUBE
+layout(rgba32f, binding = 0) readonly restrict uniform imageCube lightPosition;
+layout(rgba16f, binding = 1) readonly restrict uniform imageCube lightNormal;
+#else
+layout(rgba32f, binding = 0) readonly restrict uniform image2D lightPosition;
+layout(rgba16f, binding = 1) readonly restrict uniform image2D lightNormal;
+#endif
+
+uniform uint resolution;  // texels per side (of each face)
+uniform uint faces;       // 6 for a cube map, else 1
+uniform uint depth;
+uniform uint nodeCount;
+uniform uvec3 brickGrid;
+uniform vec3 gridOrigin;
+uniform float gridScale;  // leaves per world unit
+
+float spotFalloff(float cosAngle, float cosInner, float cosOuter) {
+  return smoothstep(cosOuter, cosInner, cosAngle);
+}
+
+void main() {
+  uint i = svoThreadIndex();
+  if (i >= resolution * resolution * faces) return;
+  ivec2 xy = ivec2(i % resolution, (i / resolution) % resolution);
+#ifdef SVO_CUBE
+  ivec3 at = ivec3(xy, int(i / (resolution * resolution)));
+#else
+  ivec2 at = xy;
+#endif
+  vec4 position = imageLoad(lightPosition, at);
+  if (position.a < 0.5) return;  // the texel sees no surface
+  vec3 p = position.xyz;
+  vec3 n = normalize(imageLoad(lightNormal, at).xyz);
+  vec3 irradiance = light.radiantColor.rgb;
+  vec3 l;
+  if (light.type == SVO_LIGHT_DIRECTIONAL) {
+    l = -light.direction.xyz;
+  } else {
+    vec3 d = light.position.xyz - p;
+    float r = length(d);
+    if (r <= 0.0) return;
+    l = d / r;
+    irradiance /= r * r;
+    if (light.type == SVO_LIGHT_SPOT) {
+      irradiance *= spotFalloff(dot(-l, light.direction.xyz), light.spotCos.x, light.spotCos.y);
+    }
+  }
+  irradiance *= max(dot(n, l), 0.0);
+  // The leaf at p.
+  vec3 g = (p - gridOrigin) * gridScale;
+  float R = float(1u << depth);
+  if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(R)))) return;
+  uvec3 q = uvec3(g);
+  uint node = svoChildIndex(q, depth, 0u);
+  for (uint l2 = 1u; l2 < depth; ++l2) {
+    uint word = nodes[node].child;
+    uint tile = word & SVO_NODE_CHILD_MASK;
+    if ((word & SVO_NODE_SUBDIVIDE) == 0u || tile * 8u >= nodeCount) return;
+    node = tile * 8u + svoChildIndex(q, depth, l2);
+  }
+  if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
+  uint base = svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid) * SVO_INJECTION_WORDS;
+  ivec3 e = ivec3(round(min(irradiance, vec3(1e5)) * SVO_IRRADIANCE_SCALE));
+  atomicAdd(injection[base + 0u], e.x);
+  atomicAdd(injection[base + 1u], e.y);
+  atomicAdd(injection[base + 2u], e.z);
+  atomicAdd(injection[base + 3u], 1);
+}

@@ -1,0 +1,88 @@
+#include "gi/ConeTracePass.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gl/GlError.h"
+
+namespace svo {
+namespace {
+
+gl::Texture target(const char* label, int w, int h) {
+  gl::Texture t(label, GL_TEXTURE_2D);
+  glTextureStorage2D(t.id(), 1, GL_RGBA16F, w, h);
+  glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTextureParameteri(t.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return t;
+}
+
+}  // namespace
+
+ConeTracePass::ConeTracePass(const gl::ShaderLibrary& shaders)
+    : program_(shaders.build("cones", {"indirect.comp"})) {}
+
+std::size_t ConeTracePass::bytes() const { return std::size_t(width_) * std::size_t(height_) * 8 * 4; }
+
+IndirectInputs ConeTracePass::run(const GBuffer& g, const Octree& octree,
+                                  const RadiancePool& radiance, const std::vector<Light>& lights,
+                                  const IndirectSettings& s, Profiler& profiler,
+                                  IndirectStats* stats) {
+  auto scope = profiler.scope("cones");
+  const int scale = std::max(1, s.scale);
+  const int w = std::max(1, g.width / scale), h = std::max(1, g.height / scale);
+  if (w != width_ || h != height_) {
+    diffuse_ = target("cones.diffuse", w, h);
+    glossy_ = target("cones.glossy", w, h);
+    ao_ = target("cones.ao", w, h);
+    visibility_ = target("cones.visibility", w, h);
+    width_ = w;
+    height_ = h;
+  }
+  ConeTracer::bind(program_, octree, radiance, s.cones);
+  glUniform2i(program_.uniform("targetSize"), w, h);
+  glUniform2i(program_.uniform("frameSize"), g.width, g.height);
+  glUniform3f(program_.uniform("cameraPosition"), g.cameraPosition.x, g.cameraPosition.y,
+              g.cameraPosition.z);
+  glUniform1i(program_.uniform("doDiffuse"), s.diffuse ? 1 : 0);
+  glUniform1i(program_.uniform("doGlossy"), s.glossy ? 1 : 0);
+  std::vector<glm::vec4> cones;
+  if (s.softShadows) {
+    for (const Light& l : lights) {
+      if (cones.size() == 4) break;
+      cones.push_back(l.type == LightType::Directional ? glm::vec4(-l.direction, 1.0f)
+                                                       : glm::vec4(l.position, 0.0f));
+    }
+  }
+  glUniform1i(program_.uniform("lightCount"), GLint(cones.size()));
+  if (!cones.empty()) glUniform4fv(program_.uniform("lightCone"), GLsizei(cones.size()), &cones[0].x);
+  glUniform1f(program_.uniform("shadowAperture"), s.shadowApertureDegrees * 3.14159265f / 180.0f);
+  glBindTextureUnit(0, g.position.id());
+  glBindTextureUnit(1, g.normal.id());
+  glBindTextureUnit(2, g.albedo.id());
+  glBindImageTexture(0, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(1, glossy_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(2, ao_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(3, visibility_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  const std::uint32_t zero[2] = {0, 0};
+  gl::Buffer counters("cones.counters", sizeof zero, zero);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counters.id());
+  glDispatchCompute(GLuint((w + 7) / 8), GLuint((h + 7) / 8), 1);
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
+                  GL_BUFFER_UPDATE_BARRIER_BIT);
+  gl::checkErrors("cones");
+  if (stats != nullptr) {
+    std::uint32_t c[2] = {0, 0};
+    counters.download(c, sizeof c);
+    stats->coneSamples = c[0];
+    stats->skips = c[1];
+  }
+  IndirectInputs out;
+  out.diffuse = s.diffuse ? diffuse_.id() : 0;
+  out.glossy = s.glossy ? glossy_.id() : 0;
+  out.ao = s.diffuse ? ao_.id() : 0;
+  return out;
+}
+
+}  // namespace svo

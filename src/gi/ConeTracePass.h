@@ -1,0 +1,55 @@
+// The deferred renderer's cone-tracing stage (shaders/indirect.comp): indirect diffuse light,
+// glossy reflections, ambient occlusion and, optionally, cone soft shadows, traced through
+// the octree from the G-buffer into textures that Renderer::setIndirect hands to the
+// composite (and the visibility to the direct-light pass).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "gi/ConeTracer.h"
+#include "gi/RadiancePool.h"
+#include "gl/Handles.h"
+#include "gl/ShaderLoader.h"
+#include "octree/Octree.h"
+#include "render/GBufferPass.h"
+#include "render/RenderSettings.h"
+#include "report/Profiler.h"
+#include "scene/Scene.h"
+
+namespace svo {
+
+struct IndirectSettings {
+  ConeSettings cones;
+  bool diffuse = true;               // diffuse cones (indirect diffuse and AO)
+  bool glossy = true;                // the reflected cone
+  bool softShadows = false;          // shadow cones towards the first four lights
+  float shadowApertureDegrees = 6.0f;  // full angle of a shadow cone
+  int scale = 1;                     // the indirect targets are the frame / scale per axis
+};
+
+struct IndirectStats {
+  std::uint64_t coneSamples = 0;  // over all pixels and cones
+  std::uint64_t skips = 0;        // empty nodes jumped over
+};
+
+class ConeTracePass {
+ public:
+  explicit ConeTracePass(const gl::ShaderLibrary& shaders);
+
+  // Traces at every pixel of the G-buffer (pass "cones"); returns the textures for the
+  // composite. `lights` gives the shadow cones' targets.
+  IndirectInputs run(const GBuffer& gbuffer, const Octree& octree, const RadiancePool& radiance,
+                     const std::vector<Light>& lights, const IndirectSettings& settings,
+                     Profiler& profiler, IndirectStats* stats = nullptr);
+
+  [[nodiscard]] const gl::Texture& visibility() const { return visibility_; }
+  [[nodiscard]] std::size_t bytes() const;
+
+ private:
+  gl::Program program_;
+  gl::Texture diffuse_, glossy_, ao_, visibility_;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace svo
