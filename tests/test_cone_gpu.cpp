@@ -7,6 +7,11 @@
 #include <cstdio>
 
 #include "GlTestContext.h"
+#include "OctreeTestUtil.h"
+#include "gi/LightInjection.h"
+#include "render/ShadowMaps.h"
+#include "shared/brick.h"
+#include "shared/radiance.h"
 #include "gi/ConeTracer.h"
 #include "gi/RadiancePool.h"
 #include "octree/OctreePipeline.h"
@@ -69,9 +74,12 @@ struct Traced {
   RadiancePool radiance;
 };
 
+// The scene's octree and radiance; with lights, injected from their views first.
 Traced build(const Scene& scene) {
   static OctreePipeline pipeline(test::shaderLibrary());
   static RadianceBuilder builder(test::shaderLibrary());
+  static LightInjection injection(test::shaderLibrary());
+  static ShadowMapPass shadows(test::shaderLibrary());
   const TriangleSoup soup = flatten(scene);
   const GpuGeometry geometry(scene, soup);
   Profiler profiler(false);
@@ -79,8 +87,43 @@ Traced build(const Scene& scene) {
                           profiler),
            {}};
   RadianceBuilder::prepare(t.voxels.octree, t.radiance);
+  if (!scene.lights.empty()) {
+    ShadowSettings settings;
+    settings.resolution = 256;
+    std::vector<LightView> views;
+    shadows.render(geometry, scene.lights, scene.worldBounds(), settings, views, profiler);
+    injection.run(t.voxels.octree, t.radiance, views, settings, profiler);
+  }
   builder.run(t.voxels.octree, t.radiance, profiler);
   return t;
+}
+
+// Per leaf position (x + R (y + R z)): the injected irradiance sums and texel count.
+struct Injected {
+  glm::vec3 irradiance{0.0f};  // mean over the leaf's texels
+  int texels = 0;
+};
+std::vector<Injected> injectedPerLeaf(const Traced& t) {
+  const int depth = t.voxels.octree.depth(), R = 1 << depth;
+  const std::vector<shared::OctreeNode> nodes = t.voxels.octree.downloadNodes();
+  const std::vector<test::Location> where = test::locateNodes(nodes);
+  const glm::uvec3 grid = t.voxels.octree.bricks.grid;
+  const std::vector<int> sums =
+      t.radiance.injection.read<int>(t.radiance.injection.size() / sizeof(int));
+  std::vector<Injected> out(std::size_t(R) * R * R);
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (where[n].level != depth || (nodes[n].child & SVO_NODE_LEAF) == 0u) continue;
+    const std::size_t b =
+        shared::svoBrickIndex(shared::svoUnpackBrick(nodes[n].brick), grid) * SVO_INJECTION_WORDS;
+    const glm::ivec3 p = where[n].position;
+    Injected& i = out[std::size_t(p.x + R * (p.y + R * p.z))];
+    i.texels = sums[b + 3];
+    if (i.texels > 0) {
+      i.irradiance = glm::vec3(float(sums[b]), float(sums[b + 1]), float(sums[b + 2])) /
+                     (SVO_IRRADIANCE_SCALE * float(i.texels));
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -226,4 +269,161 @@ TEST_CASE("empty-space skipping gives the same light with fewer samples", "[gl][
   CHECK(diffuseDiff <= 1e-5 * diffuseMax);
   CHECK(coneDiff <= 1e-5 * coneMax);
   CHECK(aoDiff <= 1e-5);
+}
+
+TEST_CASE("light injection: a directional light gives the floor E cos(theta), reflected as albedo/pi",
+          "[gl][cone][inject]") {
+  const int depth = 5;
+  PlaneScene s(depth, glm::vec3(0.5f, 0.25f, 0.75f), glm::vec3(0.0f));
+  s.slab(1, 0, 8, glm::vec2(0.0f), glm::vec2(32.0f));  // the solid y < 8
+  Light sun;
+  sun.type = LightType::Directional;
+  sun.intensity = 2.0f;  // W/m^2 at normal incidence
+  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
+  s.scene.lights.push_back(sun);
+  const Traced t = build(s.scene);
+  const std::vector<Injected> leaves = injectedPerLeaf(t);
+  const float expected = 2.0f * -sun.direction.y;  // E cos(theta) on the floor's top
+  const int R = 1 << depth;
+  int lit = 0, worse = 0;
+  for (int x = 2; x < R - 2; ++x) {
+    for (int z = 2; z < R - 2; ++z) {
+      const Injected& top = leaves[std::size_t(x + R * (7 + R * z))];
+      if (top.texels == 0) continue;
+      ++lit;
+      worse += std::abs(top.irradiance.x - expected) > 0.01f * expected ? 1 : 0;
+      // Below the top layer the light sees nothing.
+      CHECK(leaves[std::size_t(x + R * (5 + R * z))].texels == 0);
+    }
+  }
+  std::printf("[inject] directional light: %d of %d top leaves lit, %d off E cos = %.3f by over 1%%\n",
+              lit, (R - 4) * (R - 4), worse, double(expected));
+  CHECK(lit > (R - 4) * (R - 4) * 9 / 10);
+  CHECK(worse == 0);
+}
+
+TEST_CASE("a lit surface's voxels reflect albedo / pi of the injected irradiance",
+          "[gl][cone][inject]") {
+  // One plane (a surface, not a solid: nothing unlit behind it), lit from straight above.
+  const int depth = 5;
+  const glm::vec3 albedo(0.5f, 0.25f, 0.75f);
+  PlaneScene s(depth, albedo, glm::vec3(0.0f));
+  s.plane(1, 7.5f, glm::vec2(0.0f), glm::vec2(32.0f));
+  Light sun;
+  sun.type = LightType::Directional;
+  sun.intensity = 2.0f;
+  sun.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+  s.scene.lights.push_back(sun);
+  const Traced t = build(s.scene);
+  ConeTracer tracer(test::shaderLibrary());
+  const glm::vec3 up(0, 1, 0);
+  ConeSettings settings;
+  const std::vector<ConeProbe> probe{{glm::vec3(16.0f, 12.0f, 16.0f), up, -up, 0.05f}};
+  const ConeProbeResult r = tracer.probe(t.voxels.octree, t.radiance, settings, probe)[0];
+  // Premultiplied: what the cone gathers is L times the opacity it met.
+  const glm::vec3 L = albedo / kPi * 2.0f;
+  const glm::vec3 seen = r.coneRadiance / std::max(r.coneOpacity, 1e-6f);
+  std::printf("[inject] a narrow cone down at the lit plane sees %.4f %.4f %.4f (opacity %.3f), "
+              "expected %.4f %.4f %.4f\n",
+              double(seen.x), double(seen.y), double(seen.z), double(r.coneOpacity), double(L.x),
+              double(L.y), double(L.z));
+  CHECK(r.coneOpacity > 0.5f);
+  // Tolerance 4%: R11G11B10 radiance (2-3%) and the albedo's 1/255 steps.
+  CHECK(glm::all(glm::lessThan(glm::abs(seen - L), 0.04f * L)));
+}
+
+TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][inject]") {
+  // Walls of 2 and 5 voxels around the cavity [11, 21)^3, a point light outside.
+  const int depth = 5;
+  std::vector<float> leaks;
+  for (int wall : {2, 5}) {
+    PlaneScene s(depth, glm::vec3(0.8f), glm::vec3(0.0f));
+    const int lo = 11 - wall, hi = 21 + wall;
+    for (int axis = 0; axis < 3; ++axis) {
+      s.slab(axis, lo, 11, glm::vec2(float(lo)), glm::vec2(float(hi)));
+      s.slab(axis, 21, hi, glm::vec2(float(lo)), glm::vec2(float(hi)));
+    }
+    Light lamp;
+    lamp.type = LightType::Point;
+    lamp.intensity = 50.0f;
+    lamp.position = glm::vec3(29.0f, 30.0f, 28.5f);
+    s.scene.lights.push_back(lamp);
+    const Traced t = build(s.scene);
+    const std::vector<Injected> leaves = injectedPerLeaf(t);
+    const int R = 1 << depth;
+    int outside = 0, inside = 0;
+    for (int z = 0; z < R; ++z) {
+      for (int y = 0; y < R; ++y) {
+        for (int x = 0; x < R; ++x) {
+          const Injected& i = leaves[std::size_t(x + R * (y + R * z))];
+          if (i.texels == 0) continue;
+          const bool interior = x > lo && x < hi - 1 && y > lo && y < hi - 1 && z > lo && z < hi - 1;
+          (interior ? inside : outside) += 1;
+        }
+      }
+    }
+    // What the cones gather inside is light leaking through the walls' coarse levels (voxel
+    // cone tracing's known failure), measured against what they gather outside the lit top
+    // wall, facing it.
+    ConeTracer tracer(test::shaderLibrary());
+    ConeSettings settings;
+    const glm::vec3 up(0, 1, 0);
+    const std::vector<ConeProbe> probes{{glm::vec3(16.0f), up, up, 0.3f},
+                                        {glm::vec3(16.0f, float(hi) + 1.5f, 16.0f), -up, -up, 0.3f}};
+    const std::vector<ConeProbeResult> r = tracer.probe(t.voxels.octree, t.radiance, settings, probes);
+    const float leak = glm::length(r[0].irradiance) / std::max(glm::length(r[1].irradiance), 1e-9f);
+    std::printf("[inject] %d-voxel walls, point light outside: %d lit leaves outside, %d inside the "
+                "outer layer; gathered at the centre: %.1f%% of outside (leaking)\n",
+                wall, outside, inside, 100.0 * double(leak));
+    CHECK(outside > 0);
+    CHECK(inside == 0);  // exact: the light's view never reaches inside
+    CHECK(glm::length(r[1].irradiance) > 0.0f);
+    leaks.push_back(leak);
+  }
+  // Stated bounds on the leaking, as measured (docs/cone-tracing.md): thicker walls leak less.
+  CHECK(leaks[1] < leaks[0]);
+  CHECK(leaks[1] < 0.25f);
+}
+
+TEST_CASE("a glossy cone on a mirror-like floor shows the reflected box", "[gl][cone]") {
+  const int depth = 5;
+  PlaneScene s(depth, glm::vec3(0.5f), glm::vec3(0.0f));
+  s.slab(1, 0, 4, glm::vec2(0.0f), glm::vec2(32.0f));  // the floor, y < 4
+  // An emissive box [12, 20) x [10, 18) x [12, 20) above it.
+  Material glow;
+  glow.name = "glow";
+  glow.albedo = glm::vec3(0.0f);
+  glow.emission = glm::vec3(2.0f, 1.0f, 0.5f);
+  s.scene.materials.push_back(glow);
+  const std::size_t before = s.scene.meshes.back().materials.size();
+  for (int axis = 0; axis < 3; ++axis) {
+    const float lo = axis == 1 ? 10.0f : 12.0f, hi = axis == 1 ? 18.0f : 20.0f;
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    const glm::vec2 a(u == 1 ? 10.0f : 12.0f, v == 1 ? 10.0f : 12.0f);
+    const glm::vec2 b(u == 1 ? 18.0f : 20.0f, v == 1 ? 18.0f : 20.0f);
+    for (float c = lo + 0.5f; c < hi; c += 1.0f) s.plane(axis, c, a, b);
+  }
+  std::vector<std::uint32_t>& mats = s.scene.meshes.back().materials;
+  for (std::size_t i = before; i < mats.size(); ++i) mats[i] = 1;
+  const Traced t = build(s.scene);
+  ConeTracer tracer(test::shaderLibrary());
+  ConeSettings settings;
+  const glm::vec3 up(0, 1, 0);
+  const float aperture = glossyApertureRadians(0.1f);
+  // Seen from (4, 12, 16) the floor point (10, 4, 16) reflects towards (16, 12, 16): the box.
+  // The point (10, 4, 4) reflects towards (16, 12, -4): past it.
+  const glm::vec3 eye(4.0f, 12.0f, 16.0f);
+  const auto reflected = [&](glm::vec3 p) { return glm::reflect(glm::normalize(p - eye), up); };
+  const glm::vec3 hitPoint(10.0f, 4.0f, 16.0f), missPoint(10.0f, 4.0f, 4.0f);
+  const std::vector<ConeProbe> probes{{hitPoint, up, reflected(hitPoint), aperture},
+                                      {missPoint, up, reflected(missPoint), aperture}};
+  const std::vector<ConeProbeResult> r = tracer.probe(t.voxels.octree, t.radiance, settings, probes);
+  std::printf("[cone] mirror floor: towards the box %.3f %.3f %.3f (emission 2, 1, 0.5), past it "
+              "%.4f\n",
+              double(r[0].coneRadiance.x), double(r[0].coneRadiance.y), double(r[0].coneRadiance.z),
+              double(glm::length(r[1].coneRadiance)));
+  // The narrow cone reaches the box's near face and stops there: its emission within 10%
+  // (R11G11B10, the face's filtered edge); the other sees nothing.
+  CHECK(glm::all(glm::lessThan(glm::abs(r[0].coneRadiance - glow.emission), 0.1f * glow.emission)));
+  CHECK(glm::length(r[1].coneRadiance) < 0.01f);
 }
