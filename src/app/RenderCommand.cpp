@@ -14,11 +14,8 @@
 #include "app/Commands.h"
 #include "app/SceneSetup.h"
 #include "gl/Context.h"
-#include "gi/ConeTracePass.h"
-#include "gi/LightInjection.h"
-#include "gi/RadiancePool.h"
+#include "gi/GlobalIllumination.h"
 #include "gl/ShaderLoader.h"
-#include "octree/OctreePipeline.h"
 #include "render/Image.h"
 #include "render/Renderer.h"
 #include "render/ToneMap.h"
@@ -175,35 +172,18 @@ int runRender(const RenderArgs& args) {
     geometry = std::make_unique<GpuGeometry>(scene, soup);
   }
   // The octree: static geometry, voxelized and built once.
-  OctreePipeline pipeline(shaders);
-  SparseVoxels voxels;
-  {
-    auto scope = profiler.scope("octree");
-    voxels = pipeline.build(*geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
-  }
-  RadiancePool radiance;
-  RadianceBuilder::prepare(voxels.octree, radiance);
-  RadianceBuilder radianceBuilder(shaders);
-  LightInjection injection(shaders);
-  ConeTracePass conePass(shaders);
+  GlobalIllumination gi(shaders);
+  gi.build(scene, *geometry, depth, profiler);
   Renderer renderer(shaders, settings);
-  IndirectStats coneStats;
-  double coneMs = 0.0;
   for (int frame = 0; frame < args.frames; ++frame) {
     auto scope = profiler.scope("frame");
-    renderer.renderShadows(*geometry, scene.lights, scene.worldBounds(), profiler);
-    injection.run(voxels.octree, radiance, renderer.lightViews(), settings.shadows, profiler);
-    radianceBuilder.run(voxels.octree, radiance, profiler);
-    renderer.renderGBuffer(*geometry, camera, profiler);
-    const auto t0 = std::chrono::steady_clock::now();
-    const IndirectInputs in = conePass.run(renderer.gbuffer(), voxels.octree, radiance,
-                                           scene.lights, cones, profiler, &coneStats);
-    coneMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    renderer.setConeVisibility(cones.softShadows ? conePass.visibility().id() : 0);
-    renderer.renderDirect(profiler);
-    renderer.setIndirect(in);
-    renderer.composite(profiler);
+    gi.frame(renderer, scene, *geometry, camera, cones, profiler);
   }
+  const SparseVoxels& voxels = gi.voxels();
+  const RadiancePool& radiance = gi.radiance();
+  const ConeTracePass& conePass = gi.cones();
+  const IndirectStats& coneStats = gi.coneStats();
+  const double coneMs = gi.coneMilliseconds();
 
   // Read back and encode everything, then write.
   ImageF linear, direct, normal, albedo;
