@@ -33,6 +33,7 @@ uniform int lightCount;        // shadow cones towards these (0: none)
 uniform vec4 lightCone[4];     // xyz: point/spot position, or the direction towards a
                                // directional light; w: 1 for directional
 uniform float shadowAperture;  // full angle, radians
+uniform float glossyRoughness;  // >= 0: the glossy cone's roughness for every pixel (benchmarks)
 
 float glossyAperture(float roughness) {
   float alpha = roughness * roughness;
@@ -61,7 +62,7 @@ void main() {
     if (doGlossy != 0) {
       vec3 v = normalize(cameraPosition - p);
       vec3 r = reflect(-v, n);
-      ConeResult c = traceFromSurface(p, n, r, glossyAperture(nr.a));
+      ConeResult c = traceFromSurface(p, n, r, glossyAperture(glossyRoughness >= 0.0 ? glossyRoughness : nr.a));
       float fresnel = f0 + (1.0 - f0) * pow(1.0 - clamp(dot(n, v), 0.0, 1.0), 5.0);
       glossy = vec4(c.radiance * fresnel, 1.0);
       samples += c.samples;

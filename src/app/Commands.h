@@ -113,6 +113,16 @@ struct RenderArgs {
 };
 int runRender(const RenderArgs& args);
 
+struct BenchConesArgs {
+  std::string scene;             // empty: the embedded default scene
+  std::vector<int> depths{7, 8, 9};
+  std::vector<int> sizes{256, 512};
+  int repeat = 3;                // timed cone passes per case (median kept)
+  float glossyRoughness = 0.2f;  // of the glossy cone in the skipping comparison
+  std::string json;
+};
+int runBenchCones(const BenchConesArgs& args);
+
 // The embedded default scene ("") and the shared bunny, where it exists.
 std::vector<std::string> defaultScenes();
 

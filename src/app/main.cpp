@@ -240,6 +240,28 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--json", render.json, "Write the settings, timings and memory as JSON");
   renderCmd->add_flag("--debug", render.debug, "Debug GL context; KHR_debug messages to stderr");
 
+  app::BenchConesArgs benchCones;
+  CLI::App* benchConesCmd = cli.add_subcommand(
+      "bench-cones", "Per-pass times and cone samples per second; empty-space skipping on and off");
+  benchConesCmd->add_option("scene", benchCones.scene, "Scene file; default: the embedded Cornell box")
+      ->check(CLI::ExistingFile);
+  benchConesCmd->add_option("--depths", benchCones.depths, "Octree depths (leaf resolution 2^D)")
+      ->check(CLI::Range(kMinDepth, kMaxDepth))
+      ->delimiter(',')
+      ->capture_default_str();
+  benchConesCmd->add_option("--sizes", benchCones.sizes, "Square image sizes")
+      ->check(CLI::Range(16, 4096))
+      ->delimiter(',')
+      ->capture_default_str();
+  benchConesCmd->add_option("--repeat", benchCones.repeat, "Timed cone passes per case (median kept)")
+      ->check(CLI::Range(1, 50))
+      ->capture_default_str();
+  benchConesCmd->add_option("--glossy-roughness", benchCones.glossyRoughness,
+                            "Roughness of the glossy cone in the skipping comparison")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
+  benchConesCmd->add_option("--json", benchCones.json, "Write the results as JSON here");
+
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
@@ -253,6 +275,7 @@ int main(int argc, char** argv) {
     if (*exportVdbCmd) return app::runExportVdb(exportVdb);
     if (*compareVdbCmd) return app::runCompareVdb(compareVdb);
     if (*renderCmd) return app::runRender(render);
+    if (*benchConesCmd) return app::runBenchCones(benchCones);
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());

@@ -47,6 +47,7 @@ IndirectInputs ConeTracePass::run(const GBuffer& g, const Octree& octree,
               g.cameraPosition.z);
   glUniform1i(program_.uniform("doDiffuse"), s.diffuse ? 1 : 0);
   glUniform1i(program_.uniform("doGlossy"), s.glossy ? 1 : 0);
+  glUniform1f(program_.uniform("glossyRoughness"), s.glossyRoughness);
   std::vector<glm::vec4> cones;
   if (s.softShadows) {
     for (const Light& l : lights) {

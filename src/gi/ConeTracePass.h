@@ -26,6 +26,7 @@ struct IndirectSettings {
   bool softShadows = false;          // shadow cones towards the first four lights
   float shadowApertureDegrees = 6.0f;  // full angle of a shadow cone
   int scale = 1;                     // the indirect targets are the frame / scale per axis
+  float glossyRoughness = -1.0f;     // >= 0: this roughness for every glossy cone (benchmarks)
 };
 
 struct IndirectStats {

@@ -33,4 +33,14 @@ void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const Gpu
   renderer.composite(profiler);
 }
 
+double GlobalIllumination::traceOnly(const Renderer& renderer, const Scene& scene,
+                                     const IndirectSettings& settings, Profiler& profiler) {
+  glFinish();
+  const auto t0 = std::chrono::steady_clock::now();
+  (void)cones_.run(renderer.gbuffer(), voxels_.octree, radiance_, scene.lights, settings, profiler,
+                   &stats_);
+  glFinish();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
 }  // namespace svo

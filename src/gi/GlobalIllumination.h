@@ -29,6 +29,11 @@ class GlobalIllumination {
   void frame(Renderer& renderer, const Scene& scene, const GpuGeometry& geometry,
              const Camera& camera, const IndirectSettings& settings, Profiler& profiler);
 
+  // The cone-tracing pass alone, on the G-buffer of the last frame (benchmarks): returns its
+  // wall time in ms after glFinish; its statistics replace coneStats().
+  double traceOnly(const Renderer& renderer, const Scene& scene, const IndirectSettings& settings,
+                   Profiler& profiler);
+
   [[nodiscard]] const SparseVoxels& voxels() const { return voxels_; }
   [[nodiscard]] const RadiancePool& radiance() const { return radiance_; }
   [[nodiscard]] const ConeTracePass& cones() const { return cones_; }
