@@ -155,3 +155,19 @@ svo_cli_test("render writes nothing when one output path is unwritable" "cpu;cli
   "error: --pfm: /proc/svo-cannot-write/r[.]pfm: cannot write" --absent ${SVO_CLI_OUT}/render-none.png --
   $<TARGET_FILE:svo> render --width 16 --height 16 -o ${SVO_CLI_OUT}/render-none.png
   --pfm /proc/svo-cannot-write/r.pfm)
+
+# The cone tracer through the command line: every switch, small sizes; bad values rejected.
+svo_cli_test("render with soft shadows, no skipping, the icosahedron cones" "gl;cli;render" ok
+  "cones +icosahedron 6 set.*skipping off.*shadows cones" --
+  $<TARGET_FILE:svo> render --width 32 --height 32 -d 4 --shadow-res 64 --cones 6 --no-skip
+  --soft-shadows --indirect-scale 2 -o ${SVO_CLI_OUT}/render-gi.png)
+svo_cli_test("render with every cone effect off" "gl;cli;render" ok
+  "indirect off, glossy off, AO off" --
+  $<TARGET_FILE:svo> render --width 32 --height 32 -d 4 --shadow-res 64 --no-indirect --no-glossy
+  --no-ao -o ${SVO_CLI_OUT}/render-direct.png)
+svo_cli_test("render rejects an unknown cone set" "cpu;cli;render" fail "--cones: 5 not in" --
+  $<TARGET_FILE:svo> render --cones 5)
+svo_cli_test("render rejects a cone aperture out of range" "cpu;cli;render" fail
+  "--aperture: Value 0 not in range" -- $<TARGET_FILE:svo> render --aperture 0)
+svo_cli_test("bench-cones runs" "gl;cli;render" ok "samples/s" --
+  $<TARGET_FILE:svo> bench-cones --depths 4 --sizes 32 --repeat 1)
