@@ -1,7 +1,7 @@
 // Light injection (Crassin et al. 2011): one thread per texel of a light's view (its
 // reflective shadow map: the world position and normal of the surface each texel sees)
 // computes the light's irradiance at that point, finds the octree leaf holding it, and adds
-// the irradiance to the leaf's sums with integer atomics. The radiance pass later takes the
+// the irradiance to the leaf's sums with atomics. The radiance pass later takes the
 // mean over a leaf's texels, so texels that share a voxel are averaged, not added: a voxel's
 // radiance does not depend on how many texels see it. What the light does not see gets
 // nothing, so a light outside a closed box injects nothing inside it.
@@ -15,7 +15,7 @@ layout(local_size_x = 64) in;
 
 layout(std140, binding = 0) uniform LightBlock { LightParams light; };
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 16) restrict buffer Injection { int injection[]; };
+layout(std430, binding = 16) restrict buffer Injection { uint injection[]; };
 #ifdef SVO_CUBE
 layout(rgba32f, binding = 0) readonly restrict uniform imageCube lightPosition;
 layout(rgba16f, binding = 1) readonly restrict uniform imageCube lightNormal;
@@ -31,6 +31,16 @@ uniform uint nodeCount;
 uniform uvec3 brickGrid;
 uniform vec3 gridOrigin;
 uniform float gridScale;  // leaves per world unit
+
+// Adds v to the float stored as bits in injection[i].
+void addFloat(uint i, float v) {
+  uint old = injection[i];
+  uint assumed;
+  do {
+    assumed = old;
+    old = atomicCompSwap(injection[i], assumed, floatBitsToUint(uintBitsToFloat(assumed) + v));
+  } while (old != assumed);
+}
 
 float spotFalloff(float cosAngle, float cosInner, float cosOuter) {
   return smoothstep(cosOuter, cosInner, cosAngle);
@@ -78,9 +88,8 @@ void main() {
   }
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
   uint base = svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid) * SVO_INJECTION_WORDS;
-  ivec3 e = ivec3(round(min(irradiance, vec3(1e5)) * SVO_IRRADIANCE_SCALE));
-  atomicAdd(injection[base + 0u], e.x);
-  atomicAdd(injection[base + 1u], e.y);
-  atomicAdd(injection[base + 2u], e.z);
-  atomicAdd(injection[base + 3u], 1);
+  addFloat(base + 0u, irradiance.r);
+  addFloat(base + 1u, irradiance.g);
+  addFloat(base + 2u, irradiance.b);
+  atomicAdd(injection[base + 3u], 1u);
 }

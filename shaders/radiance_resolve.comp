@@ -11,7 +11,7 @@
 layout(local_size_x = 64) in;
 
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 16) readonly restrict buffer Injection { int injection[]; };
+layout(std430, binding = 16) readonly restrict buffer Injection { uint injection[]; };
 #include "lib/radiance_images.glsl"
 layout(binding = 0) uniform sampler3D albedoPool;
 layout(binding = 2) uniform sampler3D emissionPool;
@@ -30,10 +30,10 @@ void main() {
   vec4 emission = texelFetch(emissionPool, origin + 1, 0);
   uint base = svoBrickIndex(svoUnpackBrick(brickWord), brickGrid) * SVO_INJECTION_WORDS;
   float texels = float(injection[base + 3u]);
-  vec3 irradiance = texels > 0.0
-                        ? vec3(injection[base], injection[base + 1u], injection[base + 2u]) /
-                              (SVO_IRRADIANCE_SCALE * texels)
-                        : vec3(0.0);
+  vec3 irradiance = texels > 0.0 ? vec3(uintBitsToFloat(injection[base]),
+                                         uintBitsToFloat(injection[base + 1u]),
+                                         uintBitsToFloat(injection[base + 2u])) / texels
+                                  : vec3(0.0);
   // Both are premultiplied by the opacity already.
   vec3 radiance = emission.rgb + albedo.rgb / kPi * irradiance;
   for (int s = 0; s < 27; ++s) {

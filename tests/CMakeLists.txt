@@ -171,3 +171,6 @@ svo_cli_test("render rejects a cone aperture out of range" "cpu;cli;render" fail
   "--aperture: Value 0 not in range" -- $<TARGET_FILE:svo> render --aperture 0)
 svo_cli_test("bench-cones runs" "gl;cli;render" ok "samples/s" --
   $<TARGET_FILE:svo> bench-cones --depths 4 --sizes 32 --repeat 1)
+svo_cli_test("export-vdb of the GPU octree writes radiance grids" "gl;cli;vdb" ok
+  "download nodes, bricks and radiance" --
+  $<TARGET_FILE:svo> export-vdb -d 4 -o ${SVO_CLI_OUT}/radiance4.vdb)

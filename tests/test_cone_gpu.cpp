@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 
 #include "GlTestContext.h"
 #include "OctreeTestUtil.h"
@@ -108,8 +109,13 @@ std::vector<Injected> injectedPerLeaf(const Traced& t) {
   const std::vector<shared::OctreeNode> nodes = t.voxels.octree.downloadNodes();
   const std::vector<test::Location> where = test::locateNodes(nodes);
   const glm::uvec3 grid = t.voxels.octree.bricks.grid;
-  const std::vector<int> sums =
-      t.radiance.injection.read<int>(t.radiance.injection.size() / sizeof(int));
+  const std::vector<std::uint32_t> sums =
+      t.radiance.injection.read<std::uint32_t>(t.radiance.injection.size() / sizeof(std::uint32_t));
+  const auto asFloat = [](std::uint32_t bits) {
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+  };
   std::vector<Injected> out(std::size_t(R) * R * R);
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     if (where[n].level != depth || (nodes[n].child & SVO_NODE_LEAF) == 0u) continue;
@@ -117,10 +123,10 @@ std::vector<Injected> injectedPerLeaf(const Traced& t) {
         shared::svoBrickIndex(shared::svoUnpackBrick(nodes[n].brick), grid) * SVO_INJECTION_WORDS;
     const glm::ivec3 p = where[n].position;
     Injected& i = out[std::size_t(p.x + R * (p.y + R * p.z))];
-    i.texels = sums[b + 3];
+    i.texels = int(sums[b + 3]);
     if (i.texels > 0) {
-      i.irradiance = glm::vec3(float(sums[b]), float(sums[b + 1]), float(sums[b + 2])) /
-                     (SVO_IRRADIANCE_SCALE * float(i.texels));
+      i.irradiance = glm::vec3(asFloat(sums[b]), asFloat(sums[b + 1]), asFloat(sums[b + 2])) /
+                     float(i.texels);
     }
   }
   return out;

@@ -13,7 +13,11 @@
 #include "GlTestContext.h"
 #include "OctreeTestUtil.h"
 #include "VdbTestUtil.h"
+#include "gi/LightInjection.h"
+#include "gi/RadiancePool.h"
 #include "octree/OctreePipeline.h"
+#include "render/Renderer.h"
+#include "shared/voxel_fragment.h"
 #include "octree/ReferenceBricks.h"
 #include "octree/ReferenceOctree.h"
 #include "scene/SceneLoader.h"
@@ -194,4 +198,69 @@ TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the GPU leaves", "[gl][vdb]"
     transformScene(*bunny, test::obliqueTransform().matrix());
     checkGpuBounds(*bunny, 6, "bunny, scaled, rotated, translated");
   }
+}
+
+TEST_CASE("export-vdb: the GPU octree's radiance grids re-read as exported, emitters and lit "
+          "voxels bright, others dark",
+          "[gl][vdb]") {
+  TempDir dir;
+  const Scene scene = loadDefaultScene();
+  const int depth = 5;
+  const Grid grid = makeGrid(scene, depth);
+  const TriangleSoup soup = flatten(scene);
+  SparseVoxels v = buildPipeline(scene, soup, grid);
+  // The light injected and filtered as the renderer does.
+  RadiancePool radiance;
+  {
+    Profiler profiler(false);
+    RenderSettings settings;
+    settings.width = 16;
+    settings.height = 16;
+    settings.shadows.resolution = 128;
+    const GpuGeometry geometry(scene, soup);
+    Renderer renderer(test::shaderLibrary(), settings);
+    renderer.renderShadows(geometry, scene.lights, scene.worldBounds(), profiler);
+    RadianceBuilder::prepare(v.octree, radiance);
+    LightInjection(test::shaderLibrary())
+        .run(v.octree, radiance, renderer.lightViews(), settings.shadows, profiler);
+    RadianceBuilder(test::shaderLibrary()).run(v.octree, radiance, profiler);
+  }
+  const OctreeLevels levels = gpuOctreeLevels(v.octree, true, &radiance);
+  REQUIRE(levels.radiance);
+  const fs::path file = dir.path / "radiance.vdb";
+  writeVdb(file, levels, grid, 0, "test");
+  const VdbFile back = readVdb(file);
+  REQUIRE(back.levels.size() == std::size_t(depth));
+  std::size_t compared = 0, differ = 0, emitters = 0, dimEmitters = 0, lit = 0;
+  for (const VdbLevel& level : back.levels) {
+    CHECK(level.hasRadiance);
+    const OctreeLevels::Level& exported = levels.levels[std::size_t(level.level)];
+    for (std::size_t i = 0; i < exported.occupied.size(); ++i) {
+      const glm::uvec3 c = shared::svoUnpackPosition(exported.occupied[i]);
+      const VdbVoxel& voxel = back.levels[std::size_t(level.level - 1)].voxels.at(
+          vdbKey(int(c.x), int(c.y), int(c.z)));
+      const BrickCentre& b = exported.centres[i];
+      const glm::vec3 expected = b.albedo.w > 0.0f ? b.radiance / b.albedo.w : glm::vec3(0.0f);
+      ++compared;
+      differ += glm::length(voxel.radiance - expected) > 1e-5f * (1.0f + glm::length(expected)) ? 1 : 0;
+      if (level.level != depth) continue;
+      if (voxel.emission.x > 1.0f) {
+        ++emitters;
+        // An emitter's radiance is at least its emission, less R11G11B10's rounding (blue
+        // keeps 5 mantissa bits: up to 3.1% when the driver truncates).
+        const bool dim = glm::any(glm::lessThan(voxel.radiance, 0.95f * voxel.emission));
+        dimEmitters += dim ? 1 : 0;
+      } else if (glm::length(voxel.radiance) > 1e-3f) {
+        ++lit;
+      }
+    }
+  }
+  std::printf("[vdb] radiance: %zu voxels re-read, %zu differ; %zu emitting leaves (%zu dimmer "
+              "than their emission), %zu lit leaves\n",
+              compared, differ, emitters, dimEmitters, lit);
+  CHECK(compared > 0);
+  CHECK(differ == 0);
+  CHECK(emitters > 0);
+  CHECK(dimEmitters == 0);
+  CHECK(lit > 100);
 }

@@ -7,13 +7,14 @@
 // x, y, z; the same for + and -), so the radiance textures need no alpha channel.
 //
 // Light injection adds, per leaf, the irradiance of the light-view texels that land in it:
-//   [0..2] irradiance rgb in 1/SVO_IRRADIANCE_SCALE W/m^2, [3] texel count.
+//   [0..2] irradiance rgb, W/m^2, float bits (added with a compare-and-swap loop: a texel
+//   next to a point light can see 10^5 W/m^2, more than fixed point in 32 bits holds
+//   summed), [3] texel count (an integer).
 #ifndef SVO_RADIANCE_H
 #define SVO_RADIANCE_H
 #include "shared/common.h"
 
 #define SVO_RADIANCE_DIRECTIONS 6
 #define SVO_INJECTION_WORDS 4u
-#define SVO_IRRADIANCE_SCALE 256.0f
 
 #endif

@@ -60,6 +60,7 @@ struct ExportVdbArgs {
   std::string provenance;       // "svo <version> <command line>"
   bool checkBounds = false;     // also check the leaves against OpenVDB's mesh-to-volume
   bool attributes = true;       // false: occupancy grids only (no bricks, no brick download)
+  bool radiance = true;         // GPU source with attributes: inject the light, write radiance
   // The whole scene's transform (parseSceneTransform); empty: none.
   std::string scale, rotate, translate;
   bool debug = false;  // debug GL context

@@ -19,6 +19,9 @@
 #include "scene/SceneTransform.h"
 #include "scene/TriangleSoup.h"
 #include "vdb/BoundCheck.h"
+#include "gi/LightInjection.h"
+#include "gi/RadiancePool.h"
+#include "render/Renderer.h"
 #include "vdb/GpuOctreeExport.h"
 #include "vdb/ReferenceFragments.h"
 #include "vdb/VdbExport.h"
@@ -107,10 +110,27 @@ int runExportVdb(const ExportVdbArgs& args) {
     const GpuGeometry geometry(scene, soup);
     OctreePipeline pipeline(shaders);
     const SparseVoxels voxels = pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
+    // Radiance: the scene's lights injected from their views (shadow maps of 256^2) and the
+    // emission, filtered like the renderer's.
+    RadiancePool radiance;
+    const bool withRadiance = args.attributes && args.radiance;
+    if (withRadiance) {
+      RenderSettings settings;
+      settings.width = 16;
+      settings.height = 16;
+      settings.shadows.resolution = 256;
+      Renderer renderer(shaders, settings);
+      renderer.renderShadows(geometry, scene.lights, scene.worldBounds(), profiler);
+      RadianceBuilder::prepare(voxels.octree, radiance);
+      LightInjection(shaders).run(voxels.octree, radiance, renderer.lightViews(), settings.shadows,
+                                  profiler);
+      RadianceBuilder(shaders).run(voxels.octree, radiance, profiler);
+    }
     glFinish();
     const double buildMs = msSince(t1);
     const auto t2 = std::chrono::steady_clock::now();
-    const OctreeLevels levels = gpuOctreeLevels(voxels.octree, args.attributes);
+    const OctreeLevels levels =
+        gpuOctreeLevels(voxels.octree, args.attributes, withRadiance ? &radiance : nullptr);
     const double downloadMs = msSince(t2);
     const auto t3 = std::chrono::steady_clock::now();
     writeVdb(args.output, levels, grid, args.level, args.provenance);
@@ -118,8 +138,11 @@ int runExportVdb(const ExportVdbArgs& args) {
     std::printf("gpu octree       %u fragments (conservative), %zu leaves, %u bricks (%s)\n",
                 voxels.fragments.count, levels.levels.back().occupied.size(),
                 voxels.octree.bricks.used, context.info().renderer.c_str());
-    std::printf("time             %.1f ms to build, %.1f ms to download%s, %.1f ms to write\n",
-                buildMs, downloadMs, args.attributes ? " nodes and bricks" : " nodes", writeMs);
+    std::printf("time             %.1f ms to build%s, %.1f ms to download%s, %.1f ms to write\n",
+                buildMs, withRadiance ? " and inject the light" : "", downloadMs,
+                withRadiance ? " nodes, bricks and radiance"
+                             : (args.attributes ? " nodes and bricks" : " nodes"),
+                writeMs);
     if (args.checkBounds) {
       const auto t4 = std::chrono::steady_clock::now();
       const BoundCheck check = checkLeafBounds(soup.positions, grid, levels.levels.back().occupied);

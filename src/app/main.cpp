@@ -119,6 +119,8 @@ int main(int argc, char** argv) {
   exportVdbCmd->add_option("-o,--output", exportVdb.output, "The .vdb file")->capture_default_str();
   exportVdbCmd->add_option("--reference-out", exportVdb.referenceOutput,
                            "With --source gpu: also write the CPU reference octree to this .vdb");
+  exportVdbCmd->add_flag("!--no-radiance", exportVdb.radiance,
+                         "GPU source: do not inject the scene's light nor write radiance grids");
   exportVdbCmd->add_flag("--check-bounds", exportVdb.checkBounds,
                          "Check the leaves against OpenVDB's meshToUnsignedDistanceField: "
                          "exit 2 on a violation");

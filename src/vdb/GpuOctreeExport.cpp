@@ -27,7 +27,8 @@ std::vector<IndexedNode> occupiedNodes(const Octree& octree) {
 
 }  // namespace
 
-OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes) {
+OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
+                             const RadiancePool* radiance) {
   const int depth = octree.depth();
   OctreeLevels out;
   out.depth = depth;
@@ -68,6 +69,20 @@ OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes) {
   fill(pool.textures.albedo, &BrickCentre::albedo);
   fill(pool.textures.normal, &BrickCentre::normal);
   fill(pool.textures.emission, &BrickCentre::emission);
+  if (radiance != nullptr && radiance->directions[0]) {
+    if (radiance->grid != pool.grid) {
+      throw VdbError("the radiance pool does not match the brick pool (prepare it again)");
+    }
+    for (const gl::Texture& direction : radiance->directions) {
+      const BrickTextureImage image(direction, pool.texels());
+      std::vector<std::size_t> next(std::size_t(depth) + 1, 0);
+      for (const IndexedNode& n : nodes) {
+        BrickCentre& c = out.levels[n.node.level].centres[next[n.node.level]++];
+        c.radiance += glm::vec3(image.brickSample(n.brick, kBrickCentreSample)) / 6.0f;
+      }
+    }
+    out.radiance = true;
+  }
   return out;
 }
 

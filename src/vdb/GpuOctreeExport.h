@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "gi/RadiancePool.h"
 #include "octree/Octree.h"
 #include "vdb/VdbExport.h"
 
@@ -17,7 +18,10 @@ namespace svo {
 // the centre sample of each one's brick in the albedo, normal and emission textures. Throws
 // VdbError naming the problem when the pool is corrupt, a brick lies outside the brick pool,
 // or `attributes` is asked of an octree without bricks.
-OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes);
+// With `radiance` (its light injected and filtered), the centres also carry the mean of its six
+// directions.
+OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
+                             const RadiancePool* radiance = nullptr);
 
 // The packed positions of the GPU octree's leaves (sorted), for checkLeafBounds.
 std::vector<std::uint32_t> gpuLeafPositions(const Octree& octree);

@@ -38,6 +38,7 @@ struct BrickCentre {
   glm::vec4 albedo{0.0f};
   glm::vec4 normal{0.0f};
   glm::vec4 emission{0.0f};
+  glm::vec3 radiance{0.0f};  // premultiplied, the mean of the six radiance directions
 };
 
 // What an export writes, whatever built the octree: per level, the occupied cells and (when
@@ -49,6 +50,7 @@ struct OctreeLevels {
   };
   int depth = 0;
   bool attributes = false;
+  bool radiance = false;      // centres carry radiance (GPU octree with light injected)
   std::string source;         // "reference" or "gpu", written as svo_source
   std::vector<Level> levels;  // [0..depth]; element 0 (the root) is not written
 };
@@ -73,12 +75,14 @@ struct VdbVoxel {
   float opacity = 0.0f;
   glm::vec3 normal{0.0f};
   glm::vec3 emission{0.0f};
+  glm::vec3 radiance{0.0f};  // zero when the file has no radiance grids
 };
 
 struct VdbLevel {
   int level = 0;
   double voxelSize = 0.0;
   bool hasAttributes = false;
+  bool hasRadiance = false;  // a radiance grid (the GPU octree's, with light injected)
   // Key: vdbKey(i, j, k). Values are zero when the file has no attribute grids.
   std::unordered_map<std::uint64_t, VdbVoxel> voxels;
 };

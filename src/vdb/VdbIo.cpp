@@ -51,6 +51,7 @@ glm::vec3 fromVdb(const openvdb::Vec3s& v) {
 }
 
 void addLevel(openvdb::GridPtrVec& grids, const OctreeLevels::Level& cells, bool attributes,
+              bool radiance,
               const Grid& grid, int level) {
   const double voxelSize = double(grid.extent) / double(1 << level);
   const auto t = levelTransform(grid, level);
@@ -90,6 +91,17 @@ void addLevel(openvdb::GridPtrVec& grids, const OctreeLevels::Level& cells, bool
   grids.push_back(opacity);
   grids.push_back(normal);
   grids.push_back(emission);
+  if (!radiance) return;
+  // Outgoing radiance (the mean of the six directions), divided by the opacity like the rest.
+  auto rad = makeGrid<openvdb::Vec3SGrid>(vdbGridName("radiance", level), t, level, voxelSize);
+  auto rAcc = rad->getAccessor();
+  for (std::size_t i = 0; i < cells.occupied.size(); ++i) {
+    const glm::uvec3 c = shared::svoUnpackPosition(cells.occupied[i]);
+    const BrickCentre& b = cells.centres[i];
+    rAcc.setValueOn(openvdb::Coord(int(c.x), int(c.y), int(c.z)),
+                    toVdb(unpremultiply(glm::vec4(b.radiance, b.albedo.w))));
+  }
+  grids.push_back(rad);
 }
 
 std::string metaText(const openvdb::Metadata& m) {
@@ -177,7 +189,8 @@ void writeVdb(const std::filesystem::path& path, const OctreeLevels& input, cons
   openvdb::GridPtrVec grids;
   std::string levels;
   for (int l = (level == 0 ? 1 : level); l <= (level == 0 ? depth : level); ++l) {
-    addLevel(grids, input.levels[std::size_t(l)], input.attributes, grid, l);
+    addLevel(grids, input.levels[std::size_t(l)], input.attributes,
+             input.attributes && input.radiance, grid, l);
     levels += (levels.empty() ? "" : ",") + std::to_string(l);
   }
   openvdb::MetaMap meta;
@@ -185,6 +198,7 @@ void writeVdb(const std::filesystem::path& path, const OctreeLevels& input, cons
   meta.insertMeta("svo_level", openvdb::Int32Metadata(level));
   meta.insertMeta("svo_levels", openvdb::StringMetadata(levels));
   meta.insertMeta("svo_attributes", openvdb::BoolMetadata(input.attributes));
+  meta.insertMeta("svo_radiance", openvdb::BoolMetadata(input.attributes && input.radiance));
   meta.insertMeta("svo_source", openvdb::StringMetadata(input.source));
   meta.insertMeta("svo_scene_origin", openvdb::Vec3DMetadata(openvdb::Vec3d(
                                           grid.origin.x, grid.origin.y, grid.origin.z)));
@@ -283,6 +297,17 @@ VdbFile readVdb(const std::filesystem::path& path, int level) {
           v.opacity = oAcc.getValue(c);
           v.normal = fromVdb(nAcc.getValue(c));
           v.emission = fromVdb(eAcc.getValue(c));
+        }
+        const std::string radianceName = vdbGridName("radiance", l);
+        if (file.hasGrid(radianceName)) {
+          auto rad = openvdb::gridPtrCast<openvdb::Vec3SGrid>(file.readGrid(radianceName));
+          if (!rad) throw VdbError(path.string() + ": " + radianceName + " is not Vec3S");
+          vl.hasRadiance = true;
+          auto rAcc = rad->getConstAccessor();
+          for (auto it = occ->cbeginValueOn(); it; ++it) {
+            const openvdb::Coord c = it.getCoord();
+            vl.voxels[vdbKey(c.x(), c.y(), c.z())].radiance = fromVdb(rAcc.getValue(c));
+          }
         }
       }
       out.levels.push_back(std::move(vl));
