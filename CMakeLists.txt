@@ -72,9 +72,31 @@ add_library(svo_vdb STATIC ${SVO_VDB_SOURCES})
 target_link_libraries(svo_vdb PUBLIC svo_core PRIVATE OpenVDB::openvdb)
 svo_set_warnings(svo_vdb)
 
+# Dear ImGui from Debian's libimgui-dev (1.86): the core from libimgui.a, the GLFW and OpenGL 3
+# backends compiled here from the sources the package ships, loading GL through glad.
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+find_library(IMGUI_LIBRARY NAMES imgui REQUIRED)
+find_path(IMGUI_BACKEND_DIR imgui_impl_opengl3.cpp
+  PATHS /usr/share/doc/libimgui-dev/examples/backends /usr/share/imgui/backends REQUIRED
+  NO_DEFAULT_PATH)
+add_library(imgui_backends STATIC ${IMGUI_BACKEND_DIR}/imgui_impl_glfw.cpp
+  ${IMGUI_BACKEND_DIR}/imgui_impl_opengl3.cpp)
+target_include_directories(imgui_backends SYSTEM PUBLIC ${IMGUI_INCLUDE_DIR}
+  ${IMGUI_INCLUDE_DIR}/backends)
+target_compile_definitions(imgui_backends PRIVATE IMGUI_IMPL_OPENGL_LOADER_CUSTOM)
+target_compile_options(imgui_backends PRIVATE
+  $<$<COMPILE_LANGUAGE:CXX>:-include glad/gl.h>)
+target_link_libraries(imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glad_gl glfw)
+
+# The interactive demo (svo demo): camera, controls, views, panel and window loop.
+file(GLOB SVO_DEMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
+add_library(svo_demo STATIC ${SVO_DEMO_SOURCES})
+target_link_libraries(svo_demo PUBLIC svo_core PRIVATE imgui_backends glfw)
+svo_set_warnings(svo_demo)
+
 file(GLOB SVO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)
 add_executable(svo ${SVO_APP_SOURCES})
-target_link_libraries(svo PRIVATE svo_core svo_vdb CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(svo PRIVATE svo_core svo_demo svo_vdb CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(svo PRIVATE SVO_VERSION="${PROJECT_VERSION}")
 target_include_directories(svo SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(svo PRIVATE ${STB_LIBRARY})

@@ -11,6 +11,7 @@ packages=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglx-mesa0 mesa-utils-bin
   libopenvdb-dev libboost-iostreams-dev
   xvfb xauth
+  libimgui-dev
 )
 
 missing=()

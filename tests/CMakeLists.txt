@@ -3,11 +3,15 @@ include(Catch)
 
 file(GLOB SVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(svo_tests ${SVO_TEST_SOURCES})
-target_link_libraries(svo_tests PRIVATE svo_core svo_vdb Catch2::Catch2 nlohmann_json::nlohmann_json)
+target_link_libraries(svo_tests PRIVATE svo_core svo_demo svo_vdb Catch2::Catch2 nlohmann_json::nlohmann_json
+  ${STB_LIBRARY})
+target_include_directories(svo_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(svo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(svo_tests PRIVATE
   SVO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  SVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  SVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SVO_BINARY="$<TARGET_FILE:svo>")
+add_dependencies(svo_tests svo)
 svo_set_warnings(svo_tests)
 
 # One ctest entry per Catch2 test case, labelled by the tag that says what it needs:
@@ -155,3 +159,23 @@ svo_cli_test("render writes nothing when one output path is unwritable" "cpu;cli
   "error: --pfm: /proc/svo-cannot-write/r[.]pfm: cannot write" --absent ${SVO_CLI_OUT}/render-none.png --
   $<TARGET_FILE:svo> render --width 16 --height 16 -o ${SVO_CLI_OUT}/render-none.png
   --pfm /proc/svo-cannot-write/r.pfm)
+
+# The interactive demo as a process under Xvfb: a scripted camera path, the dynamic object's
+# movement, a real screenshot, every view without a GL error; and its input errors.
+if(XVFB_RUN)
+  add_test(NAME "demo: svo demo under Xvfb (scripted path, screenshot, views)"
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo_tests> "[demo-window]")
+  set_tests_properties("demo: svo demo under Xvfb (scripted path, screenshot, views)" PROPERTIES
+    LABELS "gl;window;demo" TIMEOUT 600)
+endif()
+svo_cli_test("demo rejects a missing camera path file" "cpu;cli;demo" fail
+  "--camera-path: .*no-such-path[.]txt: cannot open" --
+  $<TARGET_FILE:svo> demo --camera-path ${SVO_CLI_OUT}/no-such-path.txt)
+svo_cli_test("demo rejects a malformed camera path file" "cpu;cli;demo" fail
+  "--camera-path: .*bad-path[.]txt:3: 'zero' is not a number" --
+  $<TARGET_FILE:svo> demo --camera-path ${CMAKE_CURRENT_SOURCE_DIR}/data/demo/bad-path.txt)
+svo_cli_test("demo rejects an unknown view" "cpu;cli;demo" fail "--view: 'fuzzy' is not a view" --
+  $<TARGET_FILE:svo> demo --view fuzzy)
+svo_cli_test("demo rejects a screenshot that is not a PNG" "cpu;cli;demo" fail
+  "--screenshot: .*shot[.]jpg: expected a [.]png" --
+  $<TARGET_FILE:svo> demo --screenshot ${SVO_CLI_OUT}/shot.jpg)

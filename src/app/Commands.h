@@ -123,6 +123,49 @@ struct BenchConesArgs {
 };
 int runBenchCones(const BenchConesArgs& args);
 
+struct DemoArgs {
+  std::string scene;  // empty: the embedded default scene
+  int width = 1280;   // window
+  int height = 720;
+  // As in RenderArgs.
+  int depth = 0;  // 0: the scene's
+  std::string coneSet = "7";
+  float apertureDegrees = 60.0f;
+  float stepFactor = 0.5f;
+  bool skipEmpty = true;
+  bool direct = true;
+  bool indirect = true;
+  bool glossy = true;
+  bool ao = true;
+  float aoFalloff = 2.0f;
+  bool softShadows = false;
+  float shadowApertureDegrees = 6.0f;
+  int indirectScale = 1;
+  float weightDirect = 1.0f, weightIndirect = 1.0f, weightGlossy = 1.0f, weightAo = 1.0f;
+  float exposureEv = 0.0f;
+  ToneMap toneMap = ToneMap::AcesFitted;
+  bool ambient = true;
+  float ambientRadiance = 0.03f;
+  bool shadows = true;
+  int shadowResolution = 256;
+  int pcfRadius = 1;
+  // The demo's own.
+  int renderScale = 1;
+  int frames = 0;           // 0: until the window is closed
+  std::string cameraPath;   // a file, or "orbit"
+  std::string screenshot;   // PNG at the end and on F12
+  bool animate = true;
+  float timeStep = 0.0f;    // > 0: fixed animation step per frame
+  std::string view = "final";
+  int level = 0;            // voxel / box view level; 0: depth - 1
+  bool cycleViews = false;
+  bool ui = true;
+  bool bench = false;
+  int benchFrames = 10;
+  bool debug = false;
+};
+int runDemo(const DemoArgs& args);
+
 // The embedded default scene ("") and the shared bunny, where it exists.
 std::vector<std::string> defaultScenes();
 

@@ -262,6 +262,102 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   benchConesCmd->add_option("--json", benchCones.json, "Write the results as JSON here");
 
+  app::DemoArgs demo;
+  CLI::App* demoCmd = cli.add_subcommand(
+      "demo",
+      "Interactive window: every effect live, a moving dynamic object re-voxelized each frame, "
+      "an ImGui panel, profiler, memory and voxel views (docs/demo.md)");
+  demoCmd->add_option("scene", demo.scene, "Scene file; default: the embedded Cornell box")
+      ->check(CLI::ExistingFile);
+  demoCmd->add_option("--width", demo.width, "Window width (--bench: frame width, 640)")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  demoCmd->add_option("--height", demo.height, "Window height (--bench: 360)")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  demoCmd->add_option("-d,--depth", demo.depth, "Octree depth D (default: the scene's)")
+      ->check(CLI::Range(kMinDepth, kMaxDepth));
+  demoCmd->add_option("--cones", demo.coneSet, "Diffuse cone set: 7 (normal plus six) or 6")
+      ->check(CLI::IsMember({"6", "7"}))
+      ->capture_default_str();
+  demoCmd->add_option("--aperture", demo.apertureDegrees, "Diffuse cones' full angle, degrees")
+      ->check(CLI::Range(5.0f, 120.0f))
+      ->capture_default_str();
+  demoCmd->add_option("--step", demo.stepFactor, "Cone step length / cone diameter")
+      ->check(CLI::Range(0.1f, 2.0f))
+      ->capture_default_str();
+  demoCmd->add_flag("!--no-skip", demo.skipEmpty, "Switch empty-space skipping off");
+  demoCmd->add_flag("!--no-direct", demo.direct, "No direct light in the composite");
+  demoCmd->add_flag("!--no-indirect", demo.indirect, "No indirect diffuse light");
+  demoCmd->add_flag("!--no-glossy", demo.glossy, "No glossy cone");
+  demoCmd->add_flag("!--no-ao", demo.ao, "No ambient occlusion");
+  demoCmd->add_option("--ao-falloff", demo.aoFalloff, "AO distance falloff k")
+      ->check(CLI::Range(0.0f, 100.0f))
+      ->capture_default_str();
+  demoCmd->add_flag("--soft-shadows", demo.softShadows, "Shadow cones instead of the shadow maps");
+  demoCmd->add_option("--shadow-aperture", demo.shadowApertureDegrees, "Shadow cones' full angle")
+      ->check(CLI::Range(0.5f, 60.0f))
+      ->capture_default_str();
+  demoCmd->add_option("--indirect-scale", demo.indirectScale, "Trace cones at the frame size / this")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  demoCmd->add_option("--w-direct", demo.weightDirect, "Blend factor of the direct light")
+      ->check(CLI::Range(0.0f, 100.0f));
+  demoCmd->add_option("--w-indirect", demo.weightIndirect, "Blend factor of the indirect light")
+      ->check(CLI::Range(0.0f, 100.0f));
+  demoCmd->add_option("--w-glossy", demo.weightGlossy, "Blend factor of the glossy light")
+      ->check(CLI::Range(0.0f, 100.0f));
+  demoCmd->add_option("--w-ao", demo.weightAo, "Blend factor of the ambient occlusion")
+      ->check(CLI::Range(0.0f, 1.0f));
+  demoCmd->add_option("--exposure", demo.exposureEv, "Exposure in stops")
+      ->check(CLI::Range(-20.0f, 20.0f))
+      ->capture_default_str();
+  demoCmd->add_option("--tonemap", demo.toneMap, "aces, reinhard or clamp")
+      ->transform(CLI::CheckedTransformer(toneMaps, CLI::ignore_case));
+  demoCmd->add_flag("!--no-ambient", demo.ambient, "Switch the constant sky term off");
+  demoCmd->add_option("--ambient", demo.ambientRadiance, "Sky radiance, W/(m^2 sr)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  demoCmd->add_flag("!--no-shadows", demo.shadows, "Switch the shadow maps off");
+  demoCmd->add_option("--shadow-res", demo.shadowResolution, "Shadow map texels per side")
+      ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  demoCmd->add_option("--pcf", demo.pcfRadius, "PCF radius r: (2r+1)^2 taps")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  demoCmd->add_option("--render-scale", demo.renderScale, "Render at the window size / this")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
+  demoCmd->add_option("--frames", demo.frames, "Frames to render, then close (0: until closed)")
+      ->check(CLI::Range(0, 1000000))
+      ->capture_default_str();
+  demoCmd->add_option("--camera-path", demo.cameraPath,
+                      "Scripted camera: a file of 'time px py pz tx ty tz' lines, or 'orbit' "
+                      "(a quarter turn about the scene in 8 s)");
+  demoCmd->add_option("--screenshot", demo.screenshot,
+                      "PNG of the window after the last frame (also written by F12)");
+  demoCmd->add_flag("--animate,!--no-animate", demo.animate,
+                    "Move the dynamic object (default on)");
+  demoCmd->add_option("--time-step", demo.timeStep,
+                      "Seconds of animation and camera path per frame (0: real time)")
+      ->check(CLI::Range(0.0f, 10.0f))
+      ->capture_default_str();
+  demoCmd->add_option("--view", demo.view,
+                      "Start view: final, direct, indirect, glossy, ao, normal, albedo, voxels, "
+                      "boxes or slice")
+      ->capture_default_str();
+  demoCmd->add_option("--level", demo.level, "Octree level of the voxel and box views (0: D-1)")
+      ->check(CLI::Range(0, kMaxDepth));
+  demoCmd->add_flag("--cycle-views", demo.cycleViews, "Show each view in turn, one per frame");
+  demoCmd->add_flag("!--no-ui", demo.ui, "No ImGui windows");
+  demoCmd->add_flag("--bench", demo.bench,
+                    "Benchmark: frame time and per-pass split, the dynamic object still and "
+                    "moving, on the default scene and the bunny (or SCENE)");
+  demoCmd->add_option("--bench-frames", demo.benchFrames, "Timed frames per benchmark case")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  demoCmd->add_flag("--debug", demo.debug, "Debug GL context; KHR_debug messages to stderr");
+
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
@@ -276,6 +372,11 @@ int main(int argc, char** argv) {
     if (*compareVdbCmd) return app::runCompareVdb(compareVdb);
     if (*renderCmd) return app::runRender(render);
     if (*benchConesCmd) return app::runBenchCones(benchCones);
+    if (*demoCmd) {
+      if (demo.bench && demoCmd->count("--width") == 0) demo.width = 640;
+      if (demo.bench && demoCmd->count("--height") == 0) demo.height = 360;
+      return app::runDemo(demo);
+    }
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());

@@ -1,29 +1,56 @@
 // One frame of global illumination with the deferred renderer, in order: shadow maps (the
 // light views), light injection into the octree, the radiance mipmap, the G-buffer, the cone
 // tracing pass, direct light (with cone soft shadows when asked) and the composite. The
-// octree of the static geometry is built once, by build().
+// octree of the static geometry is built once, by build(); with buildDynamic() the scene's
+// dynamic meshes (Mesh::dynamic) are kept apart and re-inserted every frame by
+// updateDynamic() through DynamicOctree (node pool, neighbours, bricks and values of what
+// they touch).
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "gi/ConeTracePass.h"
 #include "gi/LightInjection.h"
 #include "gi/RadiancePool.h"
 #include "gl/ShaderLoader.h"
+#include "octree/DynamicOctree.h"
+#include "octree/OctreeBuilder.h"
 #include "octree/OctreePipeline.h"
 #include "render/Renderer.h"
 #include "report/Profiler.h"
 #include "scene/Scene.h"
 #include "voxelize/GpuGeometry.h"
+#include "voxelize/VoxelizePass.h"
 
 namespace svo {
 
 class GlobalIllumination {
  public:
   explicit GlobalIllumination(const gl::ShaderLibrary& shaders);
+  ~GlobalIllumination();
+  GlobalIllumination(const GlobalIllumination&) = delete;
+  GlobalIllumination& operator=(const GlobalIllumination&) = delete;
 
   // Voxelizes `geometry` and builds the octree at `depth`, and sizes the radiance pool.
   void build(const Scene& scene, const GpuGeometry& geometry, int depth, Profiler& profiler);
+
+  // Like build(), but only the scene's static meshes make the static octree (built with its
+  // values and the buffers a dynamic update needs), and the dynamic meshes are inserted
+  // where they are now (updateDynamic). The grid is fitted to the whole scene as it is now
+  // and stays fixed: dynamic content that moves out of it is clipped.
+  void buildDynamic(const Scene& scene, int depth, Profiler& profiler);
+
+  // Re-voxelizes the scene's dynamic meshes where they are now and replaces the previous
+  // dynamic content of the octree; resizes the radiance pool when the brick pool grew.
+  // Needs buildDynamic() first (throws std::logic_error otherwise).
+  DynamicUpdateStats updateDynamic(const Scene& scene, Profiler& profiler);
+  [[nodiscard]] bool dynamic() const { return dynamic_ != nullptr; }
+  // The dynamic fragments of the last update (count 0 before any or without dynamic meshes).
+  [[nodiscard]] const FragmentList& dynamicFragments() const { return dynamicList_; }
+  // World-space bounds of the voxels of dynamicFragments() (empty when there are none);
+  // reads the list back.
+  [[nodiscard]] Bounds dynamicFragmentBounds() const;
 
   // Renders one frame into `renderer` (its display() and linear() hold the result).
   void frame(Renderer& renderer, const Scene& scene, const GpuGeometry& geometry,
@@ -34,6 +61,11 @@ class GlobalIllumination {
   double traceOnly(const Renderer& renderer, const Scene& scene, const IndirectSettings& settings,
                    Profiler& profiler);
 
+  // Rebuilds the per-frame programs (light injection, radiance, cones) from `shaders`. All
+  // are compiled before any is replaced: on a gl::ShaderError (rethrown) the old ones stay.
+  // The octree build passes are compiled again by the next build.
+  void reloadShaders(const gl::ShaderLibrary& shaders);
+
   [[nodiscard]] const SparseVoxels& voxels() const { return voxels_; }
   [[nodiscard]] const RadiancePool& radiance() const { return radiance_; }
   [[nodiscard]] const ConeTracePass& cones() const { return cones_; }
@@ -41,6 +73,7 @@ class GlobalIllumination {
   [[nodiscard]] double coneMilliseconds() const { return coneMs_; }  // wall time, last frame
 
  private:
+  const gl::ShaderLibrary* shaders_;
   OctreePipeline pipeline_;
   RadianceBuilder radianceBuilder_;
   LightInjection injection_;
@@ -49,6 +82,11 @@ class GlobalIllumination {
   RadiancePool radiance_;
   IndirectStats stats_;
   double coneMs_ = 0.0;
+  // Dynamic geometry (buildDynamic): made on first use.
+  std::unique_ptr<VoxelizePass> voxelize_;
+  std::unique_ptr<OctreeBuilder> builder_;
+  std::unique_ptr<DynamicOctree> dynamic_;
+  FragmentList dynamicList_;
 };
 
 }  // namespace svo

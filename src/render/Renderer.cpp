@@ -51,6 +51,17 @@ Renderer::Renderer(const gl::ShaderLibrary& shaders, const RenderSettings& setti
   gl::checkErrors("render.allocate");
 }
 
+void Renderer::setSettings(const RenderSettings& settings) {
+  if (settings.width != settings_.width || settings.height != settings_.height) {
+    throw std::invalid_argument("Renderer::setSettings: the size " +
+                                std::to_string(settings.width) + "x" +
+                                std::to_string(settings.height) + " differs from the targets' " +
+                                std::to_string(settings_.width) + "x" +
+                                std::to_string(settings_.height));
+  }
+  settings_ = checked(settings);
+}
+
 void Renderer::renderShadows(const GpuGeometry& geometry, const std::vector<Light>& lights,
                              const Bounds& sceneBounds, Profiler& profiler) {
   shadowPass_.render(geometry, lights, sceneBounds, settings_.shadows, lights_, profiler);

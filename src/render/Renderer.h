@@ -29,6 +29,10 @@ class Renderer {
   Renderer(const gl::ShaderLibrary& shaders, const RenderSettings& settings);
 
   [[nodiscard]] const RenderSettings& settings() const { return settings_; }
+  // Changes every setting but the size (shadows, ambient, composite, cones) from the next
+  // pass on. Throws std::invalid_argument when the width or height differ (the targets are
+  // sized at construction: make a new Renderer) or a value is out of range.
+  void setSettings(const RenderSettings& settings);
 
   // 1. One LightView per light (pass "shadow.maps").
   void renderShadows(const GpuGeometry& geometry, const std::vector<Light>& lights,

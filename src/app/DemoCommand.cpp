@@ -1,0 +1,91 @@
+// `svo demo`: the interactive demo (src/demo) with the options of `svo render` where they
+// apply, and its benchmark (--bench).
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+
+#include "app/Commands.h"
+#include "demo/DemoApp.h"
+#include "demo/DemoState.h"
+#include "gi/ConeTracer.h"
+#include "scene/SceneLoader.h"
+#include "voxelize/Grid.h"
+
+namespace svo::app {
+namespace {
+
+demo::View parseView(const std::string& name) {
+  static const char* names[] = {"final",  "direct", "indirect", "glossy", "ao",
+                                "normal", "albedo", "voxels",   "boxes",  "slice"};
+  for (int i = 0; i < demo::kViewCount; ++i) {
+    if (name == names[i]) return demo::View(i);
+  }
+  throw std::invalid_argument("--view: '" + name +
+                              "' is not a view; expected final, direct, indirect, glossy, ao, "
+                              "normal, albedo, voxels, boxes or slice");
+}
+
+}  // namespace
+
+int runDemo(const DemoArgs& args) {
+  demo::DemoControls c;
+  c.coneSet = parseConeSet(args.coneSet);
+  c.apertureDegrees = args.apertureDegrees;
+  c.stepFactor = args.stepFactor;
+  c.skipEmpty = args.skipEmpty;
+  c.direct = args.direct;
+  c.indirect = args.indirect;
+  c.glossy = args.glossy;
+  c.ao = args.ao;
+  c.aoFalloff = args.aoFalloff;
+  c.softShadows = args.softShadows;
+  c.shadowApertureDegrees = args.shadowApertureDegrees;
+  c.indirectScale = args.indirectScale;
+  c.weightDirect = args.weightDirect;
+  c.weightIndirect = args.weightIndirect;
+  c.weightGlossy = args.weightGlossy;
+  c.weightAo = args.weightAo;
+  c.exposureEv = args.exposureEv;
+  c.toneMap = args.toneMap;
+  c.ambient = args.ambient;
+  c.ambientRadiance = args.ambientRadiance;
+  c.shadows = args.shadows;
+  c.shadowResolution = args.shadowResolution;
+  c.pcfRadius = args.pcfRadius;
+  c.renderScale = args.renderScale;
+  c.animate = args.animate;
+  c.view = parseView(args.view);
+
+  if (args.bench) {
+    demo::BenchOptions b;
+    b.scenes = args.scene.empty() ? defaultScenes() : std::vector<std::string>{args.scene};
+    b.width = args.width;
+    b.height = args.height;
+    b.frames = args.benchFrames;
+    b.debug = args.debug;
+    c.depth = args.depth > 0 ? args.depth : 6;
+    c.voxelLevel = c.depth - 1;
+    c.view = demo::View::Final;
+    return demo::runDemoBench(b, c);
+  }
+  const int depth =
+      args.depth > 0
+          ? args.depth
+          : (args.scene.empty() ? loadDefaultScene() : loadScene(args.scene)).voxels.depth;
+  c.depth = depth;
+  c.voxelLevel = args.level > 0 ? std::min(args.level, depth) : depth - 1;
+  demo::DemoOptions o;
+  o.scene = args.scene;
+  o.width = args.width;
+  o.height = args.height;
+  o.frames = args.frames;
+  o.cameraPath = args.cameraPath;
+  o.screenshot = args.screenshot;
+  o.timeStep = args.timeStep;
+  o.ui = args.ui;
+  o.cycleViews = args.cycleViews;
+  o.debug = args.debug;
+  return demo::runDemo(o, c);
+}
+
+}  // namespace svo::app

@@ -1,0 +1,203 @@
+#include "demo/DemoState.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace svo::demo {
+
+const char* viewName(View view) {
+  switch (view) {
+    case View::Final:
+      return "final image";
+    case View::Direct:
+      return "direct light";
+    case View::IndirectDiffuse:
+      return "indirect diffuse";
+    case View::Glossy:
+      return "glossy";
+    case View::Ao:
+      return "ambient occlusion";
+    case View::Normal:
+      return "normals";
+    case View::Albedo:
+      return "albedo";
+    case View::Voxels:
+      return "voxels of a level";
+    case View::NodeBoxes:
+      return "octree node boxes";
+    case View::BrickSlice:
+      return "brick-pool slice";
+  }
+  return "?";
+}
+
+const char* brickTextureName(BrickTexture t) {
+  switch (t) {
+    case BrickTexture::Albedo:
+      return "albedo";
+    case BrickTexture::Normal:
+      return "normal";
+    case BrickTexture::Emission:
+      return "emission";
+    case BrickTexture::Opacity:
+      return "opacity";
+    case BrickTexture::RadianceXp:
+      return "radiance +X";
+  }
+  return "?";
+}
+
+IndirectSettings indirectSettings(const DemoControls& c) {
+  IndirectSettings s;
+  s.cones.set = c.coneSet;
+  s.cones.apertureDegrees = c.apertureDegrees;
+  s.cones.stepFactor = c.stepFactor;
+  s.cones.skipEmpty = c.skipEmpty;
+  s.cones.aoFalloff = c.aoFalloff;
+  s.diffuse = c.indirect || c.ao;  // the diffuse cones give AO too
+  s.glossy = c.glossy;
+  s.softShadows = c.softShadows;
+  s.shadowApertureDegrees = c.shadowApertureDegrees;
+  s.scale = std::max(1, c.indirectScale);
+  return s;
+}
+
+RenderSettings renderSettings(const DemoControls& c, int width, int height) {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.ambient = c.ambient;
+  s.ambientRadiance = glm::vec3(c.ambientRadiance);
+  s.shadows.enabled = c.shadows;
+  s.shadows.resolution = c.shadowResolution;
+  s.shadows.pcfRadius = c.pcfRadius;
+  s.composite.direct = c.direct ? c.weightDirect : 0.0f;
+  s.composite.indirectDiffuse = c.indirect ? c.weightIndirect : 0.0f;
+  s.composite.glossy = c.glossy ? c.weightGlossy : 0.0f;
+  s.composite.ao = c.ao ? c.weightAo : 0.0f;
+  s.composite.exposureEv = c.exposureEv;
+  s.composite.toneMap = c.toneMap;
+  s.cones.depth = c.depth;
+  s.cones.diffuseCones = c.coneSet == ConeSet::NormalPlusSix ? 7 : 6;
+  s.cones.diffuseApertureDegrees = c.apertureDegrees;
+  s.cones.emptySpaceSkipping = c.skipEmpty;
+  s.cones.indirectDiffuse = c.indirect;
+  s.cones.glossy = c.glossy;
+  s.cones.ambientOcclusion = c.ao;
+  s.cones.softShadows = c.softShadows;
+  return s;
+}
+
+glm::ivec2 frameSize(const DemoControls& c, int fbWidth, int fbHeight) {
+  if (fbWidth <= 0 || fbHeight <= 0) return {0, 0};
+  const int s = std::max(1, c.renderScale);
+  return {std::max(1, fbWidth / s), std::max(1, fbHeight / s)};
+}
+
+LightControls lightControlsOf(const Light& light) {
+  return {light.position, light.direction, light.color, light.intensity};
+}
+
+void applyLight(const LightControls& c, Light& light) {
+  light.position = c.position;
+  const float length = glm::length(c.direction);
+  if (length > 1e-6f) light.direction = c.direction / length;
+  light.color = glm::clamp(c.color, glm::vec3(0.0f), glm::vec3(1.0f));
+  light.intensity = std::max(0.0f, c.intensity);
+}
+
+namespace {
+
+bool sameLight(const LightControls& a, const LightControls& b) {
+  return a.position == b.position && a.direction == b.direction && a.color == b.color &&
+         a.intensity == b.intensity;
+}
+
+}  // namespace
+
+ControlChanges compare(const DemoControls& a, const DemoControls& b) {
+  ControlChanges c;
+  c.rebuildOctree = a.depth != b.depth;
+  c.light = !sameLight(a.light, b.light);
+  const RenderSettings ra = renderSettings(a, 1, 1), rb = renderSettings(b, 1, 1);
+  const IndirectSettings ia = indirectSettings(a), ib = indirectSettings(b);
+  c.settings =
+      ra.ambient != rb.ambient || ra.ambientRadiance != rb.ambientRadiance ||
+      ra.shadows.enabled != rb.shadows.enabled || ra.shadows.resolution != rb.shadows.resolution ||
+      ra.shadows.pcfRadius != rb.shadows.pcfRadius || ra.composite.direct != rb.composite.direct ||
+      ra.composite.indirectDiffuse != rb.composite.indirectDiffuse ||
+      ra.composite.glossy != rb.composite.glossy || ra.composite.ao != rb.composite.ao ||
+      ra.composite.exposureEv != rb.composite.exposureEv ||
+      ra.composite.toneMap != rb.composite.toneMap || ia.cones.set != ib.cones.set ||
+      ia.cones.apertureDegrees != ib.cones.apertureDegrees ||
+      ia.cones.stepFactor != ib.cones.stepFactor || ia.cones.skipEmpty != ib.cones.skipEmpty ||
+      ia.cones.aoFalloff != ib.cones.aoFalloff || ia.diffuse != ib.diffuse ||
+      ia.glossy != ib.glossy || ia.softShadows != ib.softShadows ||
+      ia.shadowApertureDegrees != ib.shadowApertureDegrees || ia.scale != ib.scale ||
+      a.renderScale != b.renderScale;
+  return c;
+}
+
+glm::vec3 animationOffset(float t, float speed, float amplitude, const glm::vec3& towards) {
+  glm::vec3 dir(towards.x, 0.0f, towards.z);
+  dir = glm::length(dir) > 1e-6f ? glm::normalize(dir) : glm::vec3(1.0f, 0.0f, 0.0f);
+  const glm::vec3 side(-dir.z, 0.0f, dir.x);
+  const float w = 2.0f * 3.14159265f * speed / 4.0f;
+  const float a = w * t;
+  return amplitude * (dir * 0.5f * (1.0f - std::cos(a)) + side * 0.5f * std::sin(a) +
+                      glm::vec3(0.0f, 0.15f * (1.0f - std::cos(2.0f * a)), 0.0f));
+}
+
+void TimingHistory::add(const std::vector<PassTiming>& passes) {
+  for (const PassTiming& p : passes) add(p.name, p.totalMs);
+}
+
+void TimingHistory::add(const std::string& name, double milliseconds) {
+  for (auto& [n, ms] : pending_) {
+    if (n == name) {
+      ms += milliseconds;
+      return;
+    }
+  }
+  pending_.emplace_back(name, milliseconds);
+}
+
+void TimingHistory::endFrame() {
+  for (const auto& [name, ms] : pending_) {
+    auto [it, inserted] = series_.try_emplace(name);
+    Series& s = it->second;
+    if (inserted) {
+      s.order = series_.size() - 1;
+      s.smoothed = ms;
+    } else {
+      s.smoothed += smoothing_ * (ms - s.smoothed);
+    }
+    s.last = ms;
+    s.history.push_back(float(ms));
+    while (s.history.size() > length_) s.history.pop_front();
+  }
+  pending_.clear();
+  ++frames_;
+}
+
+const TimingHistory::Series* TimingHistory::find(const std::string& name) const {
+  auto it = series_.find(name);
+  return it == series_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> TimingHistory::names() const {
+  std::vector<std::pair<std::size_t, std::string>> order;
+  for (const auto& [name, s] : series_) order.emplace_back(s.order, name);
+  std::sort(order.begin(), order.end());
+  std::vector<std::string> out;
+  for (auto& [o, n] : order) out.push_back(n);
+  return out;
+}
+
+void TimingHistory::clear() {
+  series_.clear();
+  pending_.clear();
+  frames_ = 0;
+}
+
+}  // namespace svo::demo
