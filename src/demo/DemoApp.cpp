@@ -144,6 +144,7 @@ class DemoWindow {
   bool recordFrames = false;
 
   DemoControls& controls() { return controls_; }
+  [[nodiscard]] std::string clockName() const { return status_.renderer + ", " + status_.clock; }
   void forceCameraPath(const CameraPath& p) { path_ = p; }
   [[nodiscard]] const DemoSession& session() const { return *session_; }
 
@@ -374,7 +375,7 @@ int runDemoBench(const BenchOptions& options, const DemoControls& controls) {
   };
   std::vector<Case> cases;
   std::vector<std::string> order;
-  std::string renderer;
+  std::string clock;
   for (const std::string& scene : options.scenes) {
     DemoOptions o;
     o.scene = scene;
@@ -384,6 +385,7 @@ int runDemoBench(const BenchOptions& options, const DemoControls& controls) {
     o.debug = options.debug;
     o.printDynamic = false;
     DemoWindow window(o, controls);
+    clock = window.clockName();
     for (bool moving : {false, true}) {
       window.controls().animate = moving;
       window.recordFrames = false;
@@ -392,8 +394,7 @@ int runDemoBench(const BenchOptions& options, const DemoControls& controls) {
       window.recordFrames = true;
       window.run(options.frames);
       Case c;
-      c.scene = scene.empty() ? "cornell-box (default)"
-                              : std::filesystem::path(scene).filename().string();
+      c.scene = scene.empty() ? "cornell-box" : std::filesystem::path(scene).stem().string();
       c.moving = moving;
       c.fragments = window.session().gi().dynamicFragments().count;
       std::map<std::string, std::vector<double>> all;
@@ -412,11 +413,11 @@ int runDemoBench(const BenchOptions& options, const DemoControls& controls) {
   }
   std::printf(
       "\nsvo demo --bench: %dx%d, depth %d, %d timed frames per case after %d warm-up "
-      "(medians, ms; CPU time after glFinish per pass on llvmpipe)\n",
-      options.width, options.height, controls.depth, options.frames, options.warmup);
+      "(medians, ms; %s; per-level sub-passes folded into their pass)\n",
+      options.width, options.height, controls.depth, options.frames, options.warmup, clock.c_str());
   std::printf("%-26s", "pass");
   for (const Case& c : cases) {
-    std::printf(" %16s", (c.scene.substr(0, 9) + (c.moving ? " moving" : " still")).c_str());
+    std::printf(" %22s", (c.scene + (c.moving ? " moving" : " still")).c_str());
   }
   std::printf("\n");
   std::vector<std::string> rows = order;
@@ -424,19 +425,21 @@ int runDemoBench(const BenchOptions& options, const DemoControls& controls) {
     return (a == "frame") < (b == "frame");
   });
   for (const std::string& name : rows) {
+    // Per-level sub-passes are inside their pass's row.
+    if (name.find(".level") != std::string::npos) continue;
     std::printf("%-26s", name.c_str());
     for (const Case& c : cases) {
       auto it = c.medians.find(name);
       if (it == c.medians.end()) {
-        std::printf(" %16s", "-");
+        std::printf(" %22s", "-");
       } else {
-        std::printf(" %16.2f", it->second);
+        std::printf(" %22.2f", it->second);
       }
     }
     std::printf("\n");
   }
   std::printf("%-26s", "dynamic fragments");
-  for (const Case& c : cases) std::printf(" %16u", c.fragments);
+  for (const Case& c : cases) std::printf(" %22u", c.fragments);
   std::printf("\n");
   return 0;
 }

@@ -117,9 +117,12 @@ void drawControlsWindow(DemoControls& c, UiStatus& status) {
 }
 
 void drawProfilerWindow(const TimingHistory& history) {
-  ImGui::SetNextWindowPos(ImVec2(346, 8), ImGuiCond_FirstUseEver);
+  const float right = ImGui::GetIO().DisplaySize.x - 348.0f;
+  ImGui::SetNextWindowPos(ImVec2(std::max(346.0f, right), 8), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 300), ImGuiCond_FirstUseEver);
   ImGui::Begin("Profiler");
+  static bool levels = false;
+  ImGui::Checkbox("per-level passes", &levels);
   if (const TimingHistory::Series* frame = history.find("frame")) {
     ImGui::Text("frame %.1f ms (EMA), %.1f fps", frame->smoothed,
                 frame->smoothed > 0.0 ? 1000.0 / frame->smoothed : 0.0);
@@ -135,6 +138,7 @@ void drawProfilerWindow(const TimingHistory& history) {
     for (const std::string& name : history.names()) {
       const TimingHistory::Series* s = history.find(name);
       if (name == "frame" || s == nullptr) continue;
+      if (!levels && name.find(".level") != std::string::npos) continue;
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name.c_str());
@@ -153,7 +157,8 @@ void drawProfilerWindow(const TimingHistory& history) {
 }
 
 void drawMemoryWindow(const std::vector<MemoryLine>& lines) {
-  ImGui::SetNextWindowPos(ImVec2(346, 316), ImGuiCond_FirstUseEver);
+  const float right = ImGui::GetIO().DisplaySize.x - 348.0f;
+  ImGui::SetNextWindowPos(ImVec2(std::max(346.0f, right), 316), ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize(ImVec2(340, 260), ImGuiCond_FirstUseEver);
   ImGui::Begin("Memory");
   std::uint64_t total = 0, used = 0;
