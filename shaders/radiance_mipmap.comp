@@ -21,18 +21,17 @@ layout(binding = 4) uniform sampler3D inZp;
 layout(binding = 5) uniform sampler3D inZn;
 layout(binding = 6) uniform sampler3D opacityPool;
 
-// Radiance of direction d (rgb) and opacity along `axis` (a) at lattice point a.
-vec4 latticeValue(int d, int axis, ivec3 a) {
-  ivec3 t = latticeTexel(a);
-  if (t.x < 0) return vec4(0.0);
-  vec3 r = d == 0   ? texelFetch(inXp, t, 0).rgb
-           : d == 1 ? texelFetch(inXn, t, 0).rgb
-           : d == 2 ? texelFetch(inYp, t, 0).rgb
-           : d == 3 ? texelFetch(inYn, t, 0).rgb
-           : d == 4 ? texelFetch(inZp, t, 0).rgb
-                    : texelFetch(inZn, t, 0).rgb;
-  return vec4(r, texelFetch(opacityPool, t, 0)[axis]);
+// Radiance of direction d at texel t (the six samplers by name).
+vec3 fetchRadiance(int d, ivec3 t) {
+  return d == 0   ? texelFetch(inXp, t, 0).rgb
+         : d == 1 ? texelFetch(inXn, t, 0).rgb
+         : d == 2 ? texelFetch(inYp, t, 0).rgb
+         : d == 3 ? texelFetch(inYn, t, 0).rgb
+         : d == 4 ? texelFetch(inZp, t, 0).rgb
+                  : texelFetch(inZn, t, 0).rgb;
 }
+
+int latticeIndex(ivec3 a) { return a.x + 5 * a.y + 25 * a.z; }
 
 void main() {
   uint node;
@@ -42,10 +41,22 @@ void main() {
   loadChildren(word & SVO_NODE_CHILD_MASK);
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
 
+  // The lattice's texels and directional opacity, once per node; each direction then reads
+  // its 125 lattice values once (not once per sample and row).
+  ivec3 texel[125];
+  vec3 alpha[125];
+  for (int a = 0; a < 125; ++a) {
+    texel[a] = latticeTexel(ivec3(a % 5, (a / 5) % 5, a / 25));
+    alpha[a] = texel[a].x < 0 ? vec3(0.0) : texelFetch(opacityPool, texel[a], 0).xyz;
+  }
   for (int d = 0; d < 6; ++d) {
     int axis = d / 2;
     bool negative = (d & 1) != 0;
     int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    vec3 value[125];
+    for (int a = 0; a < 125; ++a) {
+      value[a] = texel[a].x < 0 ? vec3(0.0) : fetchRadiance(d, texel[a]);
+    }
     for (int s = 0; s < 27; ++s) {
       ivec3 centre = 2 * ivec3(s % 3, (s / 3) % 3, s / 9);
       vec3 sum = vec3(0.0);
@@ -59,12 +70,14 @@ void main() {
           ivec3 below = base, above = base;
           below[axis] -= 1;
           above[axis] += 1;
-          vec4 r0 = latticeValue(d, axis, base);
-          vec4 rm = insideLattice(below) ? latticeValue(d, axis, below) : r0;
-          vec4 rp = insideLattice(above) ? latticeValue(d, axis, above) : r0;
-          vec4 h1 = 0.5 * (rm + r0), h2 = 0.5 * (r0 + rp);
+          int i0 = latticeIndex(base);
+          int im = insideLattice(below) ? latticeIndex(below) : i0;
+          int ip = insideLattice(above) ? latticeIndex(above) : i0;
+          vec3 c1 = 0.5 * (value[im] + value[i0]), c2 = 0.5 * (value[i0] + value[ip]);
+          float a1 = 0.5 * (alpha[im][axis] + alpha[i0][axis]);
+          float a2 = 0.5 * (alpha[i0][axis] + alpha[ip][axis]);
           // Front to back along the direction of travel: + meets the lower half first.
-          vec3 composed = negative ? h2.rgb + (1.0 - h2.a) * h1.rgb : h1.rgb + (1.0 - h1.a) * h2.rgb;
+          vec3 composed = negative ? c2 + (1.0 - a2) * c1 : c1 + (1.0 - a1) * c2;
           float w = latticeWeight(du) * latticeWeight(dv);
           sum += w * composed;
           total += w;
