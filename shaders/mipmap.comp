@@ -24,6 +24,8 @@ layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
 
 vec4 fetch(sampler3D s, ivec3 t) { return t.x < 0 ? vec4(0.0) : texelFetch(s, t, 0); }
 
+int latticeIndex(ivec3 a) { return a.x + 5 * a.y + 25 * a.z; }
+
 void main() {
   uint node;
   if (!workNode(node)) return;
@@ -33,6 +35,16 @@ void main() {
   loadChildren(childTile);
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
 
+  // Every lattice point read once (not once per sample that needs it).
+  vec4 latAlbedo[125], latNormal[125], latEmission[125], latOpacity[125];
+  for (int a = 0; a < 125; ++a) {
+    ivec3 t = latticeTexel(ivec3(a % 5, (a / 5) % 5, a / 25));
+    latAlbedo[a] = fetch(albedoPool, t);
+    latNormal[a] = fetch(normalPool, t);
+    latEmission[a] = fetch(emissionPool, t);
+    latOpacity[a] = fetch(opacityPool, t);
+  }
+
   for (int s = 0; s < 27; ++s) {
     ivec3 centre = 2 * ivec3(s % 3, (s / 3) % 3, s / 9);
     vec4 albedo = vec4(0.0), normal = vec4(0.0), emission = vec4(0.0);
@@ -41,13 +53,13 @@ void main() {
     for (int n = 0; n < 27; ++n) {
       ivec3 d = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
       ivec3 a = centre + d;
-      if (any(lessThan(a, ivec3(0))) || any(greaterThan(a, ivec3(4)))) continue;
+      if (!insideLattice(a)) continue;
       float w = latticeWeight(d.x) * latticeWeight(d.y) * latticeWeight(d.z);
-      ivec3 t = latticeTexel(a);
-      albedo += w * fetch(albedoPool, t);
-      normal += w * fetch(normalPool, t);
-      emission += w * fetch(emissionPool, t);
-      opacity += w * fetch(opacityPool, t).w;
+      int i = latticeIndex(a);
+      albedo += w * latAlbedo[i];
+      normal += w * latNormal[i];
+      emission += w * latEmission[i];
+      opacity += w * latOpacity[i].w;
       total += w;
     }
     // Directional opacity: per axis, compose each row through the sample front to back.
@@ -58,13 +70,13 @@ void main() {
           ivec3 base = centre;
           base[u] += du;
           base[v] += dv;
-          if (any(lessThan(base, ivec3(0))) || any(greaterThan(base, ivec3(4)))) continue;
-          float r0 = fetch(opacityPool, latticeTexel(base))[axis];
+          if (!insideLattice(base)) continue;
+          float r0 = latOpacity[latticeIndex(base)][axis];
           ivec3 below = base, above = base;
           below[axis] -= 1;
           above[axis] += 1;
-          float rm = below[axis] >= 0 ? fetch(opacityPool, latticeTexel(below))[axis] : r0;
-          float rp = above[axis] <= 4 ? fetch(opacityPool, latticeTexel(above))[axis] : r0;
+          float rm = below[axis] >= 0 ? latOpacity[latticeIndex(below)][axis] : r0;
+          float rp = above[axis] <= 4 ? latOpacity[latticeIndex(above)][axis] : r0;
           float a1 = 0.5 * (rm + r0), a2 = 0.5 * (r0 + rp);
           float w = latticeWeight(du) * latticeWeight(dv);
           directional[axis] += w * (a1 + (1.0 - a1) * a2);
