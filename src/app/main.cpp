@@ -162,8 +162,9 @@ int main(int argc, char** argv) {
                                                 {"clamp", ToneMap::Clamp}};
   CLI::App* renderCmd = cli.add_subcommand(
       "render",
-      "Render one frame headless: shadow maps, G-buffer, direct light, compositing (the cone "
-      "tracer's indirect light, glossy and AO are not in yet: they are 0, 0 and 1)");
+      "Render one frame headless with global illumination: octree, light injection, radiance "
+      "mipmap, cone tracing (indirect diffuse, glossy, AO, soft shadows), direct light, "
+      "compositing");
   renderCmd
       ->add_option("scene", render.scene,
                    "Scene file (.json, .obj, .gltf, .glb); default: the embedded Cornell box")
