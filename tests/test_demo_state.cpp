@@ -46,7 +46,6 @@ TEST_CASE("demo controls: every panel parameter reaches the renderer and cone se
   SECTION("empty-space skipping") {
     c.skipEmpty = false;
     CHECK_FALSE(indirectSettings(c).cones.skipEmpty);
-    CHECK_FALSE(renderSettings(c, 1, 1).cones.emptySpaceSkipping);
     CHECK(compare(DemoControls{}, c).settings);
   }
   SECTION("aperture, step, cone set, AO falloff, indirect scale") {
@@ -61,7 +60,6 @@ TEST_CASE("demo controls: every panel parameter reaches the renderer and cone se
     CHECK(i.cones.set == ConeSet::Icosahedron);
     CHECK(i.cones.aoFalloff == 5.0f);
     CHECK(i.scale == 2);
-    CHECK(renderSettings(c, 1, 1).cones.diffuseCones == 6);
     CHECK(compare(DemoControls{}, c).settings);
     CHECK_FALSE(compare(DemoControls{}, c).rebuildOctree);
   }

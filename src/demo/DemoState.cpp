@@ -77,14 +77,6 @@ RenderSettings renderSettings(const DemoControls& c, int width, int height) {
   s.composite.ao = c.ao ? c.weightAo : 0.0f;
   s.composite.exposureEv = c.exposureEv;
   s.composite.toneMap = c.toneMap;
-  s.cones.depth = c.depth;
-  s.cones.diffuseCones = c.coneSet == ConeSet::NormalPlusSix ? 7 : 6;
-  s.cones.diffuseApertureDegrees = c.apertureDegrees;
-  s.cones.emptySpaceSkipping = c.skipEmpty;
-  s.cones.indirectDiffuse = c.indirect;
-  s.cones.glossy = c.glossy;
-  s.cones.ambientOcclusion = c.ao;
-  s.cones.softShadows = c.softShadows;
   return s;
 }
 

@@ -36,19 +36,6 @@ struct CompositeSettings {
   ToneMap toneMap = ToneMap::AcesFitted;
 };
 
-// Settings the cone tracer will read once it exists. The renderer itself does not use them
-// yet, and `svo render` does not offer them as flags until they take effect.
-struct ConeTraceSettings {
-  int depth = 0;                         // octree depth; 0: the scene's voxel depth
-  int diffuseCones = 6;                  // cones per pixel for indirect diffuse light
-  float diffuseApertureDegrees = 60.0f;  // full opening angle of each diffuse cone
-  bool emptySpaceSkipping = true;        // `--no-skip` will turn it off
-  bool indirectDiffuse = true;           // `--no-indirect`
-  bool glossy = true;                    // `--no-glossy`
-  bool ambientOcclusion = true;          // `--no-ao`
-  bool softShadows = false;              // shadow cones instead of the shadow maps
-};
-
 struct RenderSettings {
   int width = 512;
   int height = 512;
@@ -56,7 +43,6 @@ struct RenderSettings {
   glm::vec3 ambientRadiance{0.03f};  // W/(m^2 sr), incident from every direction
   ShadowSettings shadows;
   CompositeSettings composite;
-  ConeTraceSettings cones;
 };
 
 // The cone tracer's results, handed to Renderer::setIndirect. Each is a 2D texture of any
