@@ -138,19 +138,19 @@ TEST_CASE("demo session: hot reload with a broken shader keeps the old programs"
 
   std::string original;
   {
-    std::ifstream in(root / "indirect.comp");
+    std::ifstream in(root / "cone_trace.comp");
     std::stringstream s;
     s << in.rdbuf();
     original = s.str();
   }
-  std::ofstream(root / "indirect.comp") << original << "\nthis is not glsl;\n";
+  std::ofstream(root / "cone_trace.comp") << original << "\nthis is not glsl;\n";
   const std::string error = session.reloadShaders();
-  CHECK_THAT(error, Catch::Contains("indirect.comp"));
+  CHECK_THAT(error, Catch::Contains("cone_trace.comp"));
   session.render(c, camera, 0.0f, {32, 32}, profiler);  // the old programs still work
   const ImageRgb8 after = readTextureRgb8(session.renderer().display().id());
   CHECK(after.rgb == before.rgb);
 
-  std::ofstream(root / "indirect.comp") << original;
+  std::ofstream(root / "cone_trace.comp") << original;
   CHECK(session.reloadShaders().empty());
   session.render(c, camera, 0.0f, {32, 32}, profiler);
   gl::checkErrors("test.demo.reload");

@@ -14,6 +14,7 @@
 
 #include <catch2/catch.hpp>
 
+#include "TempDir.h"
 #include "VdbTestUtil.h"
 #include "octree/ReferenceBricks.h"
 #include "octree/ReferenceOctree.h"
@@ -65,21 +66,6 @@ svo::Grid testGrid() {
   return g;
 }
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("svo-vdb-test-" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
-
 std::size_t entries(const fs::path& dir) {
   std::size_t n = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++n;
@@ -89,7 +75,7 @@ std::size_t entries(const fs::path& dir) {
 }  // namespace
 
 TEST_CASE("VDB export reads back equal to the reference octree and bricks", "[cpu][vdb]") {
-  const TempDir tmp;
+  const svo::test::TempDir tmp("svo-vdb-test");
   const svo::ReferenceOctree octree(shellFragments(), kDepth);
   const svo::ReferenceBricks bricks(octree);
   const svo::Grid grid = testGrid();
@@ -138,7 +124,7 @@ TEST_CASE("VDB export reads back equal to the reference octree and bricks", "[cp
 }
 
 TEST_CASE("VDB compare: identical files and a subset", "[cpu][vdb]") {
-  const TempDir tmp;
+  const svo::test::TempDir tmp("svo-vdb-test");
   const std::vector<VoxelFragment> all = shellFragments();
   std::vector<VoxelFragment> half;  // every other voxel of the shell
   for (std::size_t i = 0; i < all.size(); i += 2) half.push_back(all[i]);
@@ -191,7 +177,7 @@ TEST_CASE("VDB compare: identical files and a subset", "[cpu][vdb]") {
 }
 
 TEST_CASE("VDB bad input gives clear errors and no partial file", "[cpu][vdb]") {
-  const TempDir tmp;
+  const svo::test::TempDir tmp("svo-vdb-test");
   const svo::ReferenceOctree octree(shellFragments(), kDepth);
   const svo::Grid grid = testGrid();
 

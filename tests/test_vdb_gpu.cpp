@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "GlTestContext.h"
+#include "TempDir.h"
 #include "OctreeTestUtil.h"
 #include "VdbTestUtil.h"
 #include "gi/LightInjection.h"
@@ -32,21 +33,6 @@ using namespace svo;
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("svo-vdb-gpu-test-" + std::to_string(::getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
 
 SparseVoxels buildPipeline(const Scene& scene, const TriangleSoup& soup, const Grid& grid) {
   static OctreePipeline pipeline(test::shaderLibrary());
@@ -88,7 +74,7 @@ void checkGpuBounds(const Scene& scene, int depth, const char* name) {
 TEST_CASE("GPU octree export equals the reference export on every level: Cornell box 64^3",
           "[gl][vdb]") {
   constexpr int kDepth = 6;
-  const TempDir tmp;
+  const test::TempDir tmp("svo-vdb-gpu-test");
   const Scene scene = loadDefaultScene();
   const Grid grid = makeGrid(scene, kDepth);
   const TriangleSoup soup = flatten(scene);
@@ -144,7 +130,7 @@ TEST_CASE("GPU octree export equals the reference export on every level: Cornell
 
 TEST_CASE("GPU octree export: occupancy only, one level, bad input", "[gl][vdb]") {
   constexpr int kDepth = 5;
-  const TempDir tmp;
+  const test::TempDir tmp("svo-vdb-gpu-test");
   const Scene scene = loadDefaultScene();
   const Grid grid = makeGrid(scene, kDepth);
   const TriangleSoup soup = flatten(scene);
@@ -203,7 +189,7 @@ TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the GPU leaves", "[gl][vdb]"
 TEST_CASE("export-vdb: the GPU octree's radiance grids re-read as exported, emitters and lit "
           "voxels bright, others dark",
           "[gl][vdb]") {
-  TempDir dir;
+  test::TempDir dir("svo-vdb-gpu-test");
   const Scene scene = loadDefaultScene();
   const int depth = 5;
   const Grid grid = makeGrid(scene, depth);

@@ -16,15 +16,6 @@
 #include "voxelize/VoxelizePass.h"
 
 namespace svo::app {
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
 int runBenchVoxelize(const BenchVoxelizeArgs& args) {
   std::vector<std::string> scenes = args.scenes;
   if (scenes.empty()) {

@@ -14,15 +14,6 @@
 #include "scene/TriangleSoup.h"
 
 namespace svo::app {
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-
-}  // namespace
-
 int runBenchCones(const BenchConesArgs& args) {
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;

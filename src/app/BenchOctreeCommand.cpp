@@ -170,9 +170,7 @@ int runBenchOctree(const BenchOctreeArgs& args) {
             rebuild.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
           }
         }
-        std::sort(update.begin(), update.end());
-        std::sort(rebuild.begin(), rebuild.end());
-        const double u = update[update.size() / 2], r = rebuild[rebuild.size() / 2];
+        const double u = median(update), r = median(rebuild);
         std::printf("%-27s %5d %9u %9u %10llu %10llu %11.2f %11.2f %7.2f\n", variantName.c_str(),
                     depth, dynFragments, allFragments, static_cast<unsigned long long>(recomputed),
                     static_cast<unsigned long long>(nodes), u, r, r / u);

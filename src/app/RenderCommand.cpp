@@ -166,11 +166,7 @@ int runRender(const RenderArgs& args) {
   gl::ShaderLibrary shaders;
 
   const TriangleSoup soup = flatten(scene);
-  std::unique_ptr<GpuGeometry> geometry;
-  {
-    auto scope = profiler.scope("upload.geometry");
-    geometry = std::make_unique<GpuGeometry>(scene, soup);
-  }
+  const std::unique_ptr<GpuGeometry> geometry = uploadGeometry(scene, soup, profiler);
   // The octree: static geometry, voxelized and built once.
   GlobalIllumination gi(shaders);
   gi.build(scene, *geometry, depth, profiler);

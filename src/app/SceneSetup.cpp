@@ -9,6 +9,17 @@
 
 namespace svo::app {
 
+std::unique_ptr<GpuGeometry> uploadGeometry(const Scene& scene, const TriangleSoup& soup,
+                                            Profiler& profiler) {
+  auto scope = profiler.scope("upload.geometry");
+  return std::make_unique<GpuGeometry>(scene, soup);
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
 Scene loadSceneOrDefault(const std::string& path) {
   Scene scene = path.empty() ? loadDefaultScene() : loadScene(path);
   std::fprintf(stderr, "scene: %s: %zu meshes, %zu triangles, %zu materials, %zu lights",

@@ -35,11 +35,7 @@ int runVoxelize(const VoxelizeArgs& args) {
   gl::ShaderLibrary shaders;
 
   const TriangleSoup soup = flatten(scene);
-  std::unique_ptr<GpuGeometry> geometry;
-  {
-    auto scope = profiler.scope("upload.geometry");
-    geometry = std::make_unique<GpuGeometry>(scene, soup);
-  }
+  const std::unique_ptr<GpuGeometry> geometry = uploadGeometry(scene, soup, profiler);
   VoxelizePass pass(shaders);
   FragmentList list = pass.run(*geometry, grid, args.mode, profiler);
   const std::vector<shared::VoxelFragment> fragments = list.download();

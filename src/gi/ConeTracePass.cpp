@@ -21,7 +21,7 @@ gl::Texture target(const char* label, int w, int h) {
 }  // namespace
 
 ConeTracePass::ConeTracePass(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("cones", {"indirect.comp"})) {}
+    : program_(shaders.build("cones", {"cone_trace.comp"})) {}
 
 std::size_t ConeTracePass::bytes() const { return std::size_t(width_) * std::size_t(height_) * 8 * 4; }
 

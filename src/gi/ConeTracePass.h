@@ -1,4 +1,4 @@
-// The deferred renderer's cone-tracing stage (shaders/indirect.comp): indirect diffuse light,
+// The deferred renderer's cone-tracing stage (shaders/cone_trace.comp): indirect diffuse light,
 // glossy reflections, ambient occlusion and, optionally, cone soft shadows, traced through
 // the octree from the G-buffer into textures that Renderer::setIndirect hands to the
 // composite (and the visibility to the direct-light pass).

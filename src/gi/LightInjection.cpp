@@ -6,8 +6,8 @@
 namespace svo {
 
 LightInjection::LightInjection(const gl::ShaderLibrary& shaders)
-    : flat_(shaders.build("inject", {"inject.comp"})),
-      cube_(shaders.build("inject.cube", {"inject.comp"}, {{"SVO_CUBE", "1"}})),
+    : flat_(shaders.build("inject", {"light_injection.comp"})),
+      cube_(shaders.build("inject.cube", {"light_injection.comp"}, {{"SVO_CUBE", "1"}})),
       params_("inject.params", sizeof(shared::LightParams)) {}
 
 InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,

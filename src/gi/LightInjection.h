@@ -1,4 +1,4 @@
-// Light injection from the lights' views (shaders/inject.comp): one thread per texel of each
+// Light injection from the lights' views (shaders/light_injection.comp): one thread per texel of each
 // LightView adds the light's irradiance at the surface the texel sees to the sums of the
 // octree leaf there (RadiancePool::injection). RadianceBuilder::run then turns the sums into
 // leaf radiance and filters it. Run it whenever a light or the geometry changes.

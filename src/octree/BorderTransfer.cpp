@@ -41,10 +41,7 @@ void BorderTransfer::runList(Octree& octree, int level, const gl::Buffer& list,
   {
     auto scope = profiler.scope("border.transfer.level" + std::to_string(level));
     bind(listProgram_, octree, level);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list.id());
-    glDispatchComputeIndirect(0);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    dispatchWorkList(list);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }

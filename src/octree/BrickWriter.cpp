@@ -57,11 +57,8 @@ void BrickWriter::resolveList(Octree& octree, const gl::Buffer& list, Profiler& 
     glUniform3ui(resolveList_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
     pool.staging.bindImages(0, GL_WRITE_ONLY);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list.id());
-    glDispatchComputeIndirect(0);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    dispatchWorkList(list);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write.list");

@@ -107,9 +107,7 @@ void DynamicValues::buildStep(std::uint32_t mode, int level, const WorkList& tar
   } else {
     const gl::Buffer& args = mode == kClear ? target.buffer : source->buffer;
     if (source != nullptr) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 13, source->buffer.id());
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, args.id());
-    glDispatchComputeIndirect(0);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    dispatchIndirect(args);
   }
   glMemoryBarrier(kListBarrier);
 }

@@ -41,10 +41,7 @@ void Mipmapper::filterList(Octree& octree, int level, const gl::Buffer& list,
   {
     auto scope = profiler.scope("mipmap.level" + std::to_string(level));
     bind(listProgram_, octree);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, list.id());
-    glDispatchComputeIndirect(0);
-    glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+    dispatchWorkList(list);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("mipmap.list");

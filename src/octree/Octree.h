@@ -61,4 +61,19 @@ inline void dispatchLevelNodes(const Octree& octree, int level, const gl::Progra
   }
 }
 
+// Dispatches the bound program with the indirect arguments at the start of `args` (a work
+// list's header, shaders/shared/work_list.h, or a build state).
+inline void dispatchIndirect(const gl::Buffer& args) {
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, args.id());
+  glDispatchComputeIndirect(0);
+  glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, 0);
+}
+
+// Runs the bound program (compiled with SVO_NODE_LIST, lib/work_nodes.glsl) once per node of
+// the work list `list`: binds it at 12 and dispatches with the arguments it holds.
+inline void dispatchWorkList(const gl::Buffer& list) {
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
+  dispatchIndirect(list);
+}
+
 }  // namespace svo
