@@ -50,6 +50,7 @@ file(GLOB SVO_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/src/octree/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/gi/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/dense/*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
 
 add_library(svo_core STATIC ${SVO_CORE_SOURCES}

@@ -29,22 +29,5 @@ void main() {
     node = tile * 8u + svoChildIndex(p, depth, l);
   }
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
-  uint base = brickNumber(nodes[node].brick) * SVO_ACCUMULATOR_WORDS;
-  // The fragment's stored values, as integers of their encodings.
-  uvec4 a = uvec4(f.albedo & 255u, (f.albedo >> 8u) & 255u, (f.albedo >> 16u) & 255u, f.albedo >> 24u);
-  ivec3 n = ivec3(int(f.normal << 24u) >> 24, int(f.normal << 16u) >> 24, int(f.normal << 8u) >> 24);
-  ivec3 e = ivec3(round(svoUnpackRgb9e5(f.emission) * SVO_EMISSION_SCALE));
-  atomicAdd(accumulators[base + 0u], weightSign * int(a.x));
-  atomicAdd(accumulators[base + 1u], weightSign * int(a.y));
-  atomicAdd(accumulators[base + 2u], weightSign * int(a.z));
-  atomicAdd(accumulators[base + 3u], weightSign * int(a.w));
-  atomicAdd(accumulators[base + 4u], weightSign * n.x);
-  atomicAdd(accumulators[base + 5u], weightSign * n.y);
-  atomicAdd(accumulators[base + 6u], weightSign * n.z);
-  atomicAdd(accumulators[base + 7u], weightSign * e.x);
-  atomicAdd(accumulators[base + 8u], weightSign * e.y);
-  atomicAdd(accumulators[base + 9u], weightSign * e.z);
-  atomicAdd(accumulators[base + 10u], weightSign);
-  // The same for all its fragments; a subtraction leaves it (the next writer replaces it).
-  if (weightSign > 0) atomicExchange(accumulators[base + 11u], int(f.position));
+  leafAccumulate(brickNumber(nodes[node].brick) * SVO_ACCUMULATOR_WORDS, f, weightSign);
 }

@@ -16,6 +16,12 @@ layout(local_size_x = 64) in;
 layout(std140, binding = 0) uniform LightBlock { LightParams light; };
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 16) restrict buffer Injection { uint injection[]; };
+#ifdef SVO_DENSE_STORE
+// Dense-store hook (docs/dense.md): the voxel's slot comes from the dense store's index image
+// instead of an octree descent; the sums are per slot.
+layout(r32ui, binding = 2) readonly restrict uniform uimage3D denseIndex;
+uniform uint slotCount;
+#endif
 #ifdef SVO_CUBE
 layout(rgba32f, binding = 0) readonly restrict uniform imageCube lightPosition;
 layout(rgba16f, binding = 1) readonly restrict uniform imageCube lightNormal;
@@ -79,6 +85,11 @@ void main() {
   float R = float(1u << depth);
   if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(R)))) return;
   uvec3 q = uvec3(g);
+#ifdef SVO_DENSE_STORE
+  uint slot = imageLoad(denseIndex, ivec3(q)).r;
+  if (slot == 0u || slot > slotCount) return;
+  uint base = (slot - 1u) * SVO_INJECTION_WORDS;
+#else
   uint node = svoChildIndex(q, depth, 0u);
   for (uint l2 = 1u; l2 < depth; ++l2) {
     uint word = nodes[node].child;
@@ -88,6 +99,7 @@ void main() {
   }
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
   uint base = svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid) * SVO_INJECTION_WORDS;
+#endif  // SVO_DENSE_STORE
   addFloat(base + 0u, irradiance.r);
   addFloat(base + 1u, irradiance.g);
   addFloat(base + 2u, irradiance.b);

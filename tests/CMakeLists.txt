@@ -207,7 +207,54 @@ svo_cli_test("render rejects an unknown cone set" "cpu;cli;render" fail "--cones
 svo_cli_test("render rejects a cone aperture out of range" "cpu;cli;render" fail
   "--aperture: Value 0 not in range" -- $<TARGET_FILE:svo> render --aperture 0)
 svo_cli_test("bench-cones runs" "gl;cli;render" ok "samples/s" --
-  $<TARGET_FILE:svo> bench-cones --depths 4 --sizes 32 --repeat 1)
+  $<TARGET_FILE:svo> bench-cones --depths 4 --sizes 32 --repeat 1 --store octree)
+
+# The dense store of the seed thesis (docs/dense.md) through every command.
+svo_cli_test("render --store dense" "gl;cli;render;dense" ok
+  "dense store +16.3, [0-9]+ voxels" --
+  $<TARGET_FILE:svo> render --store dense -d 4 --width 32 --height 32 --shadow-res 64
+  -o ${SVO_CLI_OUT}/render-dense.png --json ${SVO_CLI_OUT}/render-dense.json)
+svo_cli_test("render --store dense --dense-plain" "gl;cli;render;dense" ok
+  "plain trilinear lookup" --
+  $<TARGET_FILE:svo> render --store dense --dense-plain -d 4 --width 32 --height 32
+  --shadow-res 64 --no-skip -o ${SVO_CLI_OUT}/render-dense-plain.png)
+svo_cli_test("render rejects an unknown store" "cpu;cli;render;dense" fail "--store: fuzzy not in" --
+  $<TARGET_FILE:svo> render --store fuzzy)
+svo_cli_test("bench-cones times both stores in one run, with ratios" "gl;cli;render;dense" ok
+  "ratio +16.3 +32.2 .*x" --
+  $<TARGET_FILE:svo> bench-cones --depths 4 --sizes 32 --repeat 1 --store octree,dense)
+svo_cli_test("export-vdb --store dense writes the dense store and the octree" "gl;cli;vdb;dense" ok
+  "wrote .*octree-of-dense5[.]vdb [(]gpu" --
+  $<TARGET_FILE:svo> export-vdb -d 5 --store dense -o ${SVO_CLI_OUT}/dense5.vdb
+  --octree-out ${SVO_CLI_OUT}/octree-of-dense5.vdb)
+# Same cells at every level; the values as the leaves store them within 2/255 at level 5 and 4
+# (the coarser levels differ by the filters: docs/dense.md), so the whole file fails --max-stored-error.
+svo_cli_test("compare-vdb: the dense store and the octree have the same cells" "gl;cli;vdb;dense" ok
+  "radiance mean/max" --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/octree-of-dense5.vdb ${SVO_CLI_OUT}/dense5.vdb
+  --max-iou-loss 0)
+svo_cli_test("compare-vdb: the dense store's coarse levels are filtered otherwise" "gl;cli;vdb;dense" fail
+  "tolerance was exceeded" --status 3 --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/octree-of-dense5.vdb ${SVO_CLI_OUT}/dense5.vdb
+  --max-stored-error 0.0079)
+set_tests_properties("cli: compare-vdb: the dense store and the octree have the same cells"
+  "cli: compare-vdb: the dense store's coarse levels are filtered otherwise" PROPERTIES
+  DEPENDS "cli: export-vdb --store dense writes the dense store and the octree")
+svo_cli_test("export-vdb --store dense needs the GPU source" "cpu;cli;vdb;dense" fail
+  "--store dense: only with --source gpu" --absent ${SVO_CLI_OUT}/bad-dense.vdb --
+  $<TARGET_FILE:svo> export-vdb --store dense --source reference -o ${SVO_CLI_OUT}/bad-dense.vdb)
+svo_cli_test("memory reports the dense store measured and by formula" "gl;cli;dense" ok
+  "dense store: the seed-layout store as built" --
+  $<TARGET_FILE:svo> memory --depths 4 --out-dir ${SVO_CLI_OUT}/memory-dense)
+add_test(NAME "cli: memory JSON: the dense store's measurement agrees with its formula"
+  COMMAND /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); r=d['rows']; assert r and all(x['dense_store']['measured'] and x['dense_store']['agree'] and x['dense_store']['measured_bytes'] == x['dense_store']['formula_bytes'] > 0 for x in r), r; print('agree', len(r))"
+  ${SVO_CLI_OUT}/memory-dense/memory.json)
+set_tests_properties("cli: memory JSON: the dense store's measurement agrees with its formula"
+  PROPERTIES LABELS "cpu;cli;dense" TIMEOUT 60)
+set_tests_properties("cli: memory JSON: the dense store's measurement agrees with its formula"
+  PROPERTIES DEPENDS "cli: memory reports the dense store measured and by formula")
+svo_cli_test("study rejects an unknown store" "cpu;cli;study;dense" fail "--store: sparse not in" --
+  $<TARGET_FILE:svo> study --store sparse)
 svo_cli_test("export-vdb of the GPU octree writes radiance grids" "gl;cli;vdb" ok
   "download nodes, bricks and radiance" --
   $<TARGET_FILE:svo> export-vdb -d 4 -o ${SVO_CLI_OUT}/radiance4.vdb)
@@ -284,7 +331,7 @@ svo_cli_test("study writes its data, report and charts" "gl;cli;study" ok
   $<TARGET_FILE:svo> study --depths 4,5 --width 32 --height 32 --reference-rse 0.05
   --out-dir ${SVO_CLI_OUT}/study-small --cache-dir ${SVO_CLI_OUT}/reference-cache)
 add_test(NAME "cli: the study's files hold every configuration"
-  COMMAND /usr/bin/python3 -c "import csv,json,sys; d=json.load(open(sys.argv[1])); c=d['configurations']; assert len(c) == 14, len(c); assert all('indirect-diffuse' in x['errors'] and x['frame_ms'] > 0 for x in c); rows=list(csv.DictReader(open(sys.argv[2]))); assert len(rows) >= 14 * 4, len(rows); assert 'D5 7c' in open(sys.argv[3]).read(); print('ok', len(c), 'configurations', len(rows), 'rows')"
+  COMMAND /usr/bin/python3 -c "import csv,json,sys; d=json.load(open(sys.argv[1])); c=d['configurations']; assert len(c) == 28, len(c); assert all('indirect-diffuse' in x['errors'] and x['frame_ms'] > 0 for x in c); assert sum(x['parameters']['store'] == 'dense' for x in c) == 14; assert len(d['store_ratios']) == 14 and all(r['passes']['cones'] > 0 for r in d['store_ratios']); rows=list(csv.DictReader(open(sys.argv[2]))); assert len(rows) >= 28 * 4, len(rows); md=open(sys.argv[3]).read(); assert 'D5 7c' in md and 'dense 32' in md; print('ok', len(c), 'configurations', len(rows), 'rows')"
   ${SVO_CLI_OUT}/study-small/study.json ${SVO_CLI_OUT}/study-small/study.csv
   ${SVO_CLI_OUT}/study-small/study.md)
 set_tests_properties("cli: the study's files hold every configuration" PROPERTIES

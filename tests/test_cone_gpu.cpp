@@ -1,136 +1,26 @@
 // The cone tracer against closed-form values: a closed box whose walls all emit the same
 // radiance gives irradiance pi * L at every inner point; solid half-spaces give known ambient
-// occlusion; empty-space skipping changes nothing but the work done.
+// occlusion; empty-space skipping changes nothing but the work done. Every test on the GPU
+// runs for both voxel stores, the octree and the dense grid (docs/dense.md), with the same
+// tolerances.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 
-#include "GlTestContext.h"
-#include "OctreeTestUtil.h"
-#include "gi/LightInjection.h"
-#include "render/ShadowMaps.h"
-#include "shared/brick.h"
-#include "shared/radiance.h"
+#include "ConeTestUtil.h"
 #include "gi/ConeTracer.h"
-#include "gi/RadiancePool.h"
-#include "octree/OctreePipeline.h"
 #include "scene/SceneLoader.h"
-#include "scene/TriangleSoup.h"
 
 using namespace svo;
 
 namespace {
 
 constexpr float kPi = 3.14159265358979f;
-
-// A mesh of axis-aligned planes (one quad each), in a scene whose grid is the cube [0, R]^3
-// of `depth`: voxel (i, j, k) is the unit cube at (i, j, k).
-struct PlaneScene {
-  Scene scene;
-  explicit PlaneScene(int depth, glm::vec3 albedo, glm::vec3 emission) {
-    Material m;
-    m.name = "wall";
-    m.albedo = albedo;
-    m.emission = emission;
-    scene.materials.push_back(m);
-    scene.meshes.push_back({});
-    scene.meshes.back().name = "planes";
-    const float R = float(1 << depth);
-    scene.voxels.depth = depth;
-    Bounds b;
-    b.extend(glm::vec3(0.0f));
-    b.extend(glm::vec3(R));
-    scene.voxels.bounds = b;
-  }
-  // The plane at coordinate c of `axis`, over [lo, hi] on the other two axes.
-  void plane(int axis, float c, glm::vec2 lo, glm::vec2 hi) {
-    Mesh& mesh = scene.meshes.back();
-    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    const auto corner = [&](float a, float b) {
-      glm::vec3 p;
-      p[axis] = c;
-      p[u] = a;
-      p[v] = b;
-      return p;
-    };
-    const auto base = std::uint32_t(mesh.positions.size());
-    mesh.positions.push_back(corner(lo.x, lo.y));
-    mesh.positions.push_back(corner(hi.x, lo.y));
-    mesh.positions.push_back(corner(hi.x, hi.y));
-    mesh.positions.push_back(corner(lo.x, hi.y));
-    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
-    mesh.materials.push_back(0);
-    mesh.materials.push_back(0);
-  }
-  // Solid slab [from, to) of `axis`: a plane through the middle of every voxel layer.
-  void slab(int axis, int from, int to, glm::vec2 lo, glm::vec2 hi) {
-    for (int i = from; i < to; ++i) plane(axis, float(i) + 0.5f, lo, hi);
-  }
-};
-
-struct Traced {
-  SparseVoxels voxels;
-  RadiancePool radiance;
-};
-
-// The scene's octree and radiance; with lights, injected from their views first.
-Traced build(const Scene& scene) {
-  static OctreePipeline pipeline(test::shaderLibrary());
-  static RadianceBuilder builder(test::shaderLibrary());
-  static LightInjection injection(test::shaderLibrary());
-  static ShadowMapPass shadows(test::shaderLibrary());
-  const TriangleSoup soup = flatten(scene);
-  const GpuGeometry geometry(scene, soup);
-  Profiler profiler(false);
-  Traced t{pipeline.build(geometry, makeGrid(scene, scene.voxels.depth), VoxelMode::Conservative,
-                          profiler),
-           {}};
-  RadianceBuilder::prepare(t.voxels.octree, t.radiance);
-  if (!scene.lights.empty()) {
-    ShadowSettings settings;
-    settings.resolution = 256;
-    std::vector<LightView> views;
-    shadows.render(geometry, scene.lights, scene.worldBounds(), settings, views, profiler);
-    injection.run(t.voxels.octree, t.radiance, views, settings, profiler);
-  }
-  builder.run(t.voxels.octree, t.radiance, profiler);
-  return t;
-}
-
-// Per leaf position (x + R (y + R z)): the injected irradiance sums and texel count.
-struct Injected {
-  glm::vec3 irradiance{0.0f};  // mean over the leaf's texels
-  int texels = 0;
-};
-std::vector<Injected> injectedPerLeaf(const Traced& t) {
-  const int depth = t.voxels.octree.depth(), R = 1 << depth;
-  const std::vector<shared::OctreeNode> nodes = t.voxels.octree.downloadNodes();
-  const std::vector<test::Location> where = test::locateNodes(nodes);
-  const glm::uvec3 grid = t.voxels.octree.bricks.grid;
-  const std::vector<std::uint32_t> sums =
-      t.radiance.injection.read<std::uint32_t>(t.radiance.injection.size() / sizeof(std::uint32_t));
-  const auto asFloat = [](std::uint32_t bits) {
-    float f;
-    std::memcpy(&f, &bits, sizeof f);
-    return f;
-  };
-  std::vector<Injected> out(std::size_t(R) * R * R);
-  for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (where[n].level != depth || (nodes[n].child & SVO_NODE_LEAF) == 0u) continue;
-    const std::size_t b =
-        shared::svoBrickIndex(shared::svoUnpackBrick(nodes[n].brick), grid) * SVO_INJECTION_WORDS;
-    const glm::ivec3 p = where[n].position;
-    Injected& i = out[std::size_t(p.x + R * (p.y + R * p.z))];
-    i.texels = int(sums[b + 3]);
-    if (i.texels > 0) {
-      i.irradiance = glm::vec3(asFloat(sums[b]), asFloat(sums[b + 1]), asFloat(sums[b + 2])) /
-                     float(i.texels);
-    }
-  }
-  return out;
-}
+using test::Injected;
+using test::PlaneScene;
+using test::Traced;
 
 }  // namespace
 
@@ -153,6 +43,8 @@ TEST_CASE("diffuse cone weights sum to pi and favour the normal", "[cpu][cone]")
 
 TEST_CASE("inside a closed box of uniform emission the cones gather pi times the radiance",
           "[gl][cone]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   // A 32^3 grid, solid everywhere but the cavity [12, 20)^3; every wall emits L. The walls
   // are thick next to the cones' footprint (a 60-degree cone is 9 voxels wide 8 voxels out),
   // as voxel cone tracing needs for a wall to be opaque at the level the cone samples.
@@ -164,8 +56,7 @@ TEST_CASE("inside a closed box of uniform emission the cones gather pi times the
     s.slab(axis, 0, 12, lo, hi);
     s.slab(axis, 20, 32, lo, hi);
   }
-  const Traced t = build(s.scene);
-  ConeTracer tracer(test::shaderLibrary());
+  const Traced t = test::build(s.scene, store);
   std::vector<ConeProbe> probes;
   // The centre, and points near a wall and in a corner, facing every way.
   for (glm::vec3 p : {glm::vec3(16.0f), glm::vec3(13.0f, 16.0f, 16.0f), glm::vec3(13.0f, 13.0f, 18.5f)}) {
@@ -178,7 +69,7 @@ TEST_CASE("inside a closed box of uniform emission the cones gather pi times the
     ConeSettings settings;
     settings.set = set;
     settings.aoFalloff = 0.0f;
-    const std::vector<ConeProbeResult> r = tracer.probe(t.voxels.octree, t.radiance, settings, probes);
+    const std::vector<ConeProbeResult> r = t.probe(settings, probes);
     double worst = 0.0;
     for (const ConeProbeResult& p : r) {
       const glm::vec3 ratio = p.irradiance / (kPi * L);
@@ -186,8 +77,8 @@ TEST_CASE("inside a closed box of uniform emission the cones gather pi times the
       CHECK(p.ao < 0.1f);  // enclosed: what the cones do not see is the same shortfall
       CHECK(p.coneOpacity > 0.95f);
     }
-    std::printf("[cone] closed box, %zu cones: irradiance within %.1f%% of pi L at %zu probes\n",
-                diffuseCones(set).size(), 100.0 * worst, r.size());
+    std::printf("[cone %s] closed box, %zu cones: irradiance within %.1f%% of pi L at %zu probes\n",
+                storeName(store), diffuseCones(set).size(), 100.0 * worst, r.size());
     // Tolerance: 10%. The R11G11B10 radiance costs up to 3%; the rest is the opacity the wide
     // cones do not reach before they leave the grid (light leaking, 6-7% measured here).
     CHECK(worst < 0.10);
@@ -195,8 +86,9 @@ TEST_CASE("inside a closed box of uniform emission the cones gather pi times the
 }
 
 TEST_CASE("solid half-spaces give the expected ambient occlusion", "[gl][cone]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   const int depth = 5;
-  ConeTracer tracer(test::shaderLibrary());
   ConeSettings settings;
   settings.aoFalloff = 0.0f;  // plain visibility, for the closed form
   const glm::vec2 lo(0.0f), hi(32.0f);
@@ -204,23 +96,24 @@ TEST_CASE("solid half-spaces give the expected ambient occlusion", "[gl][cone]")
   // offset along the normal keeps the floor's own voxels out).
   PlaneScene floorOnly(depth, glm::vec3(0.5f), glm::vec3(0.0f));
   floorOnly.slab(1, 0, 12, lo, hi);
-  const Traced a = build(floorOnly.scene);
+  const Traced a = test::build(floorOnly.scene, store);
   // A floor and a wall, the solid x < 12 as well: a point on the floor at the wall's foot has
   // half of its cosine-weighted hemisphere blocked: AO 1/2.
   PlaneScene corner(depth, glm::vec3(0.5f), glm::vec3(0.0f));
   corner.slab(1, 0, 12, lo, hi);
   corner.slab(0, 0, 12, glm::vec2(12.0f, 0.0f), glm::vec2(32.0f, 32.0f));
-  const Traced b = build(corner.scene);
+  const Traced b = test::build(corner.scene, store);
   const glm::vec3 up(0, 1, 0);
   const std::vector<ConeProbe> open{{glm::vec3(20.0f, 12.0f, 16.0f), up, up, 0.3f}};
   const std::vector<ConeProbe> foot{{glm::vec3(12.0f, 12.0f, 16.0f), up, up, 0.3f}};
   for (ConeSet set : {ConeSet::NormalPlusSix, ConeSet::Icosahedron}) {
     settings.set = set;
-    const ConeProbeResult rOpen = tracer.probe(a.voxels.octree, a.radiance, settings, open)[0];
-    const ConeProbeResult rFoot = tracer.probe(b.voxels.octree, b.radiance, settings, foot)[0];
-    std::printf("[cone] half-space AO, %zu cones: open floor %.3f (expected 1), wall foot %.3f "
-                "(expected 0.5)\n",
-                diffuseCones(set).size(), double(rOpen.ao), double(rFoot.ao));
+    const ConeProbeResult rOpen = a.probe(settings, open)[0];
+    const ConeProbeResult rFoot = b.probe(settings, foot)[0];
+    std::printf(
+        "[cone %s] half-space AO, %zu cones: open floor %.3f (expected 1), wall foot %.3f "
+        "(expected 0.5)\n",
+        storeName(store), diffuseCones(set).size(), double(rOpen.ao), double(rFoot.ao));
     CHECK(rOpen.ao > 0.97f);
     // Tolerance 0.12: the cones partition the hemisphere coarsely (the icosahedron's five ring
     // cones put three on the wall's side), and the wall's edge is filtered over a voxel.
@@ -229,13 +122,14 @@ TEST_CASE("solid half-spaces give the expected ambient occlusion", "[gl][cone]")
 }
 
 TEST_CASE("empty-space skipping gives the same light with fewer samples", "[gl][cone]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   const Scene scene = [] {
     Scene s = loadDefaultScene();
     s.voxels.depth = 6;
     return s;
   }();
-  const Traced t = build(scene);
-  ConeTracer tracer(test::shaderLibrary());
+  const Traced t = test::build(scene, store);
   const Grid& g = t.voxels.octree.grid;
   std::vector<ConeProbe> probes;
   // Points on the floor and the walls of the box, with a glossy cone each.
@@ -247,8 +141,8 @@ TEST_CASE("empty-space skipping gives the same light with fewer samples", "[gl][
   }
   ConeSettings on, off;
   off.skipEmpty = false;
-  const std::vector<ConeProbeResult> a = tracer.probe(t.voxels.octree, t.radiance, on, probes);
-  const std::vector<ConeProbeResult> b = tracer.probe(t.voxels.octree, t.radiance, off, probes);
+  const std::vector<ConeProbeResult> a = t.probe(on, probes);
+  const std::vector<ConeProbeResult> b = t.probe(off, probes);
   double diffuseDiff = 0.0, diffuseMax = 0.0, coneDiff = 0.0, coneMax = 0.0, aoDiff = 0.0;
   std::uint64_t samplesOn = 0, samplesOff = 0, skips = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
@@ -261,11 +155,12 @@ TEST_CASE("empty-space skipping gives the same light with fewer samples", "[gl][
     samplesOff += b[i].samples;
     skips += a[i].skips;
   }
-  std::printf("[cone] skipping on/off: largest difference diffuse %.5f of %.5f, glossy %.4f of "
-              "%.4f, AO %.4f; samples %llu vs %llu, %llu empty nodes skipped\n",
-              diffuseDiff, diffuseMax, coneDiff, coneMax, aoDiff,
-              static_cast<unsigned long long>(samplesOn),
-              static_cast<unsigned long long>(samplesOff), static_cast<unsigned long long>(skips));
+  std::printf(
+      "[cone %s] skipping on/off: largest difference diffuse %.5f of %.5f, glossy %.4f of "
+      "%.4f, AO %.4f; samples %llu vs %llu, %llu empty nodes skipped\n",
+      storeName(store), diffuseDiff, diffuseMax, coneDiff, coneMax, aoDiff,
+      static_cast<unsigned long long>(samplesOn), static_cast<unsigned long long>(samplesOff),
+      static_cast<unsigned long long>(skips));
   CHECK(diffuseMax > 0.0);
   CHECK(coneMax > 0.0);
   CHECK(skips > 0);
@@ -279,6 +174,8 @@ TEST_CASE("empty-space skipping gives the same light with fewer samples", "[gl][
 
 TEST_CASE("light injection: a directional light gives the floor E cos(theta), reflected as albedo/pi",
           "[gl][cone][inject]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   const int depth = 5;
   PlaneScene s(depth, glm::vec3(0.5f, 0.25f, 0.75f), glm::vec3(0.0f));
   s.slab(1, 0, 8, glm::vec2(0.0f), glm::vec2(32.0f));  // the solid y < 8
@@ -287,7 +184,7 @@ TEST_CASE("light injection: a directional light gives the floor E cos(theta), re
   sun.intensity = 2.0f;  // W/m^2 at normal incidence
   sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.2f));
   s.scene.lights.push_back(sun);
-  const Traced t = build(s.scene);
+  const Traced t = test::build(s.scene, store);
   const std::vector<Injected> leaves = injectedPerLeaf(t);
   const float expected = 2.0f * -sun.direction.y;  // E cos(theta) on the floor's top
   const int R = 1 << depth;
@@ -302,14 +199,17 @@ TEST_CASE("light injection: a directional light gives the floor E cos(theta), re
       CHECK(leaves[std::size_t(x + R * (5 + R * z))].texels == 0);
     }
   }
-  std::printf("[inject] directional light: %d of %d top leaves lit, %d off E cos = %.3f by over 1%%\n",
-              lit, (R - 4) * (R - 4), worse, double(expected));
+  std::printf(
+      "[inject %s] directional light: %d of %d top leaves lit, %d off E cos = %.3f by over 1%%\n",
+      storeName(store), lit, (R - 4) * (R - 4), worse, double(expected));
   CHECK(lit > (R - 4) * (R - 4) * 9 / 10);
   CHECK(worse == 0);
 }
 
 TEST_CASE("a lit surface's voxels reflect albedo / pi of the injected irradiance",
           "[gl][cone][inject]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   // One plane (a surface, not a solid: nothing unlit behind it), lit from straight above.
   const int depth = 5;
   const glm::vec3 albedo(0.5f, 0.25f, 0.75f);
@@ -320,25 +220,27 @@ TEST_CASE("a lit surface's voxels reflect albedo / pi of the injected irradiance
   sun.intensity = 2.0f;
   sun.direction = glm::vec3(0.0f, -1.0f, 0.0f);
   s.scene.lights.push_back(sun);
-  const Traced t = build(s.scene);
-  ConeTracer tracer(test::shaderLibrary());
+  const Traced t = test::build(s.scene, store);
   const glm::vec3 up(0, 1, 0);
   ConeSettings settings;
   const std::vector<ConeProbe> probe{{glm::vec3(16.0f, 12.0f, 16.0f), up, -up, 0.05f}};
-  const ConeProbeResult r = tracer.probe(t.voxels.octree, t.radiance, settings, probe)[0];
+  const ConeProbeResult r = t.probe(settings, probe)[0];
   // Premultiplied: what the cone gathers is L times the opacity it met.
   const glm::vec3 L = albedo / kPi * 2.0f;
   const glm::vec3 seen = r.coneRadiance / std::max(r.coneOpacity, 1e-6f);
-  std::printf("[inject] a narrow cone down at the lit plane sees %.4f %.4f %.4f (opacity %.3f), "
-              "expected %.4f %.4f %.4f\n",
-              double(seen.x), double(seen.y), double(seen.z), double(r.coneOpacity), double(L.x),
-              double(L.y), double(L.z));
+  std::printf(
+      "[inject %s] a narrow cone down at the lit plane sees %.4f %.4f %.4f (opacity %.3f), "
+      "expected %.4f %.4f %.4f\n",
+      storeName(store), double(seen.x), double(seen.y), double(seen.z), double(r.coneOpacity),
+      double(L.x), double(L.y), double(L.z));
   CHECK(r.coneOpacity > 0.5f);
   // Tolerance 4%: R11G11B10 radiance (2-3%) and the albedo's 1/255 steps.
   CHECK(glm::all(glm::lessThan(glm::abs(seen - L), 0.04f * L)));
 }
 
 TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][inject]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   // Walls of 2 and 5 voxels around the cavity [11, 21)^3, a point light outside.
   const int depth = 5;
   std::vector<float> leaks;
@@ -354,7 +256,7 @@ TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][
     lamp.intensity = 50.0f;
     lamp.position = glm::vec3(29.0f, 30.0f, 28.5f);
     s.scene.lights.push_back(lamp);
-    const Traced t = build(s.scene);
+    const Traced t = test::build(s.scene, store);
     const std::vector<Injected> leaves = injectedPerLeaf(t);
     const int R = 1 << depth;
     int outside = 0, inside = 0;
@@ -371,16 +273,16 @@ TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][
     // What the cones gather inside is light leaking through the walls' coarse levels (voxel
     // cone tracing's known failure), measured against what they gather outside the lit top
     // wall, facing it.
-    ConeTracer tracer(test::shaderLibrary());
     ConeSettings settings;
     const glm::vec3 up(0, 1, 0);
     const std::vector<ConeProbe> probes{{glm::vec3(16.0f), up, up, 0.3f},
                                         {glm::vec3(16.0f, float(hi) + 1.5f, 16.0f), -up, -up, 0.3f}};
-    const std::vector<ConeProbeResult> r = tracer.probe(t.voxels.octree, t.radiance, settings, probes);
+    const std::vector<ConeProbeResult> r = t.probe(settings, probes);
     const float leak = glm::length(r[0].irradiance) / std::max(glm::length(r[1].irradiance), 1e-9f);
-    std::printf("[inject] %d-voxel walls, point light outside: %d lit leaves outside, %d inside the "
-                "outer layer; gathered at the centre: %.1f%% of outside (leaking)\n",
-                wall, outside, inside, 100.0 * double(leak));
+    std::printf(
+        "[inject %s] %d-voxel walls, point light outside: %d lit leaves outside, %d inside the "
+        "outer layer; gathered at the centre: %.1f%% of outside (leaking)\n",
+        storeName(store), wall, outside, inside, 100.0 * double(leak));
     CHECK(outside > 0);
     CHECK(inside == 0);  // exact: the light's view never reaches inside
     CHECK(glm::length(r[1].irradiance) > 0.0f);
@@ -392,6 +294,8 @@ TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][
 }
 
 TEST_CASE("a glossy cone on a mirror-like floor shows the reflected box", "[gl][cone]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   const int depth = 5;
   PlaneScene s(depth, glm::vec3(0.5f), glm::vec3(0.0f));
   s.slab(1, 0, 4, glm::vec2(0.0f), glm::vec2(32.0f));  // the floor, y < 4
@@ -411,8 +315,7 @@ TEST_CASE("a glossy cone on a mirror-like floor shows the reflected box", "[gl][
   }
   std::vector<std::uint32_t>& mats = s.scene.meshes.back().materials;
   for (std::size_t i = before; i < mats.size(); ++i) mats[i] = 1;
-  const Traced t = build(s.scene);
-  ConeTracer tracer(test::shaderLibrary());
+  const Traced t = test::build(s.scene, store);
   ConeSettings settings;
   const glm::vec3 up(0, 1, 0);
   const float aperture = glossyApertureRadians(0.1f);
@@ -423,11 +326,12 @@ TEST_CASE("a glossy cone on a mirror-like floor shows the reflected box", "[gl][
   const glm::vec3 hitPoint(10.0f, 4.0f, 16.0f), missPoint(10.0f, 4.0f, 4.0f);
   const std::vector<ConeProbe> probes{{hitPoint, up, reflected(hitPoint), aperture},
                                       {missPoint, up, reflected(missPoint), aperture}};
-  const std::vector<ConeProbeResult> r = tracer.probe(t.voxels.octree, t.radiance, settings, probes);
-  std::printf("[cone] mirror floor: towards the box %.3f %.3f %.3f (emission 2, 1, 0.5), past it "
-              "%.4f\n",
-              double(r[0].coneRadiance.x), double(r[0].coneRadiance.y), double(r[0].coneRadiance.z),
-              double(glm::length(r[1].coneRadiance)));
+  const std::vector<ConeProbeResult> r = t.probe(settings, probes);
+  std::printf(
+      "[cone %s] mirror floor: towards the box %.3f %.3f %.3f (emission 2, 1, 0.5), past it "
+      "%.4f\n",
+      storeName(store), double(r[0].coneRadiance.x), double(r[0].coneRadiance.y),
+      double(r[0].coneRadiance.z), double(glm::length(r[1].coneRadiance)));
   // The narrow cone reaches the box's near face and stops there: its emission within 10%
   // (R11G11B10, the face's filtered edge); the other sees nothing.
   CHECK(glm::all(glm::lessThan(glm::abs(r[0].coneRadiance - glow.emission), 0.1f * glow.emission)));

@@ -89,6 +89,56 @@ TEST_CASE("demo session: the dynamic object moves, its voxels follow, every view
   CHECK_FALSE(session.memory().empty());
 }
 
+TEST_CASE("demo session: the panel switches to the dense store and back without a restart",
+          "[gl][demo][dense]") {
+  test::glContext();
+  Profiler profiler(false);
+  DemoControls c = smallControls();
+  DemoSession session(test::shaderLibrary(), prepareDemoScene(loadDefaultScene()), c, {64, 48},
+                      profiler);
+  const Camera camera = sceneCamera(session.scene().scene);
+  session.render(c, camera, 0.0f, {64, 48}, profiler);
+  const ImageRgb8 octreeFrame = readTextureRgb8(session.renderer().display().id());
+  c.store = VoxelStore::DenseGrid;
+  session.render(c, camera, 0.0f, {64, 48}, profiler);
+  REQUIRE(session.gi().store() == StoreKind::Dense);
+  CHECK(session.gi().voxels().octree.nodePool.size() == 0);  // the octree was released
+  CHECK(session.gi().dense().voxelCount > 0);
+  const Bounds rest = session.gi().dynamicFragmentBounds();
+  const std::uint32_t voxels = session.gi().dense().voxelCount;
+  session.render(c, camera, 1.0f, {64, 48}, profiler);  // the dynamic object moves: re-voxelized
+  const Bounds moved = session.gi().dynamicFragmentBounds();
+  CHECK(glm::length(moved.min - rest.min) > 0.5f * session.gi().dense().grid.voxelSize());
+  CHECK(session.gi().denseUpdate().dynamicFragments > 0);
+  CHECK(session.gi().dense().voxelCount > voxels / 2);
+  const ImageRgb8 denseFrame = readTextureRgb8(session.renderer().display().id());
+  CHECK(distinctColours(denseFrame) > 20);
+  CHECK(denseFrame.rgb != octreeFrame.rgb);
+  gl::Texture target("test.demo.view", GL_TEXTURE_2D);
+  glTextureStorage2D(target.id(), 1, GL_RGBA8, 64, 48);
+  gl::Framebuffer fbo("test.demo.fbo");
+  glNamedFramebufferTexture(fbo.id(), GL_COLOR_ATTACHMENT0, target.id(), 0);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo.id());
+  for (int v = 0; v < kViewCount; ++v) {
+    c.view = View(v);
+    c.brickSlice = 16;
+    session.show(c, {64, 48}, profiler);
+    glFinish();
+    INFO("view " << viewName(c.view));
+    CHECK(distinctColours(readTextureRgb8(target.id())) > 1u);
+  }
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  gl::checkErrors("test.demo.dense.views");
+  bool denseLines = false;
+  for (const MemoryLine& l : session.memory()) denseLines = denseLines || l.name == "dense index";
+  CHECK(denseLines);
+  // And back.
+  c.store = VoxelStore::SparseOctree;
+  session.render(c, camera, 1.0f, {64, 48}, profiler);
+  CHECK(session.gi().store() == StoreKind::Octree);
+  CHECK(session.gi().voxels().octree.nodePool.size() > 0);
+}
+
 TEST_CASE("demo session: panel settings reach the renderer, a new size remakes the targets",
           "[gl][demo]") {
   test::glContext();

@@ -1,6 +1,7 @@
 // Reading the leaf write's accumulators: the exact mean of a leaf's voxel fragments.
 #include "shared/brick.h"
 #include "shared/octree.h"
+#include "shared/voxel_fragment.h"
 
 layout(std430, binding = 7) restrict buffer LeafAccumulators { int accumulators[]; };
 
@@ -14,8 +15,8 @@ struct LeafValue {
 
 uint brickNumber(uint brickWord) { return svoBrickIndex(svoUnpackBrick(brickWord), brickGrid); }
 
-LeafValue leafMean(uint brickWord) {
-  uint base = brickNumber(brickWord) * SVO_ACCUMULATOR_WORDS;
+// The mean of the accumulator at accumulators[base] (the dense store reads its slots' this way).
+LeafValue leafMeanAt(uint base) {
   float count = float(accumulators[base + 10u]);
   LeafValue v;
   if (count <= 0.0) {
@@ -36,4 +37,29 @@ LeafValue leafMean(uint brickWord) {
   v.normal = vec4((n * 0.5 + 0.5) * opacity, opacity);
   v.emission = vec4(e * opacity, opacity);
   return v;
+}
+
+LeafValue leafMean(uint brickWord) {
+  return leafMeanAt(brickNumber(brickWord) * SVO_ACCUMULATOR_WORDS);
+}
+
+// Adds (weightSign +1) or takes out (-1) fragment f in the accumulator at accumulators[base]:
+// its stored values, as integers of their encodings.
+void leafAccumulate(uint base, VoxelFragment f, int weightSign) {
+  uvec4 a = uvec4(f.albedo & 255u, (f.albedo >> 8u) & 255u, (f.albedo >> 16u) & 255u, f.albedo >> 24u);
+  ivec3 n = ivec3(int(f.normal << 24u) >> 24, int(f.normal << 16u) >> 24, int(f.normal << 8u) >> 24);
+  ivec3 e = ivec3(round(svoUnpackRgb9e5(f.emission) * SVO_EMISSION_SCALE));
+  atomicAdd(accumulators[base + 0u], weightSign * int(a.x));
+  atomicAdd(accumulators[base + 1u], weightSign * int(a.y));
+  atomicAdd(accumulators[base + 2u], weightSign * int(a.z));
+  atomicAdd(accumulators[base + 3u], weightSign * int(a.w));
+  atomicAdd(accumulators[base + 4u], weightSign * n.x);
+  atomicAdd(accumulators[base + 5u], weightSign * n.y);
+  atomicAdd(accumulators[base + 6u], weightSign * n.z);
+  atomicAdd(accumulators[base + 7u], weightSign * e.x);
+  atomicAdd(accumulators[base + 8u], weightSign * e.y);
+  atomicAdd(accumulators[base + 9u], weightSign * e.z);
+  atomicAdd(accumulators[base + 10u], weightSign);
+  // The same for all its fragments; a subtraction leaves it (the next writer replaces it).
+  if (weightSign > 0) atomicExchange(accumulators[base + 11u], int(f.position));
 }

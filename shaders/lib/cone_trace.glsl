@@ -38,6 +38,12 @@ struct ConeResult {
   uint skips;       // empty nodes jumped over
 };
 
+#ifdef SVO_DENSE_STORE
+// Dense-store hook (docs/dense.md): compiled with SVO_DENSE_STORE, the dense store's
+// coneLookup and coneSampleNode (textureLod in its mip chains) replace the three octree
+// functions below; everything else in this file is shared by both stores.
+#include "lib/dense_sample.glsl"
+#else
 bool coneHasContent(uint node) {
   return (nodes[node].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) != 0u;
 }
@@ -76,6 +82,8 @@ vec4 coneSampleNode(uint node, uint level, vec3 u, vec3 dir) {
   vec3 rz = dir.z < 0.0 ? textureLod(coneZn, t, 0.0).rgb : textureLod(coneZp, t, 0.0).rgb;
   return vec4(w.x * rx + w.y * ry + w.z * rz, dot(w, a));
 }
+
+#endif  // SVO_DENSE_STORE
 
 // Distance along dir from u to where it leaves the cell of `level` that holds leaf position
 // p (the cell the lookup used).

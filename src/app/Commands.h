@@ -61,7 +61,9 @@ struct ExportVdbArgs {
   int depth = 0;      // 0: the scene's voxel depth
   int level = 0;      // 1..depth, or 0 for every level
   VdbSource source = VdbSource::Gpu;
+  std::string store = "octree";  // "dense": the dense store per mip level (GPU source only)
   std::string output = "out/octree.vdb";
+  std::string octreeOutput;     // with --store dense: also the GPU octree, same run
   std::string referenceOutput;  // with the GPU source: also write the CPU reference here
   std::string provenance;       // "svo <version> <command line>"
   bool checkBounds = false;     // also check the leaves against OpenVDB's mesh-to-volume
@@ -99,6 +101,8 @@ struct RenderArgs {
   int pcfRadius = 1;
   bool defaultLight = true;  // a scene without lights gets SceneDefaults' point light
   // Voxel cone tracing (docs/cone-tracing.md).
+  std::string store = "octree";   // "octree" or "dense" (docs/dense.md)
+  bool densePlain = false;        // dense store: the seed's plain textureLod lookup
   int depth = 0;                  // octree depth; 0: the scene's
   std::string coneSet = "7";      // "7" (normal plus six) or "6" (icosahedron)
   float apertureDegrees = 60.0f;  // diffuse cones' full angle
@@ -123,6 +127,7 @@ int runRender(const RenderArgs& args);
 
 struct BenchConesArgs {
   std::string scene;             // empty: the embedded default scene
+  std::vector<std::string> stores{"octree", "dense"};  // timed in this order, ratios between
   std::vector<int> depths{7, 8, 9};
   std::vector<int> sizes{256, 512};
   int repeat = 3;                // timed cone passes per case (median kept)
@@ -137,6 +142,7 @@ struct DemoArgs {
   int width = 1280;   // window
   int height = 720;
   // As in RenderArgs.
+  std::string store = "octree";  // "octree" or "dense"; the panel switches it
   int depth = 0;  // 0: the scene's
   std::string coneSet = "7";
   float apertureDegrees = 60.0f;

@@ -30,6 +30,8 @@ demo::View parseView(const std::string& name) {
 int runDemo(const DemoArgs& args) {
   demo::DemoControls c;
   c.coneSet = parseConeSet(args.coneSet);
+  c.store = parseStoreKind(args.store) == StoreKind::Dense ? demo::VoxelStore::DenseGrid
+                                                           : demo::VoxelStore::SparseOctree;
   c.apertureDegrees = args.apertureDegrees;
   c.stepFactor = args.stepFactor;
   c.skipEmpty = args.skipEmpty;

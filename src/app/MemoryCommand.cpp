@@ -10,6 +10,7 @@
 #include "app/Commands.h"
 #include "app/SceneSetup.h"
 #include "gl/Context.h"
+#include "dense/DenseBuilder.h"
 #include "octree/OctreePipeline.h"
 #include "report/MemoryReport.h"
 #include "report/OutputFiles.h"
@@ -31,6 +32,8 @@ int runMemory(const MemoryArgs& args) {
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
   OctreePipeline pipeline(shaders);
+  VoxelizePass voxelize(shaders);
+  DenseBuilder denseBuilder(shaders);
   const std::uint64_t budget = std::uint64_t(args.budgetMiB) << 20;
   OctreeBuildOptions options;
   options.brickPoolLimitBytes = budget;
@@ -62,6 +65,31 @@ int runMemory(const MemoryArgs& args) {
         row.note = e.what();
         glGetError();  // the failed allocation's error, reported above
       }
+      // The dense store at the same resolution, from the same fragments, within the budget;
+      // a store that does not fit is a note, a disagreement of measurement and formula a failure.
+      batch.attempt(name + " dense store at " + std::to_string(1 << depth) + "^3", [&] {
+        Profiler profiler(context.info().timerQueries);
+        const FragmentList list =
+            voxelize.run(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
+        row.denseFormulaBytes = denseStoreBytes(depth, list.count, false);
+        DenseBuildOptions dense;
+        dense.limitBytes = budget;
+        try {
+          const DenseStore store = denseBuilder.build(list.grid, {&list}, profiler, dense);
+          row.densePools = denseMeasuredFigures(store);
+          row.denseFormulaBytes = totalAllocated(
+              denseFormulaFigures(depth, store.slotCapacity, store.voxelCount, false, 0));
+          row.denseMeasured = true;
+        } catch (const DenseAllocationError& e) {
+          row.denseNote = e.what();
+          glGetError();
+          return;
+        }
+        if (row.denseMeasuredBytes() != row.denseFormulaBytes) {
+          throw std::runtime_error("measured " + std::to_string(row.denseMeasuredBytes()) +
+                                   " bytes, the formulas " + std::to_string(row.denseFormulaBytes));
+        }
+      });
       const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr, "memory: %s at %d^3: %s (%.1f s)\n", name.c_str(), 1 << depth,
                    row.measured ? "built" : row.note.c_str(), s);

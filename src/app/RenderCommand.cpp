@@ -159,6 +159,8 @@ int runRender(const RenderArgs& args) {
   cones.cones.stepFactor = args.stepFactor;
   cones.cones.skipEmpty = args.skipEmpty;
   cones.cones.aoFalloff = args.aoFalloff;
+  cones.cones.densePlain = args.densePlain;
+  const StoreKind store = parseStoreKind(args.store);
   cones.diffuse = args.indirect;
   cones.glossy = args.glossy;
   cones.softShadows = args.softShadows;
@@ -181,7 +183,7 @@ int runRender(const RenderArgs& args) {
   const std::unique_ptr<GpuGeometry> geometry = uploadGeometry(scene, soup, profiler);
   // The octree: static geometry, voxelized and built once.
   GlobalIllumination gi(shaders);
-  gi.build(scene, *geometry, depth, profiler);
+  gi.build(scene, *geometry, depth, profiler, store);
   Renderer renderer(shaders, settings);
   for (int frame = 0; frame < args.frames; ++frame) {
     auto scope = profiler.scope("frame");
@@ -233,14 +235,22 @@ int runRender(const RenderArgs& args) {
                     })});
   }
 
-  std::uint64_t octreeBytes = 0;
-  for (const PoolFigure& f : poolFigures(voxels)) {
-    if (f.name != "fragment list") octreeBytes += f.allocatedBytes;
+  // The store's bytes: the octree's pools (not the fragment list, freed after the build) and
+  // the radiance pool, or every texture and buffer of the dense store.
+  std::uint64_t octreeBytes = 0, denseBytes = 0;
+  if (store == StoreKind::Dense) {
+    denseBytes = totalAllocated(denseMeasuredFigures(gi.dense()));
+  } else {
+    for (const PoolFigure& f : poolFigures(voxels)) {
+      if (f.name != "fragment list") octreeBytes += f.allocatedBytes;
+    }
   }
-  const std::uint64_t radianceBytes = radiance.textureBytes() + radiance.injectionBytes();
+  const std::uint64_t radianceBytes =
+      store == StoreKind::Dense ? 0 : radiance.textureBytes() + radiance.injectionBytes();
   const std::size_t gpuBytes = geometry->bytes() + renderer.targetBytes() +
                                renderer.lightViewBytes() + std::size_t(octreeBytes) +
-                               std::size_t(radianceBytes) + conePass.bytes();
+                               std::size_t(radianceBytes) + std::size_t(denseBytes) +
+                               conePass.bytes();
   const double samplesPerSecond =
       coneMs > 0.0 ? double(coneStats.coneSamples) / (coneMs / 1000.0) : 0.0;
   glm::dvec3 mean(0.0);
@@ -257,9 +267,17 @@ int runRender(const RenderArgs& args) {
     std::printf("  %-11s      %d^2 x %d face%s, %.2f MiB\n", lightTypeName(v.light.type),
                 v.resolution, v.faces, v.faces == 1 ? "" : "s", double(v.bytes()) / 1048576.0);
   }
-  std::printf("octree           %d^3, %u tiles, %u bricks, %.2f MiB; radiance pool %.2f MiB\n",
-              1 << depth, voxels.octree.tilesUsed, voxels.octree.bricks.used,
-              double(octreeBytes) / 1048576.0, double(radianceBytes) / 1048576.0);
+  if (store == StoreKind::Dense) {
+    std::printf(
+        "dense store      %d^3, %u voxels, %.2f MiB (six RGBA16F radiance mip chains, "
+        "occupancy pyramid, voxel maps, slots)%s\n",
+        1 << depth, gi.dense().voxelCount, double(denseBytes) / 1048576.0,
+        args.densePlain ? ", plain trilinear lookup" : "");
+  } else {
+    std::printf("octree           %d^3, %u tiles, %u bricks, %.2f MiB; radiance pool %.2f MiB\n",
+                1 << depth, voxels.octree.tilesUsed, voxels.octree.bricks.used,
+                double(octreeBytes) / 1048576.0, double(radianceBytes) / 1048576.0);
+  }
   std::printf(
       "cones            %s set, %.0f deg, step %.2f, skipping %s, indirect %s, glossy %s, "
       "AO %s, shadows %s; %llu samples, %llu empty nodes skipped, %.3g samples/s\n",
@@ -271,11 +289,11 @@ int runRender(const RenderArgs& args) {
   std::printf("mean radiance    %.4g %.4g %.4g W/(m^2 sr)\n", mean.x, mean.y, mean.z);
   std::printf(
       "memory           %.2f MiB on the GPU: geometry %.2f, G-buffer and targets %.2f, "
-      "light views %.2f, octree %.2f, radiance %.2f, cone targets %.2f\n",
+      "light views %.2f, octree %.2f, radiance %.2f, dense store %.2f, cone targets %.2f\n",
       double(gpuBytes) / 1048576.0, double(geometry->bytes()) / 1048576.0,
       double(renderer.targetBytes()) / 1048576.0, double(renderer.lightViewBytes()) / 1048576.0,
       double(octreeBytes) / 1048576.0, double(radianceBytes) / 1048576.0,
-      double(conePass.bytes()) / 1048576.0);
+      double(denseBytes) / 1048576.0, double(conePass.bytes()) / 1048576.0);
   std::printf("timings (frame %d of %d; the first allocates the shadow maps):\n%s", args.frames,
               args.frames, profiler.table().c_str());
 
@@ -297,6 +315,11 @@ int runRender(const RenderArgs& args) {
                             {"fov_y_degrees", camera.fovYDegrees}}},
                           {"triangles", soup.size()},
                           {"lights", nlohmann::json::array()},
+                          {"store", storeName(store)},
+                          {"dense",
+                           {{"resolution", 1 << depth},
+                            {"voxels", gi.dense().voxelCount},
+                            {"plain_lookup", args.densePlain}}},
                           {"octree",
                            {{"depth", depth},
                             {"tiles", voxels.octree.tilesUsed},
@@ -321,6 +344,7 @@ int runRender(const RenderArgs& args) {
                             {"light_views", renderer.lightViewBytes()},
                             {"octree", octreeBytes},
                             {"radiance", radianceBytes},
+                            {"dense", denseBytes},
                             {"cone_targets", conePass.bytes()},
                             {"total", gpuBytes}}},
                           {"clock", context.info().timerQueries ? "GPU timer" : "CPU+glFinish"}};

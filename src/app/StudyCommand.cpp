@@ -52,6 +52,39 @@ std::string minutes(double seconds) {
   return text;
 }
 
+// Per pass, octree time / dense time of every pair of configurations with the same settings
+// (measured in this run), printed and kept in the results for study.json.
+void printStoreRatios(const std::vector<StudyConfig>& configs, StudyResults& results) {
+  std::map<std::string, const StudyMeasurement*> byId;
+  for (const StudyMeasurement& m : results.measurements) {
+    if (m.error.empty()) byId[m.id] = &m;
+  }
+  bool header = false;
+  for (const StudyConfig& c : configs) {
+    if (c.store != StoreKind::Octree) continue;
+    const auto o = byId.find(c.id()), d = byId.find("dense-" + c.settingsId());
+    if (o == byId.end() || d == byId.end()) continue;
+    if (!header) {
+      std::printf("octree / dense, per pass (this run):\n%-22s", "settings");
+      for (const auto& [pass, ms] : o->second->passesMs) std::printf(" %11s", pass.c_str());
+      std::printf(" %11s\n", "frame");
+      header = true;
+    }
+    std::printf("%-22s", c.settingsId().c_str());
+    nlohmann::json ratio = {{"octree", c.id()}, {"dense", "dense-" + c.settingsId()}};
+    for (const auto& [pass, ms] : o->second->passesMs) {
+      const auto it = d->second->passesMs.find(pass);
+      const double r = it != d->second->passesMs.end() && it->second > 0.0 ? ms / it->second : 0.0;
+      std::printf(" %10.2fx", r);
+      ratio["passes"][pass] = r;
+    }
+    const double f = d->second->frameMs > 0.0 ? o->second->frameMs / d->second->frameMs : 0.0;
+    std::printf(" %10.2fx\n", f);
+    ratio["frame"] = f;
+    results.storeRatios.push_back(ratio);
+  }
+}
+
 }  // namespace
 
 CLI::App* addStudyCommand(CLI::App& cli, StudyArgs& args) {
@@ -61,6 +94,11 @@ CLI::App* addStudyCommand(CLI::App& cli, StudyArgs& args) {
       "the reference path tracer; JSON, CSV, Markdown report and charts");
   cmd->add_option("scene", args.scene, "Scene file; default: the embedded Cornell box")
       ->check(CLI::ExistingFile);
+  cmd->add_option("--store", args.grid.stores,
+                  "Voxel stores, each configuration in each (octree, dense: docs/dense.md)")
+      ->check(CLI::IsMember({"octree", "dense"}))
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--depths", args.grid.depths, "Octree depths")
       ->check(CLI::Range(kMinDepth, kMaxDepth))
       ->delimiter(',')
@@ -164,6 +202,7 @@ int runStudy(const StudyArgs& args) {
                        {"folder", ref.folder.string()}, {"noise", noise}};
   Batch batch("study");
   int builtDepth = -1;
+  StoreKind builtStore = StoreKind::Octree;
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < configs.size(); ++i) {
     const StudyConfig& c = configs[i];
@@ -173,11 +212,12 @@ int runStudy(const StudyArgs& args) {
     m.family = c.family();
     m.parameters = c.parameters();
     const bool ok = batch.attempt(m.label, [&] {
-      if (builtDepth != c.depth) {
+      if (builtDepth != c.depth || builtStore != c.store) {
         builtDepth = -1;
         Profiler build(context.info().timerQueries);
-        gi.build(scene, geometry, c.depth, build);
+        gi.build(scene, geometry, c.depth, build, c.store);
         builtDepth = c.depth;
+        builtStore = c.store;
       }
       RenderSettings settings;
       settings.width = args.width;
@@ -234,6 +274,8 @@ int runStudy(const StudyArgs& args) {
     results.measurements.push_back(std::move(m));
     writeStudyData(outDir, results);  // partial results are kept
   }
+  printStoreRatios(configs, results);
+  writeStudyData(outDir, results);
   const StudyReportFiles files =
       writeStudyReport(outDir, results, fs::path(SVO_TOOLS_DIR) / "plot_study.py");
   if (!files.chartWarning.empty())

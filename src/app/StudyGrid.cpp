@@ -7,27 +7,34 @@
 
 namespace svo::app {
 
-std::string StudyConfig::id() const {
+std::string StudyConfig::settingsId() const {
   char text[96];
   std::snprintf(text, sizeof text, "d%d-c%s-a%.0f-s%.2f-%s", depth, coneSet.c_str(),
                 double(aperture), double(step), skip ? "skip" : "noskip");
   return text;
 }
 
+std::string StudyConfig::id() const {
+  return store == StoreKind::Dense ? "dense-" + settingsId() : settingsId();
+}
+
 std::string StudyConfig::label() const {
   char text[96];
-  std::snprintf(text, sizeof text, "D%d %sc %.0f\u00b0 s%.2g%s", depth, coneSet.c_str(),
-                double(aperture), double(step), skip ? "" : " no-skip");
-  return text;
+  std::snprintf(text, sizeof text, "%sc %.0f\u00b0 s%.2g%s", coneSet.c_str(), double(aperture),
+                double(step), skip ? "" : " no-skip");
+  return (store == StoreKind::Dense ? storeFamily(store, depth) + " "
+                                    : "D" + std::to_string(depth) + " ") +
+         text;
 }
 
 std::string StudyConfig::family() const {
-  return "octree D" + std::to_string(depth);
+  return storeFamily(store, depth);
 }
 
 nlohmann::json StudyConfig::parameters() const {
-  return {{"store", "octree"}, {"depth", depth}, {"cones", coneSet},       {"aperture", aperture},
-          {"step", step},      {"skip", skip},   {"ao_falloff", aoFalloff}};
+  return {{"store", storeName(store)}, {"depth", depth}, {"cones", coneSet},
+          {"aperture", aperture},      {"step", step},   {"skip", skip},
+          {"ao_falloff", aoFalloff}};
 }
 
 IndirectSettings StudyConfig::indirect() const {
@@ -46,6 +53,9 @@ std::vector<StudyConfig> studyConfigs(const StudyGridArgs& args) {
     throw std::invalid_argument("--cones, --apertures, --steps: expected at least one value each");
   }
   for (const std::string& c : args.coneSets) (void)parseConeSet(c);  // throws naming it
+  if (args.stores.empty()) throw std::invalid_argument("--store: expected octree, dense or both");
+  std::vector<StoreKind> stores;
+  for (const std::string& s : args.stores) stores.push_back(parseStoreKind(s));
   std::vector<StudyConfig> out;
   const auto add = [&](StudyConfig c) {
     for (const StudyConfig& o : out) {
@@ -54,48 +64,51 @@ std::vector<StudyConfig> studyConfigs(const StudyGridArgs& args) {
     out.push_back(c);
   };
   for (int depth : args.depths) {
-    StudyConfig base;
-    base.depth = depth;
-    base.aoFalloff = args.aoFalloff;
-    if (args.grid == "axes") {
-      add(base);
-      for (const std::string& c : args.coneSets) {
-        StudyConfig v = base;
-        v.coneSet = c;
-        add(v);
-      }
-      for (float a : args.apertures) {
-        StudyConfig v = base;
-        v.aperture = a;
-        add(v);
-      }
-      for (float s : args.steps) {
-        StudyConfig v = base;
-        v.step = s;
-        add(v);
-      }
-      if (args.skipOff) {
-        StudyConfig v = base;
-        v.skip = false;
-        add(v);
-      }
-    } else if (args.grid == "full") {
-      for (const std::string& c : args.coneSets) {
+    for (StoreKind store : stores) {
+      StudyConfig base;
+      base.store = store;
+      base.depth = depth;
+      base.aoFalloff = args.aoFalloff;
+      if (args.grid == "axes") {
+        add(base);
+        for (const std::string& c : args.coneSets) {
+          StudyConfig v = base;
+          v.coneSet = c;
+          add(v);
+        }
         for (float a : args.apertures) {
-          for (float s : args.steps) {
-            for (int k = 0; k < (args.skipOff ? 2 : 1); ++k) {
-              StudyConfig v = base;
-              v.coneSet = c;
-              v.aperture = a;
-              v.step = s;
-              v.skip = k == 0;
-              add(v);
+          StudyConfig v = base;
+          v.aperture = a;
+          add(v);
+        }
+        for (float s : args.steps) {
+          StudyConfig v = base;
+          v.step = s;
+          add(v);
+        }
+        if (args.skipOff) {
+          StudyConfig v = base;
+          v.skip = false;
+          add(v);
+        }
+      } else if (args.grid == "full") {
+        for (const std::string& c : args.coneSets) {
+          for (float a : args.apertures) {
+            for (float s : args.steps) {
+              for (int k = 0; k < (args.skipOff ? 2 : 1); ++k) {
+                StudyConfig v = base;
+                v.coneSet = c;
+                v.aperture = a;
+                v.step = s;
+                v.skip = k == 0;
+                add(v);
+              }
             }
           }
         }
+      } else {
+        throw std::invalid_argument("--grid: \"" + args.grid + "\", expected axes or full");
       }
-    } else {
-      throw std::invalid_argument("--grid: \"" + args.grid + "\", expected axes or full");
     }
   }
   return out;

@@ -115,7 +115,8 @@ void writeStudyData(const fs::path& dir, const StudyResults& results) {
   const nlohmann::json doc = {{"scene", results.scene},
                               {"renderer", results.renderer},
                               {"reference", results.reference},
-                              {"configurations", configs}};
+                              {"configurations", configs},
+                              {"store_ratios", results.storeRatios}};
   writeFileAtomic(dir / "study.json",
                   doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   writeFileAtomic(dir / "study.csv", csv.str());

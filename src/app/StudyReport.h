@@ -36,6 +36,8 @@ struct StudyResults {
   nlohmann::json reference = nlohmann::json::object();  // key, spp, noise per part, seconds
   ImageF referenceTotal;                                // thumbnail of the ground truth
   std::vector<StudyMeasurement> measurements;
+  // Per pass, octree / dense time of configurations with the same settings (printStoreRatios).
+  nlohmann::json storeRatios = nlohmann::json::array();
 };
 
 // The error numbers of one part as JSON (the keys tools/plot_study.py reads).

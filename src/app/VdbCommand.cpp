@@ -1,5 +1,6 @@
 // `svo export-vdb` (the GPU octree or the CPU reference octree of a scene as .vdb) and
 // `svo compare-vdb`.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -18,7 +19,10 @@
 #include "report/Profiler.h"
 #include "scene/SceneTransform.h"
 #include "scene/TriangleSoup.h"
+#include "dense/DenseBuilder.h"
+#include "dense/DenseRadiance.h"
 #include "vdb/BoundCheck.h"
+#include "vdb/DenseVdbExport.h"
 #include "gi/LightInjection.h"
 #include "gi/RadiancePool.h"
 #include "render/Renderer.h"
@@ -55,6 +59,40 @@ void reportWritten(const std::string& path, const char* source, int level) {
               level == 0 ? "every level" : ("level " + std::to_string(level)).c_str());
 }
 
+// The dense store of `geometry` on `grid`, with the light of the scene's views (256^2 shadow
+// maps) injected and filtered as `svo render --store dense` does, written as .vdb.
+void exportDense(const ExportVdbArgs& args, const Scene& scene, const GpuGeometry& geometry,
+                 const Grid& grid, const gl::ShaderLibrary& shaders, Profiler& profiler) {
+  const auto t1 = std::chrono::steady_clock::now();
+  const FragmentList list =
+      VoxelizePass(shaders).run(geometry, grid, VoxelMode::Conservative, profiler);
+  DenseStore store = DenseBuilder(shaders).build(grid, {&list}, profiler);
+  const bool withRadiance = args.attributes && args.radiance;
+  if (withRadiance) {
+    RenderSettings settings;
+    settings.width = 16;
+    settings.height = 16;
+    settings.shadows.resolution = 256;
+    Renderer renderer(shaders, settings);
+    renderer.renderShadows(geometry, scene.lights, scene.worldBounds(), profiler);
+    DenseRadiance light(shaders);
+    light.inject(store, renderer.lightViews(), settings.shadows, profiler);
+    light.run(store, profiler);
+  }
+  glFinish();
+  const double buildMs = msSince(t1);
+  const auto t2 = std::chrono::steady_clock::now();
+  const OctreeLevels levels = denseLevels(store, args.attributes, withRadiance);
+  const double downloadMs = msSince(t2);
+  const auto t3 = std::chrono::steady_clock::now();
+  writeVdb(args.output, levels, grid, args.level, args.provenance);
+  std::printf("dense store      %u fragments (conservative), %u voxels, %d mip levels\n",
+              list.count, store.voxelCount, store.levels());
+  std::printf("time             %.1f ms to build%s, %.1f ms to download, %.1f ms to write\n",
+              buildMs, withRadiance ? " and inject the light" : "", downloadMs, msSince(t3));
+  reportWritten(args.output, "dense", args.level);
+}
+
 }  // namespace
 
 int runExportVdb(const ExportVdbArgs& args) {
@@ -71,6 +109,20 @@ int runExportVdb(const ExportVdbArgs& args) {
                                            std::filesystem::weakly_canonical(args.output)) {
     std::fprintf(stderr, "svo: error: --reference-out %s is the same file as -o %s\n",
                  args.referenceOutput.c_str(), args.output.c_str());
+    return 1;
+  }
+  const bool dense = args.store == "dense";
+  if (dense && !gpu) {
+    std::fprintf(stderr,
+                 "svo: error: --store dense: only with --source gpu (the dense store "
+                 "is built on the GPU)\n");
+    return 1;
+  }
+  if (!dense && !args.octreeOutput.empty()) {
+    std::fprintf(stderr,
+                 "svo: error: --octree-out %s: only with --store dense (-o holds the "
+                 "octree already)\n",
+                 args.octreeOutput.c_str());
     return 1;
   }
   const auto t0 = std::chrono::steady_clock::now();
@@ -100,14 +152,24 @@ int runExportVdb(const ExportVdbArgs& args) {
   std::printf("scene            %zu triangles, %.1f ms to load\n", soup.size(), loadMs);
   bool boundsOk = true;
 
+  std::optional<gl::HeadlessContext> context;
   if (gpu) {
-    const auto t1 = std::chrono::steady_clock::now();
     gl::ContextOptions options;
     options.debug = args.debug;
-    gl::HeadlessContext context(options);
-    Profiler profiler(context.info().timerQueries);
+    context.emplace(options);
+  }
+  if (dense) {
+    Profiler profiler(context->info().timerQueries);
     const gl::ShaderLibrary shaders;
     const GpuGeometry geometry(scene, soup);
+    exportDense(args, scene, geometry, grid, shaders, profiler);
+  }
+  if (gpu && (!dense || !args.octreeOutput.empty())) {
+    const auto t1 = std::chrono::steady_clock::now();
+    Profiler profiler(context->info().timerQueries);
+    const gl::ShaderLibrary shaders;
+    const GpuGeometry geometry(scene, soup);
+    const std::string& octreeOut = dense ? args.octreeOutput : args.output;
     OctreePipeline pipeline(shaders);
     const SparseVoxels voxels = pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
     // Radiance: the scene's lights injected from their views (shadow maps of 256^2) and the
@@ -133,11 +195,11 @@ int runExportVdb(const ExportVdbArgs& args) {
         gpuOctreeLevels(voxels.octree, args.attributes, withRadiance ? &radiance : nullptr);
     const double downloadMs = msSince(t2);
     const auto t3 = std::chrono::steady_clock::now();
-    writeVdb(args.output, levels, grid, args.level, args.provenance);
+    writeVdb(octreeOut, levels, grid, args.level, args.provenance);
     const double writeMs = msSince(t3);
     std::printf("gpu octree       %u fragments (conservative), %zu leaves, %u bricks (%s)\n",
                 voxels.fragments.count, levels.levels.back().occupied.size(),
-                voxels.octree.bricks.used, context.info().renderer.c_str());
+                voxels.octree.bricks.used, context->info().renderer.c_str());
     std::printf("time             %.1f ms to build%s, %.1f ms to download%s, %.1f ms to write\n",
                 buildMs, withRadiance ? " and inject the light" : "", downloadMs,
                 withRadiance ? " nodes, bricks and radiance"
@@ -148,7 +210,7 @@ int runExportVdb(const ExportVdbArgs& args) {
       const BoundCheck check = checkLeafBounds(soup.positions, grid, levels.levels.back().occupied);
       boundsOk = reportBounds("gpu", check, msSince(t4)) && boundsOk;
     }
-    reportWritten(args.output, "gpu", args.level);
+    reportWritten(octreeOut, "gpu", args.level);
   }
 
   if (!gpu || !args.referenceOutput.empty()) {
@@ -194,6 +256,9 @@ int runCompareVdb(const CompareVdbArgs& args) {
                              "them):\n");
     std::printf("%5s %10s %10s %10s %9s", "level", "both", "only A", "only B", "IoU");
     for (const char* ch : kVdbChannels) std::printf("  %11s mean/max ", ch);
+    const bool radiance =
+        std::any_of(rows.begin(), rows.end(), [](const VdbComparison& c) { return c.radiance; });
+    if (radiance) std::printf("  %11s mean/max (mean of B)", "radiance");
     std::printf("\n");
     for (const VdbComparison& c : rows) {
       std::printf("%5d %10zu %10zu %10zu %9.6f", c.level, c.both, c.onlyA, c.onlyB, c.iou);
@@ -208,6 +273,10 @@ int runCompareVdb(const CompareVdbArgs& args) {
         if (limit >= 0.0 && c.attributes && e.max > limit) exceeded = true;
       }
       if (args.maxIouLoss >= 0.0 && 1.0 - c.iou > args.maxIouLoss) exceeded = true;
+      if (c.radiance) {
+        const ChannelError& e = table == 0 ? c.radianceError : c.radianceStored;
+        std::printf("  %9.3g / %-9.3g (%.3g)", e.mean, e.max, c.radianceMeanB);
+      }
       std::printf("\n");
     }
   }
@@ -221,6 +290,13 @@ int runCompareVdb(const CompareVdbArgs& args) {
                                 {"stored_mean", c.stored[i].mean},
                                 {"stored_max", c.stored[i].max}};
       }
+    }
+    if (c.radiance) {
+      row["radiance"] = {{"mean", c.radianceError.mean},
+                         {"max", c.radianceError.max},
+                         {"stored_mean", c.radianceStored.mean},
+                         {"stored_max", c.radianceStored.max},
+                         {"mean_of_b", c.radianceMeanB}};
     }
     json["levels"].push_back(row);
   }

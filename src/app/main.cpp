@@ -117,6 +117,15 @@ int main(int argc, char** argv) {
                    "gpu (the octree the GPU passes build, read back from the node and brick "
                    "pools) or reference (the CPU reference octree); default gpu")
       ->transform(CLI::CheckedTransformer(sources, CLI::ignore_case));
+  exportVdbCmd
+      ->add_option("--store", exportVdb.store,
+                   "octree, or dense: the dense store's grids per mip level, in the "
+                   "octree's layout and transforms (docs/dense.md)")
+      ->check(CLI::IsMember({"octree", "dense"}))
+      ->capture_default_str();
+  exportVdbCmd->add_option("--octree-out", exportVdb.octreeOutput,
+                           "With --store dense: also write the GPU octree of the same run here "
+                           "(for compare-vdb)");
   exportVdbCmd->add_option("-o,--output", exportVdb.output, "The .vdb file")->capture_default_str();
   exportVdbCmd->add_option("--reference-out", exportVdb.referenceOutput,
                            "With --source gpu: also write the CPU reference octree to this .vdb");
@@ -203,6 +212,15 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--pcf", render.pcfRadius, "PCF radius r: (2r+1)^2 taps")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
+  renderCmd
+      ->add_option("--store", render.store,
+                   "Voxel store the cones sample: octree (sparse voxel octree) or dense "
+                   "(the seed thesis's mipmapped 3D textures, docs/dense.md)")
+      ->check(CLI::IsMember({"octree", "dense"}))
+      ->capture_default_str();
+  renderCmd->add_flag("--dense-plain", render.densePlain,
+                      "Dense store: the seed's plain trilinear lookup (empty cells read their "
+                      "neighbours) instead of empty cells reading 0 as in the octree");
   renderCmd->add_option("-d,--depth", render.depth, "Octree depth D (default: the scene's)")
       ->check(CLI::Range(kMinDepth, kMaxDepth));
   renderCmd->add_option("--cones", render.coneSet, "Diffuse cone set: 7 (normal plus six) or 6 (icosahedron)")
@@ -253,6 +271,13 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   benchConesCmd->add_flag("!--no-default-light", benchCones.defaultLight,
                           "Measure a scene without lights as it is (else a point light is added)");
+  benchConesCmd
+      ->add_option("--store", benchCones.stores,
+                   "Voxel stores to time, in this run (octree, dense); ratios between "
+                   "the first two")
+      ->check(CLI::IsMember({"octree", "dense"}))
+      ->delimiter(',')
+      ->capture_default_str();
   benchConesCmd->add_option("--depths", benchCones.depths, "Octree depths (leaf resolution 2^D)")
       ->check(CLI::Range(kMinDepth, kMaxDepth))
       ->delimiter(',')
@@ -282,6 +307,12 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   demoCmd->add_option("--height", demo.height, "Window height (--bench: 360)")
       ->check(CLI::Range(16, 8192))
+      ->capture_default_str();
+  demoCmd
+      ->add_option("--store", demo.store,
+                   "Voxel store at start: octree or dense (the panel "
+                   "switches it without a restart)")
+      ->check(CLI::IsMember({"octree", "dense"}))
       ->capture_default_str();
   demoCmd->add_option("-d,--depth", demo.depth, "Octree depth D (default: the scene's)")
       ->check(CLI::Range(kMinDepth, kMaxDepth));

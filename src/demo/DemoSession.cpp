@@ -17,12 +17,14 @@ DemoSession::DemoSession(const gl::ShaderLibrary& shaders, DemoScene scene,
     auto s = profiler.scope("upload.geometry");
     geometry_ = std::make_unique<GpuGeometry>(scene_.scene, flatten(scene_.scene));
   }
-  rebuild(controls.depth, profiler);
+  rebuild(controls.depth, controls.store, profiler);
 }
 
-void DemoSession::rebuild(int depth, Profiler& profiler) {
-  gi_.buildDynamic(scene_.scene, depth, profiler);
+void DemoSession::rebuild(int depth, VoxelStore store, Profiler& profiler) {
+  gi_.buildDynamic(scene_.scene, depth, profiler,
+                   store == VoxelStore::DenseGrid ? StoreKind::Dense : StoreKind::Octree);
   depth_ = depth;
+  store_ = store;
   update_ = {};
   ++updates_;
 }
@@ -38,7 +40,9 @@ void DemoSession::render(const DemoControls& controls, const Camera& camera, flo
   } else {
     renderer_->setSettings(settings);
   }
-  if (controls.depth != depth_) rebuild(controls.depth, profiler);
+  if (controls.depth != depth_ || controls.store != store_) {
+    rebuild(controls.depth, controls.store, profiler);
+  }
   if (time != time_) {
     time_ = time;
     offset_ = animationOffset(time, 1.0f, scene_.amplitude, scene_.towards);
@@ -77,6 +81,19 @@ std::string DemoSession::reloadShaders() {
 
 std::vector<MemoryLine> DemoSession::memory() const {
   std::vector<MemoryLine> lines;
+  if (gi_.store() == StoreKind::Dense) {
+    for (const PoolFigure& f : denseMeasuredFigures(gi_.dense())) {
+      lines.push_back({f.name, f.allocatedBytes, f.usedBytes});
+    }
+    const FragmentList& dyn = gi_.dynamicFragments();
+    lines.push_back({"dynamic fragment list", dyn.buffer.size(), dyn.bytes()});
+    lines.push_back({"renderer targets", renderer_->targetBytes(), renderer_->targetBytes()});
+    lines.push_back({"light views", renderer_->lightViewBytes(), renderer_->lightViewBytes()});
+    lines.push_back({"cone targets", gi_.cones().bytes(), gi_.cones().bytes()});
+    lines.push_back({"geometry", geometry_->bytes(), geometry_->bytes()});
+    lines.push_back({"demo views", views_->bytes(), views_->bytes()});
+    return lines;
+  }
   for (const PoolFigure& f : poolFigures(gi_.voxels())) {
     lines.push_back({f.name == "fragment list" ? "static fragment list" : f.name, f.allocatedBytes,
                      f.usedBytes});

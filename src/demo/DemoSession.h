@@ -54,7 +54,7 @@ class DemoSession {
   [[nodiscard]] std::vector<MemoryLine> memory() const;
 
  private:
-  void rebuild(int depth, Profiler& profiler);
+  void rebuild(int depth, VoxelStore store, Profiler& profiler);
   const gl::ShaderLibrary& shaders_;
   DemoScene scene_;
   std::unique_ptr<GpuGeometry> geometry_;
@@ -62,6 +62,7 @@ class DemoSession {
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<DemoViews> views_;
   int depth_ = 0;
+  VoxelStore store_ = VoxelStore::SparseOctree;
   float time_ = 0.0f;
   glm::vec3 offset_{0.0f};
   DynamicUpdateStats update_;

@@ -109,7 +109,7 @@ bool sameLight(const LightControls& a, const LightControls& b) {
 
 ControlChanges compare(const DemoControls& a, const DemoControls& b) {
   ControlChanges c;
-  c.rebuildOctree = a.depth != b.depth;
+  c.rebuildOctree = a.depth != b.depth || a.store != b.store;
   c.light = !sameLight(a.light, b.light);
   const RenderSettings ra = renderSettings(a, 1, 1), rb = renderSettings(b, 1, 1);
   const IndirectSettings ia = indirectSettings(a), ib = indirectSettings(b);

@@ -35,8 +35,8 @@ enum class View {
 inline constexpr int kViewCount = 10;
 const char* viewName(View view);
 
-// Where the cone tracer samples voxels. Only the sparse octree exists yet; the dense grid
-// of the seed thesis is the baseline that joins later (shown disabled in the panel).
+// Where the cone tracer samples voxels: the sparse octree, or the dense grid of the seed
+// thesis (src/dense, docs/dense.md). The panel switches between them without a restart.
 enum class VoxelStore { SparseOctree, DenseGrid };
 
 // Which brick-pool texture the slice view shows.
@@ -105,7 +105,7 @@ void applyLight(const LightControls& controls, Light& light);
 
 // What changed between two sets of controls, i.e. what the demo must redo.
 struct ControlChanges {
-  bool rebuildOctree = false;  // depth
+  bool rebuildOctree = false;  // depth or store
   bool settings = false;       // anything the renderer or cone tracer reads
   bool light = false;          // the light moved or changed colour
 };

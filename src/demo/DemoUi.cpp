@@ -62,9 +62,8 @@ void drawControlsWindow(DemoControls& c, UiStatus& status) {
     int store = int(c.store);
     ImGui::RadioButton("sparse octree", &store, int(VoxelStore::SparseOctree));
     ImGui::SameLine();
-    ImGui::BeginDisabled();
-    ImGui::RadioButton("dense grid (later)", &store, int(VoxelStore::DenseGrid));
-    ImGui::EndDisabled();
+    ImGui::RadioButton("dense grid (seed thesis)", &store, int(VoxelStore::DenseGrid));
+    c.store = VoxelStore(store);
     ImGui::SliderInt("depth (rebuilds)", &c.depth, 4, status.maxDepth);
     static const char* sets[] = {"normal + 6 (7 cones)", "icosahedron (6 cones)"};
     enumCombo("cone set", c.coneSet, sets, 2);

@@ -40,6 +40,7 @@ DemoViews::DemoViews(const gl::ShaderLibrary& shaders)
 }
 
 int DemoViews::brickSlices(const GlobalIllumination& gi) {
+  if (gi.store() == StoreKind::Dense) return gi.dense().resolution();
   return int(gi.voxels().octree.bricks.texels().z);
 }
 
@@ -156,14 +157,39 @@ void DemoViews::show(const DemoControls& c, const Renderer& renderer, const Glob
       blit(renderer.gbuffer().albedo.id(), kAlbedo, c, viewport);
       break;
     case View::Voxels:
+      if (gi.store() == StoreKind::Dense) {  // the octree's views; the dense store has slices
+        blit(renderer.display().id(), kAsIs, c, viewport);
+        break;
+      }
       voxels(c, renderer, gi, profiler);
       blit(voxelImage_.id(), kAsIs, c, viewport);
       break;
     case View::NodeBoxes:
       blit(renderer.display().id(), kAsIs, c, viewport);
-      boxes(c, renderer, gi, viewport, profiler);
+      if (gi.store() != StoreKind::Dense) boxes(c, renderer, gi, viewport, profiler);
       break;
     case View::BrickSlice: {
+      if (gi.store() == StoreKind::Dense) {  // the same textures' dense counterparts, level 0
+        const DenseStore& d = gi.dense();
+        switch (c.brickTexture) {
+          case BrickTexture::Albedo:
+            blit(d.albedo.id(), kSlice, c, viewport);
+            break;
+          case BrickTexture::Normal:
+            blit(d.normal.id(), kSliceRaw, c, viewport);
+            break;
+          case BrickTexture::Emission:
+            blit(d.emission.id(), kSliceHdr, c, viewport);
+            break;
+          case BrickTexture::Opacity:
+            blit(d.radiance[0].id(), kSliceRaw, c, viewport);
+            break;
+          case BrickTexture::RadianceXp:
+            blit(d.radiance[0].id(), kSliceHdr, c, viewport);
+            break;
+        }
+        break;
+      }
       const BrickTextures& t = gi.voxels().octree.bricks.textures;
       switch (c.brickTexture) {
         case BrickTexture::Albedo:

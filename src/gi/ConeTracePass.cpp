@@ -21,7 +21,8 @@ gl::Texture target(const char* label, int w, int h) {
 }  // namespace
 
 ConeTracePass::ConeTracePass(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("cones", {"cone_trace.comp"})) {}
+    : program_(shaders.build("cones", {"cone_trace.comp"})),
+      dense_(shaders.build("cones.dense", {"cone_trace.comp"}, {{"SVO_DENSE_STORE", "1"}})) {}
 
 std::size_t ConeTracePass::bytes() const { return std::size_t(width_) * std::size_t(height_) * 8 * 4; }
 
@@ -30,6 +31,21 @@ IndirectInputs ConeTracePass::run(const GBuffer& g, const Octree& octree,
                                   const IndirectSettings& s, Profiler& profiler,
                                   IndirectStats* stats) {
   auto scope = profiler.scope("cones");
+  prepareTargets(g, s);
+  ConeTracer::bind(program_, octree, radiance, s.cones);
+  return trace(program_, g, lights, s, stats);
+}
+
+IndirectInputs ConeTracePass::run(const GBuffer& g, const DenseStore& dense,
+                                  const std::vector<Light>& lights, const IndirectSettings& s,
+                                  Profiler& profiler, IndirectStats* stats) {
+  auto scope = profiler.scope("cones");
+  prepareTargets(g, s);
+  ConeTracer::bind(dense_, dense, s.cones);
+  return trace(dense_, g, lights, s, stats);
+}
+
+void ConeTracePass::prepareTargets(const GBuffer& g, const IndirectSettings& s) {
   const int scale = std::max(1, s.scale);
   const int w = std::max(1, g.width / scale), h = std::max(1, g.height / scale);
   if (w != width_ || h != height_) {
@@ -40,14 +56,19 @@ IndirectInputs ConeTracePass::run(const GBuffer& g, const Octree& octree,
     width_ = w;
     height_ = h;
   }
-  ConeTracer::bind(program_, octree, radiance, s.cones);
-  glUniform2i(program_.uniform("targetSize"), w, h);
-  glUniform2i(program_.uniform("frameSize"), g.width, g.height);
-  glUniform3f(program_.uniform("cameraPosition"), g.cameraPosition.x, g.cameraPosition.y,
+}
+
+IndirectInputs ConeTracePass::trace(const gl::Program& program, const GBuffer& g,
+                                    const std::vector<Light>& lights, const IndirectSettings& s,
+                                    IndirectStats* stats) {
+  const int w = width_, h = height_;
+  glUniform2i(program.uniform("targetSize"), w, h);
+  glUniform2i(program.uniform("frameSize"), g.width, g.height);
+  glUniform3f(program.uniform("cameraPosition"), g.cameraPosition.x, g.cameraPosition.y,
               g.cameraPosition.z);
-  glUniform1i(program_.uniform("doDiffuse"), s.diffuse ? 1 : 0);
-  glUniform1i(program_.uniform("doGlossy"), s.glossy ? 1 : 0);
-  glUniform1f(program_.uniform("glossyRoughness"), s.glossyRoughness);
+  glUniform1i(program.uniform("doDiffuse"), s.diffuse ? 1 : 0);
+  glUniform1i(program.uniform("doGlossy"), s.glossy ? 1 : 0);
+  glUniform1f(program.uniform("glossyRoughness"), s.glossyRoughness);
   std::vector<glm::vec4> cones;
   if (s.softShadows) {
     for (const Light& l : lights) {
@@ -56,9 +77,10 @@ IndirectInputs ConeTracePass::run(const GBuffer& g, const Octree& octree,
                                                        : glm::vec4(l.position, 0.0f));
     }
   }
-  glUniform1i(program_.uniform("lightCount"), GLint(cones.size()));
-  if (!cones.empty()) glUniform4fv(program_.uniform("lightCone"), GLsizei(cones.size()), &cones[0].x);
-  glUniform1f(program_.uniform("shadowAperture"), s.shadowApertureDegrees * 3.14159265f / 180.0f);
+  glUniform1i(program.uniform("lightCount"), GLint(cones.size()));
+  if (!cones.empty())
+    glUniform4fv(program.uniform("lightCone"), GLsizei(cones.size()), &cones[0].x);
+  glUniform1f(program.uniform("shadowAperture"), s.shadowApertureDegrees * 3.14159265f / 180.0f);
   glBindTextureUnit(0, g.position.id());
   glBindTextureUnit(1, g.normal.id());
   glBindTextureUnit(2, g.albedo.id());

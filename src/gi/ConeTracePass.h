@@ -1,7 +1,8 @@
 // The deferred renderer's cone-tracing stage (shaders/cone_trace.comp): indirect diffuse light,
 // glossy reflections, ambient occlusion and, optionally, cone soft shadows, traced through
 // the octree from the G-buffer into textures that Renderer::setIndirect hands to the
-// composite (and the visibility to the direct-light pass).
+// composite (and the visibility to the direct-light pass). The same pass runs over the dense
+// store (docs/dense.md) with its program compiled with SVO_DENSE_STORE.
 #pragma once
 
 #include <cstdint>
@@ -43,12 +44,22 @@ class ConeTracePass {
   IndirectInputs run(const GBuffer& gbuffer, const Octree& octree, const RadiancePool& radiance,
                      const std::vector<Light>& lights, const IndirectSettings& settings,
                      Profiler& profiler, IndirectStats* stats = nullptr);
+  // The same through the dense store.
+  IndirectInputs run(const GBuffer& gbuffer, const DenseStore& dense,
+                     const std::vector<Light>& lights, const IndirectSettings& settings,
+                     Profiler& profiler, IndirectStats* stats = nullptr);
 
   [[nodiscard]] const gl::Texture& visibility() const { return visibility_; }
   [[nodiscard]] std::size_t bytes() const;
 
  private:
+  void prepareTargets(const GBuffer& gbuffer, const IndirectSettings& settings);
+  // The pass itself, once `program` is bound to a store.
+  IndirectInputs trace(const gl::Program& program, const GBuffer& gbuffer,
+                       const std::vector<Light>& lights, const IndirectSettings& settings,
+                       IndirectStats* stats);
   gl::Program program_;
+  gl::Program dense_;
   gl::Texture diffuse_, glossy_, ao_, visibility_;
   int width_ = 0, height_ = 0;
 };

@@ -69,36 +69,61 @@ ConeSet parseConeSet(const std::string& name) {
 }
 
 ConeTracer::ConeTracer(const gl::ShaderLibrary& shaders)
-    : probe_(shaders.build("cone.probe", {"cone_probe.comp"})) {}
+    : probe_(shaders.build("cone.probe", {"cone_probe.comp"})),
+      probeDense_(
+          shaders.build("cone.probe.dense", {"cone_probe.comp"}, {{"SVO_DENSE_STORE", "1"}})) {}
 
 void ConeTracer::bind(const gl::Program& p, const Octree& octree, const RadiancePool& radiance,
                       const ConeSettings& s) {
-  p.use();
-  const std::vector<Cone> cones = diffuseCones(s.set);
-  std::vector<glm::vec4> packed;
-  for (const Cone& c : cones) packed.emplace_back(c.direction, c.weight);
-  glUniform1ui(p.uniform("coneDepth"), GLuint(octree.depth()));
+  bindCones(p, octree.grid, s);
   const glm::vec3 texels(radiance.texels());
   glUniform3f(p.uniform("conePoolTexels"), texels.x, texels.y, texels.z);
-  glUniform1f(p.uniform("coneStepFactor"), s.stepFactor);
-  glUniform1i(p.uniform("coneSkipEmpty"), s.skipEmpty ? 1 : 0);
-  glUniform1f(p.uniform("coneAoFalloff"), s.aoFalloff);
-  glUniform3f(p.uniform("coneGridOrigin"), octree.grid.origin.x, octree.grid.origin.y,
-              octree.grid.origin.z);
-  glUniform1f(p.uniform("coneGridScale"), 1.0f / octree.grid.extent);
-  glUniform1i(p.uniform("coneCount"), GLint(packed.size()));
-  glUniform4fv(p.uniform("coneSet"), GLsizei(packed.size()), &packed[0].x);
-  glUniform1f(p.uniform("coneAperture"), s.apertureDegrees * kPi / 180.0f);
-  glUniform1f(p.uniform("coneOffset"), s.offsetVoxels);
-  glUniform1f(p.uniform("coneMaxDistance"), s.maxDistance);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
   radiance.bindSamplers(8);
   glBindTextureUnit(14, octree.bricks.textures.opacity.id());
 }
 
+void ConeTracer::bind(const gl::Program& p, const DenseStore& dense, const ConeSettings& s) {
+  bindCones(p, dense.grid, s);
+  glUniform1i(p.uniform("conePlainDense"), s.densePlain ? 1 : 0);
+  for (GLuint d = 0; d < 6; ++d) glBindTextureUnit(8 + d, dense.radiance[d].id());
+  glBindTextureUnit(15, dense.occupancy.id());
+}
+
+void ConeTracer::bindCones(const gl::Program& p, const Grid& grid, const ConeSettings& s) {
+  p.use();
+  const std::vector<Cone> cones = diffuseCones(s.set);
+  std::vector<glm::vec4> packed;
+  for (const Cone& c : cones) packed.emplace_back(c.direction, c.weight);
+  glUniform1ui(p.uniform("coneDepth"), GLuint(grid.depth));
+  glUniform1f(p.uniform("coneStepFactor"), s.stepFactor);
+  glUniform1i(p.uniform("coneSkipEmpty"), s.skipEmpty ? 1 : 0);
+  glUniform1f(p.uniform("coneAoFalloff"), s.aoFalloff);
+  glUniform3f(p.uniform("coneGridOrigin"), grid.origin.x, grid.origin.y, grid.origin.z);
+  glUniform1f(p.uniform("coneGridScale"), 1.0f / grid.extent);
+  glUniform1i(p.uniform("coneCount"), GLint(packed.size()));
+  glUniform4fv(p.uniform("coneSet"), GLsizei(packed.size()), &packed[0].x);
+  glUniform1f(p.uniform("coneAperture"), s.apertureDegrees * kPi / 180.0f);
+  glUniform1f(p.uniform("coneOffset"), s.offsetVoxels);
+  glUniform1f(p.uniform("coneMaxDistance"), s.maxDistance);
+}
+
 std::vector<ConeProbeResult> ConeTracer::probe(const Octree& octree, const RadiancePool& radiance,
                                                const ConeSettings& settings,
                                                const std::vector<ConeProbe>& probes) const {
+  bind(probe_, octree, radiance, settings);
+  return runProbe(probe_, probes);
+}
+
+std::vector<ConeProbeResult> ConeTracer::probe(const DenseStore& dense,
+                                               const ConeSettings& settings,
+                                               const std::vector<ConeProbe>& probes) const {
+  bind(probeDense_, dense, settings);
+  return runProbe(probeDense_, probes);
+}
+
+std::vector<ConeProbeResult> ConeTracer::runProbe(const gl::Program& program,
+                                                  const std::vector<ConeProbe>& probes) const {
   std::vector<ConeProbeResult> out(probes.size());
   if (probes.empty()) return out;
   std::vector<ProbeGpu> in;
@@ -108,8 +133,7 @@ std::vector<ConeProbeResult> ConeTracer::probe(const Octree& octree, const Radia
   }
   gl::Buffer probeBuffer("cone.probes", in.size() * sizeof(ProbeGpu), in.data());
   gl::Buffer resultBuffer("cone.probe.results", in.size() * sizeof(ProbeResultGpu));
-  bind(probe_, octree, radiance, settings);
-  glUniform1ui(probe_.uniform("probeCount"), GLuint(in.size()));
+  glUniform1ui(program.uniform("probeCount"), GLuint(in.size()));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, probeBuffer.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, resultBuffer.id());
   gl::dispatchThreads(in.size());

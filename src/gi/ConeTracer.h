@@ -1,6 +1,8 @@
 // Voxel cone tracing through the octree (shaders/lib/cone_trace.glsl, cone_gather.glsl):
 // the settings every pass that traces cones shares, the diffuse cone sets with their
-// weights, and a probe pass that traces at listed points (tests, measurements).
+// weights, and a probe pass that traces at listed points (tests, measurements). The same
+// tracer runs over the dense store (src/dense, docs/dense.md): its programs are compiled with
+// SVO_DENSE_STORE, which swaps the sample lookup and nothing else.
 #pragma once
 
 #include <cstdint>
@@ -9,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "dense/DenseStore.h"
 #include "gi/RadiancePool.h"
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
@@ -29,6 +32,10 @@ struct ConeSettings {
   float aoFalloff = 2.0f;         // occlusion weight 1 / (1 + falloff * d), d in grid units
   float offsetVoxels = 1.75f;     // cone origin offset along the normal, in leaf voxels (> sqrt 3)
   float maxDistance = 1.0f;       // in grid units (the cube's side is 1)
+  // Dense store only: the seed thesis's plain textureLod, whose trilinear filter reads
+  // neighbouring texels into empty cells, instead of empty cells reading 0 as the octree's
+  // empty nodes do (docs/dense.md).
+  bool densePlain = false;
 };
 
 struct Cone {
@@ -73,13 +80,24 @@ class ConeTracer {
   // binds the node pool (binding 1), the radiance (units 8..13) and the opacity (unit 14).
   static void bind(const gl::Program& program, const Octree& octree, const RadiancePool& radiance,
                    const ConeSettings& settings);
+  // The same for a program compiled with SVO_DENSE_STORE: the dense store's radiance
+  // textures (units 8..13) and occupancy pyramid (unit 15).
+  static void bind(const gl::Program& program, const DenseStore& dense,
+                   const ConeSettings& settings);
 
   std::vector<ConeProbeResult> probe(const Octree& octree, const RadiancePool& radiance,
                                      const ConeSettings& settings,
                                      const std::vector<ConeProbe>& probes) const;
+  std::vector<ConeProbeResult> probe(const DenseStore& dense, const ConeSettings& settings,
+                                     const std::vector<ConeProbe>& probes) const;
 
  private:
+  // The uniforms every store shares: cone set, step, skipping, grid.
+  static void bindCones(const gl::Program& program, const Grid& grid, const ConeSettings& settings);
+  std::vector<ConeProbeResult> runProbe(const gl::Program& program,
+                                        const std::vector<ConeProbe>& probes) const;
   gl::Program probe_;
+  gl::Program probeDense_;
 };
 
 }  // namespace svo

@@ -16,18 +16,72 @@ GlobalIllumination::GlobalIllumination(const gl::ShaderLibrary& shaders)
 
 GlobalIllumination::~GlobalIllumination() = default;
 
+void GlobalIllumination::makeDensePasses() {
+  if (!voxelize_) voxelize_ = std::make_unique<VoxelizePass>(*shaders_);
+  if (!denseBuilder_) denseBuilder_ = std::make_unique<DenseBuilder>(*shaders_);
+  if (!denseRadiance_) denseRadiance_ = std::make_unique<DenseRadiance>(*shaders_);
+}
+
 void GlobalIllumination::build(const Scene& scene, const GpuGeometry& geometry, int depth,
-                               Profiler& profiler) {
-  auto scope = profiler.scope("octree");
+                               Profiler& profiler, StoreKind store) {
   dynamic_.reset();
+  denseDynamic_.reset();
   dynamicList_ = FragmentList{};
+  if (store == StoreKind::Dense) {
+    buildDense(scene, &geometry, depth, profiler, false);
+    return;
+  }
+  auto scope = profiler.scope("octree");
+  dense_ = DenseStore{};
+  store_ = StoreKind::Octree;
   voxels_ = pipeline_.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
   RadianceBuilder::prepare(voxels_.octree, radiance_);
 }
 
-void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& profiler) {
+void GlobalIllumination::buildDense(const Scene& scene, const GpuGeometry* geometry, int depth,
+                                    Profiler& profiler, bool dynamic) {
+  auto scope = profiler.scope("dense");
+  makeDensePasses();
+  voxels_ = SparseVoxels{};
+  radiance_ = RadiancePool{};
+  dense_ = DenseStore{};
+  store_ = StoreKind::Dense;
+  const Grid grid = makeGrid(scene, depth);
+  FragmentList fragments;
+  DenseBuildOptions options;
+  if (!dynamic) {
+    fragments = voxelize_->run(*geometry, grid, VoxelMode::Conservative, profiler);
+  } else {
+    const TriangleSoup staticSoup = flatten(scene, MeshFilter::Static);
+    if (staticSoup.size() > 0) {
+      const GpuGeometry staticGeometry(scene, staticSoup);
+      fragments = voxelize_->run(staticGeometry, grid, VoxelMode::Conservative, profiler);
+    } else {
+      fragments.grid = grid;
+    }
+    options.dynamic = true;
+    options.extraSlots = 4096;  // grows on the first update that needs more
+  }
+  dense_ = denseBuilder_->build(grid, {&fragments}, profiler, options);
+  if (dynamic) {
+    denseDynamic_ = std::make_unique<DenseDynamic>(*denseBuilder_);
+    denseDynamic_->setStatic(dense_);
+  }
+}
+
+void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& profiler,
+                                      StoreKind store) {
+  if (store == StoreKind::Dense) {
+    dynamic_.reset();
+    buildDense(scene, nullptr, depth, profiler, true);
+    updateDynamic(scene, profiler);
+    return;
+  }
   {
     auto scope = profiler.scope("octree");
+    denseDynamic_.reset();
+    dense_ = DenseStore{};
+    store_ = StoreKind::Octree;
     if (!voxelize_) voxelize_ = std::make_unique<VoxelizePass>(*shaders_);
     if (!builder_) builder_ = std::make_unique<OctreeBuilder>(*shaders_);
     dynamic_.reset();
@@ -49,8 +103,8 @@ void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& p
 }
 
 DynamicUpdateStats GlobalIllumination::updateDynamic(const Scene& scene, Profiler& profiler) {
-  if (!dynamic_) throw std::logic_error("GlobalIllumination::updateDynamic before buildDynamic");
-  const Grid& grid = voxels_.octree.grid;
+  if (!dynamic()) throw std::logic_error("GlobalIllumination::updateDynamic before buildDynamic");
+  const Grid& grid = store_ == StoreKind::Dense ? dense_.grid : voxels_.octree.grid;
   const TriangleSoup soup = flatten(scene, MeshFilter::Dynamic);
   if (soup.size() > 0) {
     const GpuGeometry geometry(scene, soup);
@@ -58,6 +112,14 @@ DynamicUpdateStats GlobalIllumination::updateDynamic(const Scene& scene, Profile
   } else {
     dynamicList_ = FragmentList{};
     dynamicList_.grid = grid;
+  }
+  if (store_ == StoreKind::Dense) {
+    denseUpdate_ = denseDynamic_->update(dense_, dynamicList_, profiler);
+    DynamicUpdateStats stats;
+    stats.fragments = dynamicList_.count;
+    stats.grew = denseUpdate_.grew;
+    stats.values = true;
+    return stats;
   }
   const DynamicUpdateStats stats = dynamic_->update(voxels_.octree, dynamicList_, profiler);
   RadianceBuilder::prepare(voxels_.octree, radiance_);
@@ -76,18 +138,32 @@ Bounds GlobalIllumination::dynamicFragmentBounds() const {
   return b;
 }
 
+IndirectInputs GlobalIllumination::traceCones(const Renderer& renderer, const Scene& scene,
+                                              const IndirectSettings& settings,
+                                              Profiler& profiler) {
+  if (store_ == StoreKind::Dense) {
+    return cones_.run(renderer.gbuffer(), dense_, scene.lights, settings, profiler, &stats_);
+  }
+  return cones_.run(renderer.gbuffer(), voxels_.octree, radiance_, scene.lights, settings, profiler,
+                    &stats_);
+}
+
 void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const GpuGeometry& geometry,
                                const Camera& camera, const IndirectSettings& settings,
                                Profiler& profiler) {
   renderer.renderShadows(geometry, scene.lights, scene.worldBounds(), profiler);
-  injection_.run(voxels_.octree, radiance_, renderer.lightViews(), renderer.settings().shadows,
-                 profiler);
-  radianceBuilder_.run(voxels_.octree, radiance_, profiler);
+  if (store_ == StoreKind::Dense) {
+    denseRadiance_->inject(dense_, renderer.lightViews(), renderer.settings().shadows, profiler);
+    denseRadiance_->run(dense_, profiler);
+  } else {
+    injection_.run(voxels_.octree, radiance_, renderer.lightViews(), renderer.settings().shadows,
+                   profiler);
+    radianceBuilder_.run(voxels_.octree, radiance_, profiler);
+  }
   renderer.renderGBuffer(geometry, camera, profiler);
   glFinish();
   const auto t0 = std::chrono::steady_clock::now();
-  const IndirectInputs in = cones_.run(renderer.gbuffer(), voxels_.octree, radiance_, scene.lights,
-                                       settings, profiler, &stats_);
+  const IndirectInputs in = traceCones(renderer, scene, settings, profiler);
   coneMs_ =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   renderer.setConeVisibility(settings.softShadows ? cones_.visibility().id() : 0);
@@ -100,8 +176,7 @@ double GlobalIllumination::traceOnly(const Renderer& renderer, const Scene& scen
                                      const IndirectSettings& settings, Profiler& profiler) {
   glFinish();
   const auto t0 = std::chrono::steady_clock::now();
-  (void)cones_.run(renderer.gbuffer(), voxels_.octree, radiance_, scene.lights, settings, profiler,
-                   &stats_);
+  (void)traceCones(renderer, scene, settings, profiler);
   glFinish();
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -111,9 +186,12 @@ void GlobalIllumination::reloadShaders(const gl::ShaderLibrary& shaders) {
   RadianceBuilder radianceBuilder(shaders);
   LightInjection injection(shaders);
   ConeTracePass cones(shaders);
+  std::unique_ptr<DenseRadiance> denseRadiance =
+      denseRadiance_ ? std::make_unique<DenseRadiance>(shaders) : nullptr;
   radianceBuilder_ = std::move(radianceBuilder);
   injection_ = std::move(injection);
   cones_ = std::move(cones);
+  if (denseRadiance) denseRadiance_ = std::move(denseRadiance);
   shaders_ = &shaders;
 }
 

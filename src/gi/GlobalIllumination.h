@@ -4,13 +4,20 @@
 // octree of the static geometry is built once, by build(); with buildDynamic() the scene's
 // dynamic meshes (Mesh::dynamic) are kept apart and re-inserted every frame by
 // updateDynamic() through DynamicOctree (node pool, neighbours, bricks and values of what
-// they touch).
+// they touch). With StoreKind::Dense the same frame runs over the dense store of the seed
+// thesis instead (src/dense, docs/dense.md): the same fragments, light views, cone pass and
+// pass names; dynamic meshes are re-voxelized into it and its mips rebuilt (DenseDynamic).
 #pragma once
 
 #include <memory>
 #include <string>
 
+#include "dense/DenseBuilder.h"
+#include "dense/DenseDynamic.h"
+#include "dense/DenseRadiance.h"
+#include "dense/DenseStore.h"
 #include "gi/ConeTracePass.h"
+#include "gi/StoreKind.h"
 #include "gi/LightInjection.h"
 #include "gi/RadiancePool.h"
 #include "gl/ShaderLoader.h"
@@ -32,20 +39,26 @@ class GlobalIllumination {
   GlobalIllumination(const GlobalIllumination&) = delete;
   GlobalIllumination& operator=(const GlobalIllumination&) = delete;
 
-  // Voxelizes `geometry` and builds the octree at `depth`, and sizes the radiance pool.
-  void build(const Scene& scene, const GpuGeometry& geometry, int depth, Profiler& profiler);
+  // Voxelizes `geometry` and builds the octree at `depth`, and sizes the radiance pool (pass
+  // "octree"); or, with StoreKind::Dense, fills the dense store at 2^depth per axis (pass
+  // "dense"). The other store is released.
+  void build(const Scene& scene, const GpuGeometry& geometry, int depth, Profiler& profiler,
+             StoreKind store = StoreKind::Octree);
 
   // Like build(), but only the scene's static meshes make the static octree (built with its
   // values and the buffers a dynamic update needs), and the dynamic meshes are inserted
   // where they are now (updateDynamic). The grid is fitted to the whole scene as it is now
   // and stays fixed: dynamic content that moves out of it is clipped.
-  void buildDynamic(const Scene& scene, int depth, Profiler& profiler);
+  void buildDynamic(const Scene& scene, int depth, Profiler& profiler,
+                    StoreKind store = StoreKind::Octree);
 
   // Re-voxelizes the scene's dynamic meshes where they are now and replaces the previous
   // dynamic content of the octree; resizes the radiance pool when the brick pool grew.
   // Needs buildDynamic() first (throws std::logic_error otherwise).
+  // With the dense store the returned stats hold the fragment count only; denseUpdate() the rest.
   DynamicUpdateStats updateDynamic(const Scene& scene, Profiler& profiler);
-  [[nodiscard]] bool dynamic() const { return dynamic_ != nullptr; }
+  [[nodiscard]] bool dynamic() const { return dynamic_ != nullptr || denseDynamic_ != nullptr; }
+  [[nodiscard]] const DenseUpdateStats& denseUpdate() const { return denseUpdate_; }
   // The dynamic fragments of the last update (count 0 before any or without dynamic meshes).
   [[nodiscard]] const FragmentList& dynamicFragments() const { return dynamicList_; }
   // World-space bounds of the voxels of dynamicFragments() (empty when there are none);
@@ -66,13 +79,21 @@ class GlobalIllumination {
   // The octree build passes are compiled again by the next build.
   void reloadShaders(const gl::ShaderLibrary& shaders);
 
+  [[nodiscard]] StoreKind store() const { return store_; }
+  // The octree (empty while the dense store is built) and the dense store (empty otherwise).
   [[nodiscard]] const SparseVoxels& voxels() const { return voxels_; }
+  [[nodiscard]] const DenseStore& dense() const { return dense_; }
   [[nodiscard]] const RadiancePool& radiance() const { return radiance_; }
   [[nodiscard]] const ConeTracePass& cones() const { return cones_; }
   [[nodiscard]] const IndirectStats& coneStats() const { return stats_; }
   [[nodiscard]] double coneMilliseconds() const { return coneMs_; }  // wall time, last frame
 
  private:
+  void buildDense(const Scene& scene, const GpuGeometry* geometry, int depth, Profiler& profiler,
+                  bool dynamic);
+  void makeDensePasses();
+  IndirectInputs traceCones(const Renderer& renderer, const Scene& scene,
+                            const IndirectSettings& settings, Profiler& profiler);
   const gl::ShaderLibrary* shaders_;
   OctreePipeline pipeline_;
   RadianceBuilder radianceBuilder_;
@@ -87,6 +108,13 @@ class GlobalIllumination {
   std::unique_ptr<OctreeBuilder> builder_;
   std::unique_ptr<DynamicOctree> dynamic_;
   FragmentList dynamicList_;
+  // The dense store (StoreKind::Dense): passes made on first use.
+  StoreKind store_ = StoreKind::Octree;
+  std::unique_ptr<DenseBuilder> denseBuilder_;
+  std::unique_ptr<DenseRadiance> denseRadiance_;
+  std::unique_ptr<DenseDynamic> denseDynamic_;
+  DenseStore dense_;
+  DenseUpdateStats denseUpdate_;
 };
 
 }  // namespace svo

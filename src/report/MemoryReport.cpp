@@ -85,6 +85,12 @@ std::uint64_t MemoryRow::totalAllocated() const {
   return sum;
 }
 
+std::uint64_t MemoryRow::denseMeasuredBytes() const {
+  std::uint64_t sum = 0;
+  for (const PoolFigure& pool : densePools) sum += pool.allocatedBytes;
+  return sum;
+}
+
 std::uint64_t MemoryRow::totalUsed() const {
   std::uint64_t sum = 0;
   for (const PoolFigure& pool : pools) sum += pool.usedBytes;
@@ -120,7 +126,8 @@ std::string memoryTable(const std::vector<MemoryRow>& rows, std::uint64_t alloca
     header.push_back(name + " alloc");
     header.push_back(name + " used");
   }
-  for (const char* h : {"total alloc", "total used", "dense (a)", "dense (b)", "(a)/alloc"}) {
+  for (const char* h : {"total alloc", "total used", "dense (a)", "dense (b)", "(a)/alloc",
+                        "dense store", "formula"}) {
     header.emplace_back(h);
   }
 
@@ -141,7 +148,12 @@ std::string memoryTable(const std::vector<MemoryRow>& rows, std::uint64_t alloca
     line.push_back(mib(dense.singleMipmappedBytes) + (dense.singleComputedOnly ? "*" : " "));
     const double r = denseToSparse(row, dense.seedLayoutBytes);
     line.push_back(r < 0.0 ? "-" : ratio(r));
-    anyComputed = anyComputed || dense.seedComputedOnly || dense.singleComputedOnly;
+    line.push_back(row.denseMeasured ? mib(row.denseMeasuredBytes()) : "-");
+    line.push_back(row.denseFormulaBytes == 0
+                       ? "-"
+                       : mib(row.denseFormulaBytes) + (row.denseMeasured ? " " : "*"));
+    anyComputed = anyComputed || dense.seedComputedOnly || dense.singleComputedOnly ||
+                  (row.denseFormulaBytes > 0 && !row.denseMeasured);
     cells.push_back(std::move(line));
   }
 
@@ -177,11 +189,19 @@ std::string memoryTable(const std::vector<MemoryRow>& rows, std::uint64_t alloca
   out +=
       "per texture: sum_{k=0}^{depth} 4*(R>>k)^3 bytes ~ 8/7 * 4 * R^3; "
       "(a)/alloc = dense (a) / sparse total allocated\n";
+  out +=
+      "dense store: the seed-layout store as built (docs/dense.md: six RGBA16F radiance mip "
+      "chains, occupancy pyramid, voxel maps, slots), measured from its GL objects; formula: "
+      "its formulas for the same slots (they must agree)\n";
   for (const MemoryRow& row : rows) {
     if (!row.measured || !row.note.empty()) {
       out += "note: " + row.scene + " depth " + std::to_string(row.depth) + ": " +
              (row.measured ? "" : "sparse figures not measured") +
              (!row.measured && !row.note.empty() ? ": " : "") + row.note + "\n";
+    }
+    if (!row.denseNote.empty()) {
+      out += "note: " + row.scene + " depth " + std::to_string(row.depth) +
+             ": dense store: " + row.denseNote + "\n";
     }
   }
   return out;
@@ -221,6 +241,19 @@ std::string memoryJson(const std::vector<MemoryRow>& rows, std::uint64_t allocat
     const double r = denseToSparse(row, dense.seedLayoutBytes);
     j["ratio_dense_seed_to_sparse_allocated"] =
         r < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(r);
+    nlohmann::json densePools = nlohmann::json::array();
+    for (const PoolFigure& pool : row.densePools) {
+      densePools.push_back({{"name", pool.name},
+                            {"allocated_bytes", pool.allocatedBytes},
+                            {"used_bytes", pool.usedBytes}});
+    }
+    j["dense_store"] = {
+        {"measured", row.denseMeasured},
+        {"pools", std::move(densePools)},
+        {"measured_bytes", row.denseMeasuredBytes()},
+        {"formula_bytes", row.denseFormulaBytes},
+        {"agree", row.denseMeasured && row.denseMeasuredBytes() == row.denseFormulaBytes},
+        {"note", row.denseNote}};
     out.push_back(std::move(j));
   }
   doc["rows"] = std::move(out);
@@ -236,7 +269,8 @@ void writeMemoryChart(const std::filesystem::path& png, const std::vector<Memory
   chart.series = {{"sparse allocated", {46, 110, 190}},
                   {"sparse used", {60, 160, 80}},
                   {"dense (a) 6 dir. + mips", {220, 120, 30}},
-                  {"dense (b) 1 tex + mips", {150, 70, 160}}};
+                  {"dense (b) 1 tex + mips", {150, 70, 160}},
+                  {"dense store", {200, 40, 60}}};
   for (const MemoryRow& row : rows) {
     const DenseFigures dense = denseGridBytes(row.depth, allocatableBytes);
     ChartGroup group;
@@ -244,10 +278,13 @@ void writeMemoryChart(const std::filesystem::path& png, const std::vector<Memory
                   (row.measured ? "" : "\n(not built)");
     const double allocated = row.measured ? double(row.totalAllocated()) / kMiB : 0.0;
     const double used = row.measured ? double(row.totalUsed()) / kMiB : 0.0;
-    group.bars = {{allocated, false},
-                  {used, false},
-                  {double(dense.seedLayoutBytes) / kMiB, dense.seedComputedOnly},
-                  {double(dense.singleMipmappedBytes) / kMiB, dense.singleComputedOnly}};
+    group.bars = {
+        {allocated, false},
+        {used, false},
+        {double(dense.seedLayoutBytes) / kMiB, dense.seedComputedOnly},
+        {double(dense.singleMipmappedBytes) / kMiB, dense.singleComputedOnly},
+        {double(row.denseMeasured ? row.denseMeasuredBytes() : row.denseFormulaBytes) / kMiB,
+         !row.denseMeasured}};
     chart.groups.push_back(std::move(group));
   }
   writeBarChart(png, chart);

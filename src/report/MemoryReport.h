@@ -22,7 +22,15 @@ struct MemoryRow {
   std::vector<PoolFigure> pools;
   bool measured = true;  // false: the sparse figures could not be built; dense figures only
   std::string note;      // e.g. why the row is not measured
+  // The dense store as built (src/dense, docs/dense.md): its textures and buffers measured
+  // from the GL objects (densePools, when denseMeasured) and the formulas' total for the same
+  // slot counts (denseFormulaBytes, also when it was not built: then for the fragment count).
+  std::vector<PoolFigure> densePools;
+  bool denseMeasured = false;
+  std::uint64_t denseFormulaBytes = 0;
+  std::string denseNote;  // why it was not built
 
+  [[nodiscard]] std::uint64_t denseMeasuredBytes() const;
   [[nodiscard]] std::uint64_t totalAllocated() const;
   [[nodiscard]] std::uint64_t totalUsed() const;
 };

@@ -17,7 +17,9 @@ VdbComparison compareLevel(const VdbLevel& a, const VdbLevel& b) {
   VdbComparison c;
   c.level = a.level;
   c.attributes = a.hasAttributes && b.hasAttributes;
+  c.radiance = a.hasRadiance && b.hasRadiance;
   std::array<double, 4> sum{}, storedSum{};
+  double radianceSum = 0.0, radianceStoredSum = 0.0, radianceB = 0.0;
   for (const auto& [key, va] : a.voxels) {
     const auto it = b.voxels.find(key);
     if (it == b.voxels.end()) {
@@ -35,6 +37,15 @@ VdbComparison compareLevel(const VdbLevel& a, const VdbLevel& b) {
         maxDiff(va.albedo * wa, vb.albedo * wb), err[1],
         maxDiff((va.normal * 0.5f + 0.5f) * wa, (vb.normal * 0.5f + 0.5f) * wb),
         maxDiff(va.emission * wa, vb.emission * wb)};
+    if (c.radiance) {
+      const double e = maxDiff(va.radiance, vb.radiance);
+      const double es = maxDiff(va.radiance * wa, vb.radiance * wb);
+      radianceSum += e;
+      radianceStoredSum += es;
+      radianceB += double(std::max(vb.radiance.x, std::max(vb.radiance.y, vb.radiance.z)));
+      c.radianceError.max = std::max(c.radianceError.max, e);
+      c.radianceStored.max = std::max(c.radianceStored.max, es);
+    }
     for (std::size_t i = 0; i < 4; ++i) {
       sum[i] += err[i];
       c.channels[i].max = std::max(c.channels[i].max, err[i]);
@@ -50,6 +61,9 @@ VdbComparison compareLevel(const VdbLevel& a, const VdbLevel& b) {
       c.channels[i].mean = sum[i] / double(c.both);
       c.stored[i].mean = storedSum[i] / double(c.both);
     }
+    c.radianceError.mean = radianceSum / double(c.both);
+    c.radianceStored.mean = radianceStoredSum / double(c.both);
+    c.radianceMeanB = radianceB / double(c.both);
   }
   return c;
 }

@@ -1,5 +1,6 @@
 // OpenVDB export and compare of an octree (issue 4): the CPU reference or, through
-// src/vdb/GpuOctreeExport.h, the GPU build. One set of grids per
+// src/vdb/GpuOctreeExport.h, the GPU build, or the dense store per mip level
+// (src/vdb/DenseVdbExport.h). One set of grids per
 // octree level: occupancy_L{l} (bool), and with bricks albedo_L{l}, opacity_L{l}, normal_L{l},
 // emission_L{l}. Index (i, j, k) of level l is voxel (i, j, k) of that level; the transform
 // puts index centres at world cell centres. See docs/vdb.md. No OpenVDB type appears here, so
@@ -117,6 +118,11 @@ struct VdbComparison {
   // (normal * 0.5 + 0.5) * a, emission * a, a; what the brick pool stores, so that one unit of
   // its RGBA8 rounding is 1/255 here however small a is (the exported values divide it by a).
   std::array<ChannelError, 4> stored{};
+  // Radiance (W/(m^2 sr)), where both files have it (the GPU octree's and the dense store's
+  // exports): as exported and premultiplied, and the mean radiance of B for scale.
+  bool radiance = false;
+  ChannelError radianceError, radianceStored;
+  double radianceMeanB = 0.0;
 };
 
 inline constexpr std::array<const char*, 4> kVdbChannels{"albedo", "opacity", "normal", "emission"};

@@ -1,0 +1,25 @@
+// Dense store, fill step 4: one thread per slot turns its accumulator into the voxel's mean
+// (lib/brick_leaf.glsl, rounded as the octree's leaf write rounds) and writes it to level 0
+// of the albedo, normal and emission textures, and bit 0 of the occupancy's level 0.
+#include "shared/dispatch.h"
+#include "lib/dense_slots.glsl"
+#include "lib/brick_leaf.glsl"
+
+layout(local_size_x = 64) in;
+
+layout(rgba8, binding = 1) writeonly restrict uniform image3D albedoOut;
+layout(rgba8, binding = 2) writeonly restrict uniform image3D normalOut;
+layout(rgba16f, binding = 3) writeonly restrict uniform image3D emissionOut;
+layout(r8ui, binding = 4) writeonly restrict uniform uimage3D occupancyOut;
+
+void main() {
+  uint s = svoThreadIndex();
+  if (s >= min(voxelCount, slotCapacity)) return;
+  uvec3 p = svoUnpackPosition(voxels[s]);
+  if (!insideGrid(p)) return;
+  LeafValue v = leafMeanAt(s * SVO_ACCUMULATOR_WORDS);
+  imageStore(albedoOut, ivec3(p), svoQuantizeUnorm8(v.albedo));
+  imageStore(normalOut, ivec3(p), svoQuantizeUnorm8(v.normal));
+  imageStore(emissionOut, ivec3(p), v.emission);
+  imageStore(occupancyOut, ivec3(p), uvec4(SVO_DENSE_OCCUPIED));
+}

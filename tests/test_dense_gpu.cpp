@@ -1,0 +1,221 @@
+// The dense store (src/dense) against CPU computations: its voxels are the octree's leaves
+// (the same fragments and sums), its mip levels the CPU pre-integration of the GPU's own level
+// below, its occupancy pyramid the CPU's; its measured allocations equal the formulas; bad
+// input is refused by name or ignored without a write outside the grid.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdio>
+
+#include <glm/gtc/packing.hpp>
+
+#include "ConeTestUtil.h"
+#include "DenseTestUtil.h"
+#include "OctreeTestUtil.h"
+#include "dense/DenseReadback.h"
+#include "octree/BrickReadback.h"
+#include "octree/NodePool.h"
+#include "scene/SceneLoader.h"
+#include "shared/brick.h"
+#include "shared/dense.h"
+
+using namespace svo;
+
+namespace {
+
+Scene cornell(int depth) {
+  Scene s = loadDefaultScene();
+  s.voxels.depth = depth;
+  return s;
+}
+
+// One half-float step of v (10 mantissa bits), at least the smallest normal's.
+float halfStep(float v) {
+  return std::max(std::abs(v), 6.1e-5f) / 1024.0f;
+}
+
+}  // namespace
+
+TEST_CASE("the dense store's voxels are the octree's leaves", "[gl][dense]") {
+  const int depth = 5;
+  test::Built b = test::buildOnGpu(cornell(depth), depth);
+  test::buildBricksOnGpu(b);
+  Profiler profiler(false);
+  const DenseStore d = test::denseBuilder().build(b.list.grid, {&b.list}, profiler);
+  const int n = 1 << depth;
+  const DenseLevel albedo = readDenseLevel(d.albedo, n, 0), normal = readDenseLevel(d.normal, n, 0),
+                   emission = readDenseLevel(d.emission, n, 0);
+  const std::vector<std::uint32_t> index = readDenseIntegers(d.index, n, 0);
+  const glm::uvec3 size = b.octree.bricks.texels();
+  const BrickTextureImage pool[3] = {BrickTextureImage(b.octree.bricks.textures.albedo, size),
+                                     BrickTextureImage(b.octree.bricks.textures.normal, size),
+                                     BrickTextureImage(b.octree.bricks.textures.emission, size)};
+  std::size_t leaves = 0, differing = 0;
+  for (const IndexedNode& node : enumerateNodePoolIndexed(b.octree.downloadNodes(), depth)) {
+    if ((node.node.flags & SVO_NODE_LEAF) == 0) continue;
+    ++leaves;
+    const glm::uvec3 p = shared::svoUnpackPosition(node.node.position);
+    const int x = int(p.x), y = int(p.y), z = int(p.z);
+    CHECK(index[std::size_t(x + n * (y + n * z))] != 0u);
+    const glm::vec4 got[3] = {albedo.at(x, y, z), normal.at(x, y, z), emission.at(x, y, z)};
+    for (int a = 0; a < 3; ++a) {
+      const glm::vec4 want = pool[a].brickSample(node.brick, kBrickCentreSample);
+      differing += glm::any(glm::notEqual(got[a], want)) ? 1 : 0;
+    }
+  }
+  std::size_t occupied = 0;
+  for (std::uint32_t i : index) occupied += i != 0u ? 1 : 0;
+  std::printf("[dense] Cornell box 32^3: %zu voxels, %zu octree leaves, %zu values differ\n",
+              occupied, leaves, differing);
+  CHECK(d.voxelCount == leaves);
+  CHECK(occupied == leaves);
+  // Exact: the same integer sums, divided and rounded by the same code (lib/brick_leaf.glsl).
+  CHECK(differing == 0);
+}
+
+TEST_CASE("the dense mip levels equal the CPU pre-integration of the level below",
+          "[gl][dense][mipmap]") {
+  const int depth = 5, n = 1 << depth;
+  const test::DenseBuilt b = test::buildDense(cornell(depth), depth);
+  const DenseStore& d = b.store;
+  std::size_t compared = 0, outside = 0;
+  double worst = 0.0;
+  for (int dir = 0; dir < 6; ++dir) {
+    DenseLevel below = readDenseLevel(d.radiance[std::size_t(dir)], n, 0);
+    for (int level = 1; level <= depth; ++level) {
+      const DenseLevel got = readDenseLevel(d.radiance[std::size_t(dir)], n >> level, level);
+      const DenseLevel want = preIntegrate(below, dir);
+      for (std::size_t i = 0; i < got.texels.size(); ++i) {
+        for (int c = 0; c < 4; ++c) {
+          // The GPU stores half floats: one half-float step of the value.
+          const float e =
+              std::abs(got.texels[i][c] - want.texels[i][c]) / halfStep(want.texels[i][c]);
+          worst = std::max(worst, double(e));
+          outside += e > 1.0f ? 1 : 0;
+          ++compared;
+        }
+      }
+      below = got;
+    }
+  }
+  std::printf(
+      "[dense] mip levels 1..5, six directions: %zu values, %zu beyond one half-float "
+      "step (worst %.2f steps)\n",
+      compared, outside, worst);
+  CHECK(compared > 0);
+  CHECK(outside == 0);
+}
+
+TEST_CASE("the dense occupancy pyramid equals the CPU's", "[gl][dense]") {
+  const int depth = 5, n = 1 << depth;
+  const test::DenseBuilt b = test::buildDense(cornell(depth), depth, false);
+  const std::vector<std::uint32_t> index = readDenseIntegers(b.store.index, n, 0);
+  const auto want = occupancyPyramid(index, depth);
+  std::size_t differing = 0, near = 0, occupied = 0;
+  for (int level = 0; level <= depth; ++level) {
+    const std::vector<std::uint32_t> got = readDenseIntegers(b.store.occupancy, n >> level, level);
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      differing += got[i] != want[std::size_t(level)][i] ? 1 : 0;
+      near += (got[i] & SVO_DENSE_NEAR) != 0u ? 1 : 0;
+      occupied += (got[i] & SVO_DENSE_OCCUPIED) != 0u ? 1 : 0;
+    }
+  }
+  std::printf("[dense] occupancy 32^3..1^3: %zu occupied, %zu near texels, %zu differ\n", occupied,
+              near, differing);
+  CHECK(occupied > 0);
+  CHECK(near > occupied);
+  CHECK(differing == 0);  // exact: bits
+}
+
+TEST_CASE("the dense store's measured allocations equal its formulas", "[gl][dense][memory]") {
+  for (bool dynamic : {false, true}) {
+    const int depth = 5;
+    DenseBuildOptions options;
+    options.dynamic = dynamic;
+    options.extraSlots = dynamic ? 100 : 0;
+    const test::DenseBuilt b = test::buildDense(cornell(depth), depth, false, options);
+    const DenseStore& d = b.store;
+    const std::vector<PoolFigure> measured = denseMeasuredFigures(d);
+    const std::vector<PoolFigure> formula =
+        denseFormulaFigures(depth, d.slotCapacity, d.voxelCount, dynamic, 0);
+    REQUIRE(measured.size() == formula.size());
+    for (std::size_t i = 0; i < measured.size(); ++i) {
+      INFO(measured[i].name);
+      CHECK(measured[i].name == formula[i].name);
+      CHECK(measured[i].allocatedBytes == formula[i].allocatedBytes);
+      CHECK(measured[i].usedBytes == formula[i].usedBytes);
+    }
+    // Six RGBA16F chains at 32^3: 6 * 8 * (8^6 - 1) / 7 bytes.
+    CHECK(measured[0].allocatedBytes * 6 == 6ull * 8 * 37449);
+  }
+}
+
+TEST_CASE("the dense store refuses what does not fit and ignores fragments outside its grid",
+          "[gl][dense]") {
+  Profiler profiler(false);
+  Grid grid;
+  grid.depth = 6;
+  // A byte limit below the store: an error naming the bytes and the level that fits.
+  FragmentList empty;
+  empty.grid = grid;
+  DenseBuildOptions tight;
+  tight.limitBytes = 1 << 20;
+  CHECK_THROWS_WITH(test::denseBuilder().build(grid, {&empty}, profiler, tight),
+                    Catch::Contains("dense store at 64^3 needs") &&
+                        Catch::Contains("the deepest level that fits is 4 (16^3)"));
+  // A list of another grid: named.
+  FragmentList other;
+  other.grid.depth = 5;
+  CHECK_THROWS_WITH(test::denseBuilder().build(grid, {&other}, profiler),
+                    Catch::Contains("fragment list 0 was voxelized on another grid (depth 5"));
+  // Fragments whose positions lie outside a 16^3 grid (a corrupt list): no slot, no write.
+  Grid small;
+  small.depth = 4;
+  std::vector<shared::VoxelFragment> bad{
+      {shared::svoPackPosition(glm::uvec3(16, 0, 0)), 0xFFFFFFFFu, 0u, 0u},
+      {shared::svoPackPosition(glm::uvec3(3, 1000, 2)), 0xFFFFFFFFu, 0u, 0u},
+      {shared::svoPackPosition(glm::uvec3(2, 2, 2)), 0xFF0000FFu, 0u, 0u}};
+  FragmentList list;
+  list.grid = small;
+  list.count = std::uint32_t(bad.size());
+  list.buffer =
+      gl::Buffer("test.bad.fragments", bad.size() * sizeof(shared::VoxelFragment), bad.data());
+  const DenseStore d = test::denseBuilder().build(small, {&list}, profiler);
+  CHECK(d.voxelCount == 1);
+  const DenseLevel albedo = readDenseLevel(d.albedo, 16, 0);
+  CHECK(albedo.at(2, 2, 2).x == Approx(1.0f));
+  std::size_t written = 0;
+  for (const glm::vec4& t : albedo.texels) written += t.w > 0.0f ? 1 : 0;
+  CHECK(written == 1);
+  CHECK(glGetError() == GL_NO_ERROR);
+}
+
+TEST_CASE(
+    "the seed's plain dense lookup reads neighbours into empty cells: an open floor "
+    "occludes itself",
+    "[gl][dense][cone]") {
+  // The floor y < 12 of a 32^3 grid, a point on it: AO 1 (test_cone_gpu.cpp). With empty
+  // cells reading 0 the dense store gets it; the plain trilinear lookup of the seed thesis
+  // carries the floor's coarse texels half a texel into the empty space above, where the
+  // ring cones at 60 degrees from the normal sample them (docs/dense.md).
+  test::PlaneScene floorOnly(5, glm::vec3(0.5f), glm::vec3(0.0f));
+  floorOnly.slab(1, 0, 12, glm::vec2(0.0f), glm::vec2(32.0f));
+  const test::Traced t = test::build(floorOnly.scene, StoreKind::Dense);
+  const glm::vec3 up(0, 1, 0);
+  const std::vector<ConeProbe> open{{glm::vec3(20.0f, 12.0f, 16.0f), up, up, 0.3f}};
+  ConeSettings gated, plain;
+  gated.aoFalloff = plain.aoFalloff = 0.0f;
+  plain.densePlain = true;
+  plain.skipEmpty = false;
+  const float aoGated = t.probe(gated, open)[0].ao, aoPlain = t.probe(plain, open)[0].ao;
+  plain.skipEmpty = true;
+  const float aoPlainSkip = t.probe(plain, open)[0].ao;
+  std::printf(
+      "[dense] open floor AO (expected 1): empty cells read 0 %.3f, plain textureLod "
+      "%.3f (with skipping %.3f)\n",
+      double(aoGated), double(aoPlain), double(aoPlainSkip));
+  CHECK(aoGated > 0.97f);
+  CHECK(aoPlain < aoGated - 0.1f);  // as measured: 0.81
+  // The plain variant's skipping (the near bit) leaves out only samples that read 0.
+  CHECK(std::abs(aoPlainSkip - aoPlain) < 1e-5f);
+}
