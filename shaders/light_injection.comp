@@ -1,10 +1,10 @@
 // Light injection (Crassin et al. 2011): one thread per texel of a light's view (its
 // reflective shadow map: the world position and normal of the surface each texel sees)
 // computes the light's irradiance at that point, finds the octree leaf holding it, and adds
-// the irradiance to the leaf's sums with atomics. The radiance pass later takes the
-// mean over a leaf's texels, so texels that share a voxel are averaged, not added: a voxel's
-// radiance does not depend on how many texels see it. What the light does not see gets
-// nothing, so a light outside a closed box injects nothing inside it.
+// the irradiance to the leaf's sums of this light with atomics. The resolve
+// (light_injection_resolve.comp) then takes the mean over a leaf's texels, so texels that
+// share a voxel are averaged, not added: a voxel's irradiance does not depend on how many
+// texels see it; the lights' means add up.
 #include "shared/dispatch.h"
 #include "shared/light_params.h"
 #include "shared/octree.h"
@@ -88,8 +88,8 @@ void main() {
   }
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
   uint base = svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid) * SVO_INJECTION_WORDS;
-  addFloat(base + 0u, irradiance.r);
-  addFloat(base + 1u, irradiance.g);
-  addFloat(base + 2u, irradiance.b);
-  atomicAdd(injection[base + 3u], 1u);
+  addFloat(base + 3u, irradiance.r);
+  addFloat(base + 4u, irradiance.g);
+  addFloat(base + 5u, irradiance.b);
+  atomicAdd(injection[base + 6u], 1u);
 }

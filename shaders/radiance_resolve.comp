@@ -1,6 +1,6 @@
 // Radiance, leaf level: one thread per leaf writes its outgoing radiance into all six
 // direction textures, at every sample of its brick: the leaf's mean emission plus the light
-// injection's mean irradiance reflected by the leaf's mean albedo (Lambert, albedo / pi),
+// injection's irradiance (light_injection_resolve.comp) reflected by the leaf's mean albedo (Lambert, albedo / pi),
 // both opacity-premultiplied like the brick pool. The leaf's own means are its brick's
 // centre sample, which the border transfer leaves alone. The radiance border transfer follows.
 #include "lib/work_nodes.glsl"
@@ -29,11 +29,8 @@ void main() {
   vec4 albedo = texelFetch(albedoPool, origin + 1, 0);
   vec4 emission = texelFetch(emissionPool, origin + 1, 0);
   uint base = svoBrickIndex(svoUnpackBrick(brickWord), brickGrid) * SVO_INJECTION_WORDS;
-  float texels = float(injection[base + 3u]);
-  vec3 irradiance = texels > 0.0 ? vec3(uintBitsToFloat(injection[base]),
-                                         uintBitsToFloat(injection[base + 1u]),
-                                         uintBitsToFloat(injection[base + 2u])) / texels
-                                  : vec3(0.0);
+  vec3 irradiance = vec3(uintBitsToFloat(injection[base]), uintBitsToFloat(injection[base + 1u]),
+                         uintBitsToFloat(injection[base + 2u]));
   // Both are premultiplied by the opacity already.
   vec3 radiance = emission.rgb + albedo.rgb / kPi * irradiance;
   for (int s = 0; s < 27; ++s) {

@@ -99,10 +99,11 @@ Traced build(const Scene& scene) {
   return t;
 }
 
-// Per leaf position (x + R (y + R z)): the injected irradiance sums and texel count.
+// Per leaf position (x + R (y + R z)): the injected irradiance (the sum over the lights of
+// the mean over each light's texels, or the light gathered at a leaf no texel reached).
 struct Injected {
-  glm::vec3 irradiance{0.0f};  // mean over the leaf's texels
-  int texels = 0;
+  glm::vec3 irradiance{0.0f};
+  bool lit = false;  // irradiance > 0
 };
 std::vector<Injected> injectedPerLeaf(const Traced& t) {
   const int depth = t.voxels.octree.depth(), R = 1 << depth;
@@ -123,11 +124,9 @@ std::vector<Injected> injectedPerLeaf(const Traced& t) {
         shared::svoBrickIndex(shared::svoUnpackBrick(nodes[n].brick), grid) * SVO_INJECTION_WORDS;
     const glm::ivec3 p = where[n].position;
     Injected& i = out[std::size_t(p.x + R * (p.y + R * p.z))];
-    i.texels = int(sums[b + 3]);
-    if (i.texels > 0) {
-      i.irradiance = glm::vec3(asFloat(sums[b]), asFloat(sums[b + 1]), asFloat(sums[b + 2])) /
-                     float(i.texels);
-    }
+    i.irradiance = glm::vec3(asFloat(sums[b]), asFloat(sums[b + 1]), asFloat(sums[b + 2]));
+    i.lit = glm::length(i.irradiance) > 0.0f;
+    CHECK(sums[b + 6] == 0u);  // the resolve cleared each light's texel count
   }
   return out;
 }
@@ -295,16 +294,16 @@ TEST_CASE("light injection: a directional light gives the floor E cos(theta), re
   for (int x = 2; x < R - 2; ++x) {
     for (int z = 2; z < R - 2; ++z) {
       const Injected& top = leaves[std::size_t(x + R * (7 + R * z))];
-      if (top.texels == 0) continue;
+      if (!top.lit) continue;
       ++lit;
       worse += std::abs(top.irradiance.x - expected) > 0.01f * expected ? 1 : 0;
       // Below the top layer the light sees nothing.
-      CHECK(leaves[std::size_t(x + R * (5 + R * z))].texels == 0);
+      CHECK_FALSE(leaves[std::size_t(x + R * (5 + R * z))].lit);
     }
   }
   std::printf("[inject] directional light: %d of %d top leaves lit, %d off E cos = %.3f by over 1%%\n",
               lit, (R - 4) * (R - 4), worse, double(expected));
-  CHECK(lit > (R - 4) * (R - 4) * 9 / 10);
+  CHECK(lit == (R - 4) * (R - 4));  // every top leaf: texels, or the gathered light
   CHECK(worse == 0);
 }
 
@@ -362,7 +361,7 @@ TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][
       for (int y = 0; y < R; ++y) {
         for (int x = 0; x < R; ++x) {
           const Injected& i = leaves[std::size_t(x + R * (y + R * z))];
-          if (i.texels == 0) continue;
+          if (!i.lit) continue;
           const bool interior = x > lo && x < hi - 1 && y > lo && y < hi - 1 && z > lo && z < hi - 1;
           (interior ? inside : outside) += 1;
         }
@@ -382,7 +381,7 @@ TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][
                 "outer layer; gathered at the centre: %.1f%% of outside (leaking)\n",
                 wall, outside, inside, 100.0 * double(leak));
     CHECK(outside > 0);
-    CHECK(inside == 0);  // exact: the light's view never reaches inside
+    CHECK(inside == 0);  // exact: no texel reaches inside, and the shadow map hides the inside
     CHECK(glm::length(r[1].irradiance) > 0.0f);
     leaks.push_back(leak);
   }

@@ -6,15 +6,19 @@
 // The opacity that goes with it is the brick pool's directional opacity (opacity texture:
 // x, y, z; the same for + and -), so the radiance textures need no alpha channel.
 //
-// Light injection adds, per leaf, the irradiance of the light-view texels that land in it:
-//   [0..2] irradiance rgb, W/m^2, float bits (added with a compare-and-swap loop: a texel
-//   next to a point light can see 10^5 W/m^2, more than fixed point in 32 bits holds
-//   summed), [3] texel count (an integer).
+// Light injection, per leaf, 7 words (float bits unless said):
+//   [0..2] irradiance rgb, W/m^2: the sum over the lights of each light's irradiance;
+//   [3..5] the current light's texel sums, [6] its texel count (an integer): each light-view
+//   texel that lands in the leaf adds the irradiance at the surface point it sees (with a
+//   compare-and-swap loop: a texel next to a point light can see 10^5 W/m^2, more than fixed
+//   point in 32 bits holds summed). After each light, the resolve adds the mean over its
+//   texels to [0..2] (or, where no texel landed, the light evaluated at the leaf with a
+//   shadow-map test) and clears [3..6].
 #ifndef SVO_RADIANCE_H
 #define SVO_RADIANCE_H
 #include "shared/common.h"
 
 #define SVO_RADIANCE_DIRECTIONS 6
-#define SVO_INJECTION_WORDS 4u
+#define SVO_INJECTION_WORDS 7u
 
 #endif

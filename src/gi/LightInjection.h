@@ -1,7 +1,10 @@
-// Light injection from the lights' views (shaders/light_injection.comp): one thread per texel of each
-// LightView adds the light's irradiance at the surface the texel sees to the sums of the
-// octree leaf there (RadiancePool::injection). RadianceBuilder::run then turns the sums into
-// leaf radiance and filters it. Run it whenever a light or the geometry changes.
+// Light injection from the lights' views (Crassin et al. 2011): per light, one thread per
+// texel of its LightView adds the light's irradiance at the surface the texel sees to the
+// octree leaf there (shaders/light_injection.comp); then one thread per leaf adds the mean
+// over its texels to the leaf's irradiance, or, for a leaf no texel reached, the light
+// evaluated at the leaf with a shadow-map test (light_injection_resolve.comp). The lights'
+// irradiances add up. RadianceBuilder::run turns the irradiance into leaf radiance and
+// filters it. Run it whenever a light or the geometry changes.
 #pragma once
 
 #include <vector>
@@ -32,6 +35,7 @@ class LightInjection {
  private:
   gl::Program flat_;
   gl::Program cube_;
+  gl::Program resolve_[3];  // by light type: point (cube map), spot, directional
   gl::Buffer params_;
 };
 
