@@ -1,6 +1,8 @@
 // Helpers for the cone tracer's tests, for both voxel stores (ConeTestUtil.h).
 #include "ConeTestUtil.h"
 
+#include <catch2/catch.hpp>
+
 #include <cstring>
 
 #include "GlTestContext.h"
@@ -114,11 +116,9 @@ float asFloat(std::uint32_t bits) {
 
 Injected fromSums(const std::vector<std::uint32_t>& sums, std::size_t b) {
   Injected i;
-  i.texels = int(sums[b + 3]);
-  if (i.texels > 0) {
-    i.irradiance =
-        glm::vec3(asFloat(sums[b]), asFloat(sums[b + 1]), asFloat(sums[b + 2])) / float(i.texels);
-  }
+  i.irradiance = glm::vec3(asFloat(sums[b]), asFloat(sums[b + 1]), asFloat(sums[b + 2]));
+  i.lit = glm::length(i.irradiance) > 0.0f;
+  CHECK(sums[b + 6] == 0u);  // the resolve cleared each light's texel count
   return i;
 }
 

@@ -40,10 +40,11 @@ struct Traced {
 };
 Traced build(const Scene& scene, StoreKind store);
 
-// Per leaf position (x + R (y + R z)): the injected irradiance sums and texel count.
+// Per leaf position (x + R (y + R z)): the injected irradiance (the sum over the lights of
+// the mean over each light's texels, or the light gathered at a leaf no texel reached).
 struct Injected {
-  glm::vec3 irradiance{0.0f};  // mean over the leaf's texels
-  int texels = 0;
+  glm::vec3 irradiance{0.0f};
+  bool lit = false;  // irradiance > 0
 };
 std::vector<Injected> injectedPerLeaf(const Traced& traced);
 

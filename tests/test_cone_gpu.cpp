@@ -192,17 +192,17 @@ TEST_CASE("light injection: a directional light gives the floor E cos(theta), re
   for (int x = 2; x < R - 2; ++x) {
     for (int z = 2; z < R - 2; ++z) {
       const Injected& top = leaves[std::size_t(x + R * (7 + R * z))];
-      if (top.texels == 0) continue;
+      if (!top.lit) continue;
       ++lit;
       worse += std::abs(top.irradiance.x - expected) > 0.01f * expected ? 1 : 0;
       // Below the top layer the light sees nothing.
-      CHECK(leaves[std::size_t(x + R * (5 + R * z))].texels == 0);
+      CHECK_FALSE(leaves[std::size_t(x + R * (5 + R * z))].lit);
     }
   }
   std::printf(
       "[inject %s] directional light: %d of %d top leaves lit, %d off E cos = %.3f by over 1%%\n",
       storeName(store), lit, (R - 4) * (R - 4), worse, double(expected));
-  CHECK(lit > (R - 4) * (R - 4) * 9 / 10);
+  CHECK(lit == (R - 4) * (R - 4));  // every top leaf: texels, or the gathered light
   CHECK(worse == 0);
 }
 
@@ -264,7 +264,7 @@ TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][
       for (int y = 0; y < R; ++y) {
         for (int x = 0; x < R; ++x) {
           const Injected& i = leaves[std::size_t(x + R * (y + R * z))];
-          if (i.texels == 0) continue;
+          if (!i.lit) continue;
           const bool interior = x > lo && x < hi - 1 && y > lo && y < hi - 1 && z > lo && z < hi - 1;
           (interior ? inside : outside) += 1;
         }
@@ -284,7 +284,7 @@ TEST_CASE("a light outside a closed box injects nothing inside it", "[gl][cone][
         "outer layer; gathered at the centre: %.1f%% of outside (leaking)\n",
         storeName(store), wall, outside, inside, 100.0 * double(leak));
     CHECK(outside > 0);
-    CHECK(inside == 0);  // exact: the light's view never reaches inside
+    CHECK(inside == 0);  // exact: no texel reaches inside, and the shadow map hides the inside
     CHECK(glm::length(r[1].irradiance) > 0.0f);
     leaks.push_back(leak);
   }

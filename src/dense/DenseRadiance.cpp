@@ -14,6 +14,12 @@ DenseRadiance::DenseRadiance(const gl::ShaderLibrary& shaders)
                           {{"SVO_DENSE_STORE", "1"}, {"SVO_CUBE", "1"}})),
       leaves_(shaders.build("dense.radiance", {"dense_radiance.comp"})),
       mipmap_(shaders.build("dense.mipmap", {"dense_mipmap.comp"})),
+      resolve_{shaders.build("dense.inject.resolve.point", {"light_injection_resolve.comp"},
+                             {{"SVO_DENSE_STORE", "1"}, {"SVO_LIGHT_TYPE", "0"}}),
+               shaders.build("dense.inject.resolve.spot", {"light_injection_resolve.comp"},
+                             {{"SVO_DENSE_STORE", "1"}, {"SVO_LIGHT_TYPE", "1"}}),
+               shaders.build("dense.inject.resolve.directional", {"light_injection_resolve.comp"},
+                             {{"SVO_DENSE_STORE", "1"}, {"SVO_LIGHT_TYPE", "2"}})},
       params_("dense.inject.params", sizeof(shared::LightParams)) {}
 
 InjectionStats DenseRadiance::inject(DenseStore& s, const std::vector<LightView>& views,
@@ -44,6 +50,26 @@ InjectionStats DenseRadiance::inject(DenseStore& s, const std::vector<LightView>
     gl::dispatchThreads(texels);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     stats.texels += texels;
+
+    // This light's mean per voxel, or its value at voxels no texel reached: the octree's
+    // resolve (LightInjection::run), per slot.
+    if (s.voxelCount == 0) continue;
+    const int type = view.light.type == LightType::Point  ? 0
+                     : view.light.type == LightType::Spot ? 1
+                                                          : 2;
+    const gl::Program& resolve = resolve_[type];
+    resolve.use();
+    bindDenseSlots(resolve, s);
+    glUniform3f(resolve.uniform("gridOrigin"), s.grid.origin.x, s.grid.origin.y, s.grid.origin.z);
+    glUniform1f(resolve.uniform("leafSize"), s.grid.voxelSize());
+    glUniform1i(resolve.uniform("gather"), 1);
+    glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, s.injection.id());
+    glBindTextureUnit(1, s.normal.id());
+    glBindTextureUnit(3, view.depth ? view.depth.id() : 0);
+    gl::dispatchThreads(s.voxelCount);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    glBindTextureUnit(3, 0);
   }
   gl::checkErrors("dense.inject");
   return stats;

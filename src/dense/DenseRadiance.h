@@ -1,8 +1,9 @@
 // Light and radiance in the dense store: light injection from the lights' views, the same
 // shader as the octree's (shaders/light_injection.comp compiled with SVO_DENSE_STORE: the
-// voxel's slot comes from the index image instead of a descent), then every frame's radiance:
-// level 0 of the six direction textures (dense_radiance.comp: emission plus albedo / pi times
-// the mean injected irradiance, as the octree's leaves), and the directional mipmap of every
+// voxel's slot comes from the index image instead of a descent) and, per light, the same
+// resolve (light_injection_resolve.comp with SVO_DENSE_STORE: one thread per slot), then every
+// frame's radiance: level 0 of the six direction textures (dense_radiance.comp: emission plus albedo / pi times
+// the injected irradiance, as the octree's leaves), and the directional mipmap of every
 // level (dense_mipmap.comp, seed thesis eq. 3.1 and 3.2). The pass names are the octree's
 // ("inject", "radiance"), so that timings of the two stores line up.
 #pragma once
@@ -22,7 +23,9 @@ class DenseRadiance {
  public:
   explicit DenseRadiance(const gl::ShaderLibrary& shaders);
 
-  // Clears the store's injection sums and adds every view's texels (pass "inject").
+  // Clears the store's injection sums, then per view adds its texels and resolves them into
+  // each voxel's irradiance (the mean, or the light gathered where no texel landed; pass
+  // "inject").
   InjectionStats inject(DenseStore& store, const std::vector<LightView>& views,
                         const ShadowSettings& shadows, Profiler& profiler);
 
@@ -31,6 +34,7 @@ class DenseRadiance {
 
  private:
   gl::Program flat_, cube_, leaves_, mipmap_;
+  gl::Program resolve_[3];  // by light type: point (cube map), spot, directional
   gl::Buffer params_;
 };
 
