@@ -87,7 +87,7 @@ svo_cli_test("bench-octree goes on past a scene that fails to load" "gl;cli" fai
   "== stanford-bunny[.]obj at 16.3" --status 4 --
   $<TARGET_FILE:svo> bench-octree --scene ${SVO_BAD_GLTF}
   --scene ${SVO_SHARED_SCENES}/bunny/stanford-bunny.obj --depths 4 --dynamic-frames 0)
-svo_cli_test("bench-octree runs" "gl;cli" ok "dynamic update vs full rebuild" --
+svo_cli_test("bench-octree runs" "gl;cli" ok "dense upd +dense mips +dense reb +oct/dns" --
   $<TARGET_FILE:svo> bench-octree --depths 4 --dynamic-frames 1)
 svo_cli_test("bench-voxelize runs" "gl;cli" ok "gpu frag/s" --
   $<TARGET_FILE:svo> bench-voxelize --depths 4 --repeat 1)

@@ -11,6 +11,8 @@
 
 #include "app/Commands.h"
 #include "app/SceneSetup.h"
+#include "dense/DenseDynamic.h"
+#include "dense/DenseRadiance.h"
 #include "gl/Context.h"
 #include "octree/DynamicOctree.h"
 #include "octree/OctreePipeline.h"
@@ -119,11 +121,16 @@ int runBenchOctree(const BenchOctreeArgs& args) {
     }
     VoxelizePass voxelize(shaders);
     OctreeBuilder builder(shaders);
+    DenseBuilder denseBuilder(shaders);
+    DenseRadiance denseRadiance(shaders);
     std::printf(
-        "\ndynamic update vs full rebuild (node pool and values), a moving block, %d frames:\n",
+        "\ndynamic update vs full rebuild (node pool and values), a moving block, %d frames;\n"
+        "the dense store of the seed thesis in the same run (re-voxelize the block, refill, "
+        "rebuild the radiance mips):\n",
         args.dynamicFrames);
-    std::printf("%-27s %5s %9s %9s %10s %10s %11s %11s %7s\n", "static part", "depth", "dyn frags",
-                "all frags", "recomputed", "of nodes", "update ms", "rebuild ms", "ratio");
+    std::printf("%-27s %5s %9s %9s %10s %10s %11s %11s %7s | %10s %10s %10s %8s\n", "static part",
+                "depth", "dyn frags", "all frags", "recomputed", "of nodes", "update ms",
+                "rebuild ms", "ratio", "dense upd", "dense mips", "dense reb", "oct/dns");
     for (auto& [variantName, scene] : variants) {
       Mesh* block = nullptr;
       for (Mesh& m : scene.meshes) {
@@ -145,7 +152,15 @@ int runBenchOctree(const BenchOctreeArgs& args) {
           pipeline.buildValues(octree, {&staticList}, p);
           DynamicOctree dynamic(shaders, builder);
           dynamic.setStatic(octree);
-          std::vector<double> update, rebuild;
+          // The dense store's static part, from the same static fragments.
+          DenseBuildOptions denseOptions;
+          denseOptions.dynamic = true;
+          denseOptions.extraSlots = 4096;
+          DenseStore dense = denseBuilder.build(grid, {&staticList}, p, denseOptions);
+          DenseDynamic denseDynamic(denseBuilder);
+          denseDynamic.setStatic(dense);
+          dense.injection.clearToZero();
+          std::vector<double> update, rebuild, denseUpdate, denseMips, denseRebuild;
           std::uint32_t dynFragments = 0, allFragments = 0;
           std::uint64_t recomputed = 0, nodes = 0;
           for (int f = 0; f <= args.dynamicFrames; ++f) {  // frame 0 warms up
@@ -158,6 +173,10 @@ int runBenchOctree(const BenchOctreeArgs& args) {
             const GpuGeometry dynGeometry(scene, dynSoup);
             const FragmentList dynList =
                 voxelize.run(dynGeometry, grid, VoxelMode::Conservative, p);
+            glFinish();
+            const double blockVoxelizeMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+                    .count();
             const DynamicUpdateStats stats = dynamic.update(octree, dynList, p);
             glFinish();
             auto t1 = std::chrono::steady_clock::now();
@@ -165,10 +184,33 @@ int runBenchOctree(const BenchOctreeArgs& args) {
             const GpuGeometry allGeometry(scene, allSoup);
             const FragmentList allList =
                 voxelize.run(allGeometry, grid, VoxelMode::Conservative, p);
+            glFinish();
+            const double allVoxelizeMs =
+                std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
+                    .count();
             Octree full = builder.build(allList, p);
             pipeline.buildValues(full, {&allList}, p);
             glFinish();
             auto t2 = std::chrono::steady_clock::now();
+            // Dense: the block re-voxelized into the grid (the same list), the store refilled
+            // (take out the old block, restore the static sums, add the new, resolve, occupancy),
+            // then the radiance's level 0 and full mip chains rebuilt.
+            denseDynamic.update(dense, dynList, p);
+            glFinish();
+            auto t3 = std::chrono::steady_clock::now();
+            denseRadiance.run(dense, p);
+            glFinish();
+            auto t4 = std::chrono::steady_clock::now();
+            {
+              DenseStore fresh = denseBuilder.build(grid, {&allList}, p);
+              fresh.injection.clearToZero();
+              denseRadiance.run(fresh, p);
+              glFinish();
+            }
+            auto t5 = std::chrono::steady_clock::now();
+            const auto ms = [](auto a, auto b) {
+              return std::chrono::duration<double, std::milli>(b - a).count();
+            };
             dynFragments = dynList.count;
             allFragments = allList.count;
             recomputed = 0;
@@ -178,15 +220,22 @@ int runBenchOctree(const BenchOctreeArgs& args) {
               nodes += stats.valueStats.levelNodes[l];
             }
             if (f > 0) {
-              update.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
-              rebuild.push_back(std::chrono::duration<double, std::milli>(t2 - t1).count());
+              update.push_back(ms(t0, t1));
+              rebuild.push_back(ms(t1, t2));
+              // The block's voxelization (inside the octree's update time) is counted once
+              // more for the dense update: the same list serves both.
+              denseUpdate.push_back(ms(t2, t3) + blockVoxelizeMs);
+              denseMips.push_back(ms(t3, t4));
+              denseRebuild.push_back(ms(t4, t5) + allVoxelizeMs);
             }
           }
           const double u = median(update), r = median(rebuild);
-          std::printf("%-27s %5d %9u %9u %10llu %10llu %11.2f %11.2f %7.2f\n", variantName.c_str(),
-                      depth, dynFragments, allFragments,
-                      static_cast<unsigned long long>(recomputed),
-                      static_cast<unsigned long long>(nodes), u, r, r / u);
+          const double du = median(denseUpdate), dm = median(denseMips), dr = median(denseRebuild);
+          std::printf(
+              "%-27s %5d %9u %9u %10llu %10llu %11.2f %11.2f %7.2f | %10.2f %10.2f %10.2f %7.2fx\n",
+              variantName.c_str(), depth, dynFragments, allFragments,
+              static_cast<unsigned long long>(recomputed), static_cast<unsigned long long>(nodes),
+              u, r, r / u, du, dm, dr, u / (du + dm));
           std::fflush(stdout);
           dynamicResults.push_back({{"static_part", variantName},
                                     {"depth", depth},
@@ -195,7 +244,10 @@ int runBenchOctree(const BenchOctreeArgs& args) {
                                     {"nodes_recomputed", recomputed},
                                     {"nodes", nodes},
                                     {"update_ms", u},
-                                    {"rebuild_ms", r}});
+                                    {"rebuild_ms", r},
+                                    {"dense_update_ms", du},
+                                    {"dense_mips_ms", dm},
+                                    {"dense_rebuild_ms", dr}});
         });
         block->transform = rest;
       }
@@ -203,7 +255,11 @@ int runBenchOctree(const BenchOctreeArgs& args) {
     std::printf(
         "(medians; wall time after glFinish; update = voxelize the block + node pool, "
         "neighbours, bricks and values of what it touches; rebuild = voxelize everything + "
-        "the whole build; recomputed = nodes whose final brick values the update rewrote)\n");
+        "the whole build; recomputed = nodes whose final brick values the update rewrote;\n"
+        " dense upd = voxelize the block + DenseDynamic::update; dense mips = radiance level 0 +\n"
+        " the six mip chains (the seed rebuilds them after each update; the octree's radiance\n"
+        " filter runs every frame too and is not in its update column); dense reb = voxelize\n"
+        " everything + a fresh dense store + its mips; oct/dns = update / (dense upd + mips))\n");
   }
 
   std::printf("renderer: %s; %s; octree.levelN is inside octree.build\n",

@@ -2,9 +2,9 @@
 // shader as the octree's (shaders/light_injection.comp compiled with SVO_DENSE_STORE: the
 // voxel's slot comes from the index image instead of a descent) and, per light, the same
 // resolve (light_injection_resolve.comp with SVO_DENSE_STORE: one thread per slot), then every
-// frame's radiance: level 0 of the six direction textures (dense_radiance.comp: emission plus albedo / pi times
-// the injected irradiance, as the octree's leaves), and the directional mipmap of every
-// level (dense_mipmap.comp, seed thesis eq. 3.1 and 3.2). The pass names are the octree's
+// frame's radiance: level 0 of the six direction textures (dense_radiance.comp: emission plus
+// albedo / pi times the injected irradiance, as the octree's leaves), and the directional mipmap of
+// every level (dense_mipmap.comp, seed thesis eq. 3.1 and 3.2). The pass names are the octree's
 // ("inject", "radiance"), so that timings of the two stores line up.
 #pragma once
 
