@@ -1,15 +1,17 @@
 // Mipmapping, one level, bottom-up (Crassin & Green 2012). One thread per subdivided node
-// filters its brick from the 5x5x5 lattice its eight children's bricks form (shared lattice
-// points hold equal values after the children's border transfer; points of children without
-// a brick are 0). Parent sample (i, j, k) sits on lattice point (2i, 2j, 2k) and takes the
-// separable [1 2 1]/4 Gaussian of its 3x3x3 lattice neighbourhood, normalised over the points
-// inside the lattice. The directional opacity along each axis first composes, front to back,
-// the two half-steps of each lattice row through the sample (seed thesis eq. 3.2:
-// a' = a1 + (1 - a1) a2), then takes the Gaussian across the row. The results go to the
-// staging textures; the border transfer of this level then writes the pool.
+// filters its brick from its children's lattice, extended by one point into the neighbours'
+// children (lib/brick_lattice.glsl; points in empty space or outside the grid are 0). Parent
+// sample (i, j, k) sits on lattice point (2i, 2j, 2k) and takes the separable [1 2 1]/4
+// Gaussian of its 3x3x3 lattice neighbourhood. The directional opacity along each axis
+// composes, along each lattice row through the sample, the slabs of the children's lattice
+// points one step before and after it, which together are the parent's slab (shared/slab.h:
+// their covers overlap), then takes the Gaussian across the rows. Every sample, shared ones too, sees its whole kernel, so every node
+// sharing a sample computes the same value from the same lattice points in the same order:
+// the duplicates agree with no border transfer, and the results go straight to the pool.
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "lib/brick_lattice.glsl"
+#include "shared/slab.h"
 
 layout(local_size_x = 64) in;
 
@@ -22,72 +24,72 @@ layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
 layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
 layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
 
-vec4 fetch(sampler3D s, ivec3 t) { return t.x < 0 ? vec4(0.0) : texelFetch(s, t, 0); }
+uniform uint level;
 
-int latticeIndex(ivec3 a) { return a.x + 5 * a.y + 25 * a.z; }
+ivec3 texel[SVO_LATTICE_POINTS];
+vec4 value[SVO_LATTICE_POINTS];
+
+vec4 fetch(int kind, ivec3 t) {
+  if (t.x < 0) return vec4(0.0);
+  return kind == 0   ? texelFetch(albedoPool, t, 0)
+         : kind == 1 ? texelFetch(normalPool, t, 0)
+         : kind == 2 ? texelFetch(emissionPool, t, 0)
+                          : texelFetch(opacityPool, t, 0);
+}
+
+vec4 gaussian(ivec3 centre) {
+  vec4 sum = vec4(0.0);
+  for (int n = 0; n < 27; ++n) {
+    ivec3 d = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
+    sum += latticeWeight(d.x) * latticeWeight(d.y) * latticeWeight(d.z) * value[latticeIndex(centre + d)];
+  }
+  return sum;
+}
+
+// Directional opacity along `axis`: each row through the sample composed along the axis,
+// then the Gaussian across the rows.
+float directional(ivec3 centre, int axis) {
+  int u = (axis + 1) % 3, v = (axis + 2) % 3;
+  ivec3 step = ivec3(0);
+  step[axis] = 1;
+  float sum = 0.0;
+  for (int du = -1; du <= 1; ++du) {
+    for (int dv = -1; dv <= 1; ++dv) {
+      ivec3 base = centre;
+      base[u] += du;
+      base[v] += dv;
+      float row = svoSlabOpacity(value[latticeIndex(base - step)][axis], value[latticeIndex(base + step)][axis]);
+      sum += latticeWeight(du) * latticeWeight(dv) * row;
+    }
+  }
+  return sum;
+}
 
 void main() {
   uint node;
   if (!workNode(node)) return;
-  uint word = nodes[node].child;
-  if ((word & SVO_NODE_SUBDIVIDE) == 0u) return;
-  uint childTile = word & SVO_NODE_CHILD_MASK;
-  loadChildren(childTile);
+  if ((nodes[node].child & SVO_NODE_SUBDIVIDE) == 0u) return;
+  loadLattice(node, level);
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
+  for (int a = 0; a < SVO_LATTICE_POINTS; ++a) texel[a] = latticeTexel(latticePoint(a));
 
-  // Every lattice point read once (not once per sample that needs it).
-  vec4 latAlbedo[125], latNormal[125], latEmission[125], latOpacity[125];
-  for (int a = 0; a < 125; ++a) {
-    ivec3 t = latticeTexel(ivec3(a % 5, (a / 5) % 5, a / 25));
-    latAlbedo[a] = fetch(albedoPool, t);
-    latNormal[a] = fetch(normalPool, t);
-    latEmission[a] = fetch(emissionPool, t);
-    latOpacity[a] = fetch(opacityPool, t);
-  }
-
-  for (int s = 0; s < 27; ++s) {
-    ivec3 centre = 2 * ivec3(s % 3, (s / 3) % 3, s / 9);
-    vec4 albedo = vec4(0.0), normal = vec4(0.0), emission = vec4(0.0);
-    float opacity = 0.0, total = 0.0;
-    vec3 directional = vec3(0.0), directionalTotal = vec3(0.0);
-    for (int n = 0; n < 27; ++n) {
-      ivec3 d = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
-      ivec3 a = centre + d;
-      if (!insideLattice(a)) continue;
-      float w = latticeWeight(d.x) * latticeWeight(d.y) * latticeWeight(d.z);
-      int i = latticeIndex(a);
-      albedo += w * latAlbedo[i];
-      normal += w * latNormal[i];
-      emission += w * latEmission[i];
-      opacity += w * latOpacity[i].w;
-      total += w;
-    }
-    // Directional opacity: per axis, compose each row through the sample front to back.
-    for (int axis = 0; axis < 3; ++axis) {
-      int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      for (int du = -1; du <= 1; ++du) {
-        for (int dv = -1; dv <= 1; ++dv) {
-          ivec3 base = centre;
-          base[u] += du;
-          base[v] += dv;
-          if (!insideLattice(base)) continue;
-          float r0 = latOpacity[latticeIndex(base)][axis];
-          ivec3 below = base, above = base;
-          below[axis] -= 1;
-          above[axis] += 1;
-          float rm = below[axis] >= 0 ? latOpacity[latticeIndex(below)][axis] : r0;
-          float rp = above[axis] <= 4 ? latOpacity[latticeIndex(above)][axis] : r0;
-          float a1 = 0.5 * (rm + r0), a2 = 0.5 * (r0 + rp);
-          float w = latticeWeight(du) * latticeWeight(dv);
-          directional[axis] += w * (a1 + (1.0 - a1) * a2);
-          directionalTotal[axis] += w;
-        }
+  // One kind at a time: every lattice point read once per node.
+  for (int kind = 0; kind < 4; ++kind) {
+    for (int a = 0; a < SVO_LATTICE_POINTS; ++a) value[a] = fetch(kind, texel[a]);
+    for (int s = 0; s < 27; ++s) {
+      ivec3 centre = 2 * ivec3(s % 3, (s / 3) % 3, s / 9);
+      ivec3 t = origin + centre / 2;
+      vec4 g = gaussian(centre);
+      if (kind == 0) {
+        imageStore(albedoOut, t, svoQuantizeUnorm8(g));
+      } else if (kind == 1) {
+        imageStore(normalOut, t, svoQuantizeUnorm8(g));
+      } else if (kind == 2) {
+        imageStore(emissionOut, t, g);
+      } else {
+        vec4 o = vec4(directional(centre, 0), directional(centre, 1), directional(centre, 2), g.w);
+        imageStore(opacityOut, t, svoQuantizeUnorm8(o));
       }
     }
-    ivec3 t = origin + centre / 2;
-    imageStore(albedoOut, t, svoQuantizeUnorm8(albedo / total));
-    imageStore(normalOut, t, svoQuantizeUnorm8(normal / total));
-    imageStore(emissionOut, t, emission / total);
-    imageStore(opacityOut, t, svoQuantizeUnorm8(vec4(directional / directionalTotal, opacity / total)));
   }
 }

@@ -6,7 +6,10 @@
 //                     last frame's list: what last frame's dynamic content changed must be
 //                     recomputed now that it is gone;
 //   mode 1 (leaves):  the leaf of each voxel fragment (one thread per fragment);
-//   mode 2 (parents): the parent of each source node (the level below's border list);
+//   mode 2 (readers): for each source node (the level below's changed list), every node of
+//                     this level whose mipmap reads it: its parent and the parent's neighbours
+//                     on its side of each axis (the 2x2x2 nodes whose lattice, extended by one
+//                     point into the neighbours' children, reaches the source node);
 //   mode 3 (ring):    each source node and its 26 neighbours that have bricks;
 //   mode 4 (clear):   clears the bits of the target list's own entries (one thread each);
 //   mode 5 (prepare): one thread writes the target list's indirect dispatch arguments.
@@ -68,7 +71,13 @@ void main() {
     if (node < staticNodeCount) add(node);
   } else if (mode == 2u) {
     if (!hasBrick(node)) return;
-    add(findNode(level, ivec3(svoUnpackPosition(positions[node]) >> 1u)));
+    ivec3 child = ivec3(svoUnpackPosition(positions[node]));
+    ivec3 parent = child >> 1;
+    ivec3 side = 2 * (child & 1) - 1;  // -1 in a parent's lower half, +1 in its upper half
+    for (int n = 0; n < 8; ++n) {
+      ivec3 bits = ivec3(n & 1, (n >> 1) & 1, (n >> 2) & 1);
+      add(findNode(level, parent + bits * side));
+    }
   } else if (mode == 3u) {
     if (!hasBrick(node)) return;
     for (int n = 0; n < 27; ++n) {

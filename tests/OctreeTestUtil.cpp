@@ -40,7 +40,7 @@ void buildBricksOnGpu(Built& b) {
   bricks.run(b.octree, profiler);
   writer.run(b.octree, {&b.list}, profiler);
   border.run(b.octree, b.octree.depth(), profiler);
-  mipmapper.run(b.octree, border, profiler);
+  mipmapper.run(b.octree, profiler);
 }
 
 std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {

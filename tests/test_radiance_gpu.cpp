@@ -4,13 +4,16 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 
 #include "GlTestContext.h"
+#include "OctreeTestUtil.h"
 #include "gi/RadiancePool.h"
 #include "octree/OctreePipeline.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
 #include "shared/brick.h"
+#include "shared/slab.h"
 
 using namespace svo;
 
@@ -40,22 +43,91 @@ bool content(const shared::OctreeNode& n) {
   return (n.child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) != 0u;
 }
 
-// The shader's lattice lookup (lib/brick_lattice.glsl), on the CPU.
-glm::ivec3 latticeTexel(const std::array<glm::ivec3, 8>& child, glm::ivec3 a) {
-  const glm::ivec3 lo = glm::ivec3(glm::greaterThanEqual(a, glm::ivec3(3)));
-  const glm::ivec3 hi = glm::ivec3(glm::greaterThanEqual(a, glm::ivec3(2)));
-  for (int cz = lo.z; cz <= hi.z; ++cz)
-    for (int cy = lo.y; cy <= hi.y; ++cy)
-      for (int cx = lo.x; cx <= hi.x; ++cx) {
-        const glm::ivec3 o = child[std::size_t(cx | (cy << 1) | (cz << 2))];
-        if (o.x >= 0) return o + a - 2 * glm::ivec3(cx, cy, cz);
-      }
-  return glm::ivec3(-1);
-}
+// The GPU pools, by level and position: what the CPU computations below read.
+struct Pools {
+  std::array<Volume, 6> dir;
+  Volume opacity;
+  std::vector<shared::OctreeNode> nodes;
+  std::vector<std::map<std::uint32_t, std::uint32_t>> at;  // per level: packed position -> node
 
-bool inside(glm::ivec3 a) { return glm::all(glm::greaterThanEqual(a, glm::ivec3(0))) && glm::all(glm::lessThanEqual(a, glm::ivec3(4))); }
+  // Texel origin of the brick of the node at cell q of `level`; x < 0 without one.
+  [[nodiscard]] glm::ivec3 brick(int level, glm::ivec3 q) const {
+    if (glm::any(glm::lessThan(q, glm::ivec3(0)))) return glm::ivec3(-1);
+    auto it = at[std::size_t(level)].find(shared::svoPackPosition(glm::uvec3(q)));
+    return it == at[std::size_t(level)].end() ? glm::ivec3(-1) : origin(nodes[it->second]);
+  }
+  // Radiance of direction d and directional opacity of the point `a` (in halves of a node of
+  // `level`, from the grid's origin), from the first node holding it that has a brick, in
+  // (x, y, z) order, as the lattice lookup does; 0 where none does.
+  [[nodiscard]] std::pair<glm::vec3, glm::vec3> point(int level, int d, glm::ivec3 a) const {
+    const glm::ivec3 lo = glm::ivec3(glm::floor(glm::vec3(a - 1) * 0.5f));
+    const glm::ivec3 hi = glm::ivec3(glm::floor(glm::vec3(a) * 0.5f));
+    for (int z = lo.z; z <= hi.z; ++z)
+      for (int y = lo.y; y <= hi.y; ++y)
+        for (int x = lo.x; x <= hi.x; ++x) {
+          const glm::ivec3 b = brick(level, glm::ivec3(x, y, z));
+          if (b.x < 0) continue;
+          const glm::ivec3 t = b + a - 2 * glm::ivec3(x, y, z);
+          return {glm::vec3(dir[std::size_t(d)].at(t)), glm::vec3(opacity.at(t))};
+        }
+    return {glm::vec3(0.0f), glm::vec3(0.0f)};
+  }
+};
 
 float latticeWeight(int d) { return d == 0 ? 0.5f : 0.25f; }
+
+// Leaf sample s of the leaf at cell p, direction d: radiance_border.comp from the sharing
+// leaves' own values (each leaf's centre sample holds its own radiance and opacity).
+glm::vec3 leafSample(const Pools& g, int depth, glm::ivec3 p, int s, int d) {
+  const glm::ivec3 o = glm::ivec3(s % 3, (s / 3) % 3, s / 9) - 1;
+  const glm::ivec3 self(glm::lessThan(o, glm::ivec3(0))), span = glm::abs(o);
+  std::array<glm::vec3, 8> c{}, a{};
+  int members = 0;
+  for (int m = 0; m < 8; ++m) {
+    const glm::ivec3 beta(m & 1, (m >> 1) & 1, (m >> 2) & 1);
+    if (glm::any(glm::greaterThan(beta, span))) continue;
+    ++members;
+    const glm::ivec3 b = g.brick(depth, p + beta - self);
+    if (b.x < 0) continue;
+    c[std::size_t(m)] = glm::vec3(g.dir[std::size_t(d)].at(b + 1));
+    a[std::size_t(m)] = glm::vec3(g.opacity.at(b + 1));
+  }
+  const int axis = d / 2, bit = 1 << axis;
+  glm::vec3 sum(0.0f);
+  if (span[axis] == 0) {
+    for (const glm::vec3& v : c) sum += v;
+    return sum / float(members);
+  }
+  for (int m = 0; m < 8; ++m) {
+    const glm::ivec3 beta(m & 1, (m >> 1) & 1, (m >> 2) & 1);
+    if ((m & bit) != 0 || glm::any(glm::greaterThan(beta, span))) continue;
+    const std::size_t lo = std::size_t(m), hi = std::size_t(m | bit);
+    sum += (d & 1) != 0 ? shared::svoSlabRadiance(c[hi], a[hi][axis], c[lo], a[lo][axis])
+                        : shared::svoSlabRadiance(c[lo], a[lo][axis], c[hi], a[hi][axis]);
+  }
+  return sum * 2.0f / float(members);
+}
+
+// Sample s of the interior node at cell p of `level`, direction d: radiance_mipmap.comp from
+// the GPU's own level below, over the whole lattice.
+glm::vec3 interiorSample(const Pools& g, int level, glm::ivec3 p, int s, int d) {
+  const glm::ivec3 centre = 4 * p + 2 * glm::ivec3(s % 3, (s / 3) % 3, s / 9);
+  const int axis = d / 2, u = (axis + 1) % 3, v = (axis + 2) % 3;
+  glm::ivec3 step(0);
+  step[axis] = (d & 1) != 0 ? -1 : 1;
+  glm::vec3 sum(0.0f);
+  for (int du = -1; du <= 1; ++du) {
+    for (int dv = -1; dv <= 1; ++dv) {
+      glm::ivec3 base = centre;
+      base[u] += du;
+      base[v] += dv;
+      const auto front = g.point(level + 1, d, base - step), back = g.point(level + 1, d, base + step);
+      sum += latticeWeight(du) * latticeWeight(dv) *
+             shared::svoSlabRadiance(front.first, front.second[axis], back.first, back.second[axis]);
+    }
+  }
+  return sum;
+}
 
 // R11F_G11F_B10F keeps 6 (red, green) and 5 (blue) mantissa bits: relative error 2^-6, 2^-5.
 bool close(glm::vec3 gpu, glm::vec3 cpu, float* worst) {
@@ -82,151 +154,94 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   builder.run(v.octree, radiance, profiler);
 
   const glm::uvec3 size = radiance.texels();
-  std::array<Volume, 6> dir;
-  for (std::size_t d = 0; d < 6; ++d) dir[d] = download(radiance.directions[d], size);
+  Pools g;
+  for (std::size_t d = 0; d < 6; ++d) g.dir[d] = download(radiance.directions[d], size);
   const Volume emission = download(v.octree.bricks.textures.emission, size);
-  const Volume opacity = download(v.octree.bricks.textures.opacity, size);
-  const std::vector<shared::OctreeNode> nodes = v.octree.downloadNodes();
-
-  {
-    // Leaves are isotropic: all six directions equal at every sample, borders included.
-    std::size_t differ = 0, total = 0;
-    for (const Octree::TileRange& r : v.octree.levelRanges[std::size_t(depth)]) {
-      for (std::uint32_t n = r.start * 8; n < (r.start + r.count) * 8; ++n) {
-        if (!content(nodes[n])) continue;
-        for (int s = 0; s < 27; ++s) {
-          const glm::ivec3 t = origin(nodes[n]) + glm::ivec3(s % 3, (s / 3) % 3, s / 9);
-          ++total;
-          for (std::size_t d = 1; d < 6; ++d) {
-            if (dir[d].at(t) != dir[0].at(t)) {
-              ++differ;
-              break;
-            }
-          }
-        }
-      }
+  g.opacity = download(v.octree.bricks.textures.opacity, size);
+  g.nodes = v.octree.downloadNodes();
+  const std::vector<shared::OctreeNode>& nodes = g.nodes;
+  const std::vector<test::Location> where = test::locateNodes(nodes);
+  g.at.resize(std::size_t(depth) + 1);
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    if (where[n].level > 0 && content(nodes[n])) {
+      g.at[std::size_t(where[n].level)][shared::svoPackPosition(glm::uvec3(where[n].position))] =
+          std::uint32_t(n);
     }
-    std::printf("[radiance] %zu of %zu leaf samples differ across the six directions\n", differ,
-                total);
-    CHECK(total > 0);
-    CHECK(differ == 0);
   }
-  std::size_t leaves = 0, interior = 0, bad = 0, anisotropic = 0;
+
+  std::size_t leaves = 0, interior = 0, bad = 0, anisotropic = 0, leafBorderAnisotropic = 0;
   float worst = 0.0f;
   double emitted = 0.0;
-  for (int level = 1; level <= depth; ++level) {
-    for (const Octree::TileRange& r : v.octree.levelRanges[std::size_t(level)]) {
-      for (std::uint32_t n = r.start * 8; n < (r.start + r.count) * 8; ++n) {
-        const shared::OctreeNode& node = nodes[n];
-        if (!content(node)) continue;
-        const glm::ivec3 o = origin(node);
-        if (level == depth) {
-          // Leaf: the centre sample is the leaf's own emission (no light injected here).
-          const glm::vec3 e(emission.at(o + 1));
-          emitted += e.x;
-          for (std::size_t d = 0; d < 6; ++d) {
-            const bool ok = close(glm::vec3(dir[d].at(o + 1)), e, &worst);
-            if (!ok && bad < 5) {
-              const glm::vec3 g(dir[d].at(o + 1));
-              std::printf("  leaf %u direction %zu: gpu %g %g %g, cpu %g %g %g\n", n, d, double(g.x),
-                          double(g.y), double(g.z), double(e.x), double(e.y), double(e.z));
-            }
-            bad += ok ? 0 : 1;
-          }
-          ++leaves;
-          continue;
+  const auto check = [&](glm::vec3 gpu, glm::vec3 cpu, const char* what, int level, std::size_t n,
+                         int s, int d) {
+    const bool ok = close(gpu, cpu, &worst);
+    if (!ok && bad < 5) {
+      std::printf("  %s level %d node %zu sample %d direction %d: gpu %g %g %g, cpu %g %g %g\n", what,
+                  level, n, s, d, double(gpu.x), double(gpu.y), double(gpu.z), double(cpu.x),
+                  double(cpu.y), double(cpu.z));
+    }
+    bad += ok ? 0 : 1;
+  };
+  for (std::size_t n = 0; n < nodes.size(); ++n) {
+    const int level = where[n].level;
+    if (level <= 0 || !content(nodes[n])) continue;
+    const glm::ivec3 o = origin(nodes[n]), p = where[n].position;
+    if (level == depth) {
+      // Leaf: the centre sample is the leaf's own emission (no light injected here), the
+      // same in all six directions; every border sample the transfer's rule.
+      const glm::vec3 e(emission.at(o + 1));
+      emitted += e.x;
+      for (int d = 0; d < 6; ++d) {
+        check(glm::vec3(g.dir[std::size_t(d)].at(o + 1)), e, "leaf centre", level, n, 13, d);
+        for (int s = 0; s < 27; ++s) {
+          const glm::ivec3 t = o + glm::ivec3(s % 3, (s / 3) % 3, s / 9);
+          check(glm::vec3(g.dir[std::size_t(d)].at(t)), leafSample(g, depth, p, s, d), "leaf", level, n, s, d);
+          if (d == 1 && glm::vec3(g.dir[0].at(t)) != glm::vec3(g.dir[1].at(t))) ++leafBorderAnisotropic;
         }
-        std::array<glm::ivec3, 8> child;
-        const std::uint32_t tile = node.child & SVO_NODE_CHILD_MASK;
-        for (std::uint32_t c = 0; c < 8; ++c) {
-          child[c] = content(nodes[tile * 8 + c]) ? origin(nodes[tile * 8 + c]) : glm::ivec3(-1);
-        }
-        // The centre sample (lattice point 2, 2, 2), which the border transfer leaves alone.
-        const glm::ivec3 centre(2);
-        for (int d = 0; d < 6; ++d) {
-          const int axis = d / 2, u = (axis + 1) % 3, w = (axis + 2) % 3;
-          const bool negative = (d & 1) != 0;
-          glm::vec3 sum(0.0f);
-          float total = 0.0f;
-          for (int du = -1; du <= 1; ++du) {
-            for (int dv = -1; dv <= 1; ++dv) {
-              glm::ivec3 base = centre;
-              base[u] += du;
-              base[w] += dv;
-              glm::ivec3 below = base, above = base;
-              below[axis] -= 1;
-              above[axis] += 1;
-              const auto value = [&](glm::ivec3 a) {
-                const glm::ivec3 t = latticeTexel(child, a);
-                return t.x < 0 ? glm::vec4(0.0f)
-                               : glm::vec4(glm::vec3(dir[std::size_t(d)].at(t)), opacity.at(t)[axis]);
-              };
-              const glm::vec4 r0 = value(base);
-              const glm::vec4 rm = inside(below) ? value(below) : r0;
-              const glm::vec4 rp = inside(above) ? value(above) : r0;
-              const glm::vec4 h1 = 0.5f * (rm + r0), h2 = 0.5f * (r0 + rp);
-              const glm::vec3 composed = negative ? glm::vec3(h2) + (1.0f - h2.w) * glm::vec3(h1)
-                                                  : glm::vec3(h1) + (1.0f - h1.w) * glm::vec3(h2);
-              sum += latticeWeight(du) * latticeWeight(dv) * composed;
-              total += latticeWeight(du) * latticeWeight(dv);
-            }
-          }
-          const bool ok = close(glm::vec3(dir[std::size_t(d)].at(o + 1)), sum / total, &worst);
-          if (!ok && bad < 5) {
-            const glm::vec3 g(dir[std::size_t(d)].at(o + 1)), c = sum / total;
-            std::printf("  level %d node %u direction %d: gpu %g %g %g, cpu %g %g %g\n", level, n, d,
-                        double(g.x), double(g.y), double(g.z), double(c.x), double(c.y), double(c.z));
-          }
-          bad += ok ? 0 : 1;
-        }
-        const glm::vec3 xp(dir[0].at(o + 1)), xn(dir[1].at(o + 1));
-        if (glm::length(xp - xn) > 0.05f * glm::length(xp + xn) + 1e-3f) ++anisotropic;
-        ++interior;
+      }
+      ++leaves;
+      continue;
+    }
+    for (int d = 0; d < 6; ++d) {
+      for (int s = 0; s < 27; ++s) {
+        const glm::ivec3 t = o + glm::ivec3(s % 3, (s / 3) % 3, s / 9);
+        check(glm::vec3(g.dir[std::size_t(d)].at(t)), interiorSample(g, level, p, s, d), "interior", level, n, s, d);
       }
     }
+    const glm::vec3 xp(g.dir[0].at(o + 1)), xn(g.dir[1].at(o + 1));
+    if (glm::length(xp - xn) > 0.05f * glm::length(xp + xn) + 1e-3f) ++anisotropic;
+    ++interior;
   }
-  std::printf("[radiance] %zu leaves, %zu interior nodes x 6 directions; worst error %.2f of "
-              "its tolerance; %zu interior nodes with X+ and X- differing by over 5%%\n",
-              leaves, interior, double(worst), anisotropic);
+  std::printf("[radiance] %zu leaves (%zu border samples differ between X+ and X-), %zu interior "
+              "nodes, 27 samples x 6 directions each; worst error %.2f of its tolerance; %zu interior "
+              "nodes with X+ and X- differing by over 5%%\n",
+              leaves, leafBorderAnisotropic, interior, double(worst), anisotropic);
   CHECK(leaves == v.octree.occupied[std::size_t(depth)]);
   CHECK(interior > 0);
   CHECK(emitted > 0.0);  // the light's voxels emit
   CHECK(bad == 0);
   CHECK(anisotropic > 0);  // front-to-back integration makes the directions differ
 
-  // Duplicated border samples are equal across neighbouring leaves (in-place transfer).
+  // Duplicated border samples are equal across neighbouring nodes, in all six directions: at
+  // the leaves through the in-place transfer, above because each node computes its shared
+  // samples from the same lattice points in the same order.
   std::size_t pairs = 0, unequal = 0;
-  std::vector<int> leafAt(std::size_t(1) << (3 * depth), -1);
-  // Locate leaves by walking down from the root tile.
-  std::vector<std::pair<std::uint32_t, glm::ivec3>> frontier;
-  for (std::uint32_t c = 0; c < 8; ++c) frontier.push_back({c, glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1)});
-  for (int level = 1; level < depth; ++level) {
-    std::vector<std::pair<std::uint32_t, glm::ivec3>> next;
-    for (auto [n, p] : frontier) {
-      if ((nodes[n].child & SVO_NODE_SUBDIVIDE) == 0u) continue;
-      const std::uint32_t tile = nodes[n].child & SVO_NODE_CHILD_MASK;
-      for (std::uint32_t c = 0; c < 8; ++c) next.push_back({tile * 8 + c, 2 * p + glm::ivec3(c & 1, (c >> 1) & 1, (c >> 2) & 1)});
-    }
-    frontier = std::move(next);
-  }
-  const int R = 1 << depth;
-  for (auto [n, p] : frontier) {
-    if ((nodes[n].child & SVO_NODE_LEAF) != 0u) leafAt[std::size_t(p.x + R * (p.y + R * p.z))] = int(n);
-  }
-  for (auto [n, p] : frontier) {
-    if ((nodes[n].child & SVO_NODE_LEAF) == 0u || p.x + 1 >= R) continue;
-    const int m = leafAt[std::size_t(p.x + 1 + R * (p.y + R * p.z))];
-    if (m < 0) continue;
+  for (int level = 1; level <= depth; ++level) for (const auto& [k, n] : g.at[std::size_t(level)]) {
+    const glm::ivec3 p(shared::svoUnpackPosition(k));
+    const glm::ivec3 next = g.brick(level, p + glm::ivec3(1, 0, 0));
+    if (next.x < 0) continue;
     for (int j = 0; j < 3; ++j) {
-      for (int k = 0; k < 3; ++k) {
+      for (int l = 0; l < 3; ++l) {
         ++pairs;
-        const glm::vec4 a = dir[0].at(origin(nodes[n]) + glm::ivec3(2, j, k));
-        const glm::vec4 b = dir[0].at(origin(nodes[std::size_t(m)]) + glm::ivec3(0, j, k));
-        unequal += a == b ? 0 : 1;
+        for (std::size_t d = 0; d < 6; ++d) {
+          const glm::vec4 a = g.dir[d].at(origin(nodes[n]) + glm::ivec3(2, j, l));
+          const glm::vec4 b = g.dir[d].at(next + glm::ivec3(0, j, l));
+          unequal += a == b ? 0 : 1;
+        }
       }
     }
   }
-  std::printf("[radiance] %zu duplicated face samples between x neighbours, %zu unequal\n", pairs, unequal);
+  std::printf("[radiance] %zu duplicated face samples between x neighbours (all levels), %zu unequal\n", pairs, unequal);
   CHECK(pairs > 0);
   CHECK(unequal == 0);
 }

@@ -2,7 +2,8 @@
 // R11F_G11F_B10F 3D textures of the same layout, one per direction a cone travels in
 // (index = axis * 2 + (negative ? 1 : 0), the neighbour order X+, X-, Y+, Y-, Z+, Z-). Each
 // holds the opacity-premultiplied radiance seen by a cone travelling that way: equal in all
-// six at the leaves, pre-integrated front to back along the direction at interior levels.
+// six at a leaf's own samples, composed front to back across faces (shared/slab.h) and at
+// interior levels.
 // The opacity that goes with it is the brick pool's directional opacity (opacity texture:
 // x, y, z; the same for + and -), so the radiance textures need no alpha channel.
 //

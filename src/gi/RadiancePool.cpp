@@ -55,19 +55,6 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
   const int D = octree.depth();
   const BrickPool& bricks = octree.bricks;
   auto scope = profiler.scope("radiance");
-  const auto border = [&](int level) {
-    auto s = profiler.scope("radiance.border.level" + std::to_string(level));
-    border_.use();
-    glUniform1ui(border_.uniform("level"), GLuint(level));
-    glUniform1ui(border_.uniform("depth"), GLuint(D));
-    glUniform1ui(border_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-    pool.bindImages(0, GL_READ_WRITE);
-    dispatchLevelNodes(octree, level, border_);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-  };
   {
     auto s = profiler.scope("radiance.leaves");
     resolve_.use();
@@ -80,11 +67,26 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
     dispatchLevelNodes(octree, D, resolve_);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   }
-  border(D);
+  {
+    // The leaves' border transfer; interior levels need none (radiance_mipmap.comp).
+    auto s = profiler.scope("radiance.border.level" + std::to_string(D));
+    border_.use();
+    glUniform1ui(border_.uniform("level"), GLuint(D));
+    glUniform1ui(border_.uniform("depth"), GLuint(D));
+    glUniform1ui(border_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+    glBindTextureUnit(6, bricks.textures.opacity.id());
+    pool.bindImages(0, GL_READ_WRITE);
+    dispatchLevelNodes(octree, D, border_);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
+  }
   for (int level = D - 1; level >= 1; --level) {
     {
       auto s = profiler.scope("radiance.mipmap.level" + std::to_string(level));
       mipmap_.use();
+      glUniform1ui(mipmap_.uniform("level"), GLuint(level));
       glUniform1ui(mipmap_.uniform("depth"), GLuint(D));
       glUniform1ui(mipmap_.uniform("nodeCount"), GLuint(octree.nodeCount()));
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
@@ -96,7 +98,6 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
       dispatchLevelNodes(octree, level, mipmap_);
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }
-    border(level);
   }
   gl::checkErrors("radiance");
 }

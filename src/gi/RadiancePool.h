@@ -39,8 +39,9 @@ class RadianceBuilder {
   static void prepare(const Octree& octree, RadiancePool& pool);
 
   // Leaf radiance (emission plus the injected irradiance reflected by the albedo), the
-  // border transfer, then bottom-up the directional mipmap and border transfer of every
-  // interior level. Needs the octree's neighbour pool and node positions.
+  // leaves' border transfer, then bottom-up the directional mipmap of every interior level
+  // (over each node's whole lattice: no transfer follows). Needs the octree's neighbour pool
+  // and node positions.
   void run(const Octree& octree, RadiancePool& pool, Profiler& profiler);
 
  private:

@@ -1,8 +1,10 @@
-// The border transfer of one level (shaders/border_transfer.comp): reads the level's staged
-// bricks (each node's own values) and writes the pool, where every boundary sample, which
-// the bricks of the nodes sharing that point duplicate, holds the average over those nodes
-// (2 on a face, 4 on an edge, 8 at a corner; nodes without a brick count as 0). The nodes are
-// found along the neighbour pointers. Every duplicate gets exactly the same value.
+// The border transfer of the leaves (shaders/border_transfer.comp): reads the staged bricks
+// (each leaf's own values) and writes the pool, where every boundary sample, which the
+// bricks of the leaves sharing that point duplicate, holds the average over those leaves
+// (2 on a face, 4 on an edge, 8 at a corner; leaves without a brick count as 0), except the
+// directional opacity across a face, which composes the two voxels' halves of the sample's
+// slab (shared/slab.h). The leaves are found along the neighbour pointers. Every duplicate
+// gets exactly the same value. Interior levels need no transfer (Mipmapper).
 #pragma once
 
 #include "gl/ShaderLoader.h"

@@ -15,7 +15,7 @@ namespace {
 enum ListMode : std::uint32_t {
   kKept = 0,
   kLeaves = 1,
-  kParents = 2,
+  kReaders = 2,
   kRing = 3,
   kClear = 4,
   kPrepare = 5,
@@ -235,7 +235,10 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     WorkList& B = b_[std::size_t(l)];
     const WorkList& keptR = prevR_[std::size_t(l)];
     const WorkList& keptB = prevB_[std::size_t(l)];
-    const std::uint64_t fresh = l == D ? dynamic.count : b_[std::size_t(l + 1)].capacity;
+    // The level below's nodes whose final values may have changed: its border list at the
+    // leaves, its recomputed list above (interior levels have no border transfer).
+    const WorkList* changedBelow = l == D ? nullptr : l + 1 == D ? &b_[std::size_t(l + 1)] : &r_[std::size_t(l + 1)];
+    const std::uint64_t fresh = l == D ? dynamic.count : 8ull * changedBelow->capacity;
     resetList(R, clampTo(std::uint64_t(havePrevious_ ? keptR.count : 0) + fresh, levelNodes),
               "dynamic.list.values");
     bindLists();
@@ -243,7 +246,7 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     if (l == D) {
       if (dynamic.count > 0) buildStep(kLeaves, l, R, nullptr, dynamic.count);
     } else {
-      buildStep(kParents, l, R, &b_[std::size_t(l + 1)]);
+      buildStep(kReaders, l, R, changedBelow);
     }
     buildStep(kPrepare, l, R, nullptr);
     if (l == D) {
@@ -253,6 +256,8 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     }
     bindLists();
     buildStep(kClear, l, R, nullptr);
+    if (l < D) continue;
+    // Leaves: a leaf's final samples depend on the staged values of its 26 neighbours.
     resetList(B,
               clampTo(std::uint64_t(havePrevious_ ? keptB.count : 0) + 27ull * R.capacity,
                       levelNodes),
@@ -270,7 +275,7 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
   // sizes and the report; an overflow would mean the bounds above are wrong.
   std::vector<WorkList*> all;
   for (int l = 1; l <= D; ++l) all.push_back(&r_[std::size_t(l)]);
-  for (int l = 1; l <= D; ++l) all.push_back(&b_[std::size_t(l)]);
+  all.push_back(&b_[std::size_t(D)]);
   gl::Buffer counts("dynamic.list.counts", all.size() * 16);
   for (std::size_t i = 0; i < all.size(); ++i) {
     glCopyNamedBufferSubData(all[i]->buffer.id(), counts.id(), 16, GLintptr(i * 16), 16);
@@ -284,8 +289,13 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
       throw std::logic_error("dynamic update: a work list overflowed its bound");
     }
     all[i]->count = c[i * 4];
-    const std::size_t level = 1 + i % std::size_t(D);
-    (i < std::size_t(D) ? stats.recomputed : stats.bordered)[level] = c[i * 4];
+    if (i < std::size_t(D)) {
+      stats.recomputed[i + 1] = c[i * 4];
+      // An interior node's mipmap writes its final values: no transfer follows.
+      if (i + 1 < std::size_t(D)) stats.bordered[i + 1] = c[i * 4];
+    } else {
+      stats.bordered[std::size_t(D)] = c[i * 4];
+    }
   }
   std::uint32_t header[4] = {0, 0, 0, 0};
   changed_.download(header, sizeof header);

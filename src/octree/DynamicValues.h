@@ -9,12 +9,15 @@
 //   watermark. The pool grows in z layers, so no brick moves.
 // - Leaf values: the integer accumulators keep the static sums; last frame's dynamic
 //   fragments are subtracted (exactly: integers) before this frame's are added.
-// - Filtered values: per level, bottom-up, a list R of the nodes whose own (staged) value
-//   may have changed, and a list B of those whose final value may have: R holds the leaves
-//   of this frame's fragments (the parents of the level below's B above the leaves), B holds
-//   R and its 26 neighbours; both also keep the static nodes of last frame's lists, whose
-//   values last frame's content changed. Only those nodes are resolved, filtered and
-//   border-transferred. See docs/octree.md, "Dynamic values".
+// - Filtered values: per level, bottom-up, a list R of the nodes whose value may have
+//   changed. At the leaves R holds the leaves of this frame's fragments, and a list B of the
+//   leaves whose final (border-transferred) value may have changed holds R and its 26
+//   neighbours. Above, R holds every node whose mipmap reads a changed node of the level
+//   below (B at the leaves, R above): its parent and the parent's neighbours on its side;
+//   an interior node's mipmap writes its final value, so no B follows. The lists also keep
+//   the static nodes of last frame's lists, whose values last frame's content changed. Only
+//   those nodes are resolved, filtered and border-transferred. See docs/octree.md,
+//   "Dynamic values".
 #pragma once
 
 #include <cstdint>
@@ -33,7 +36,8 @@ namespace svo {
 
 struct DynamicValueStats {
   std::vector<std::uint32_t> recomputed;  // per level (index 1..D): nodes resolved or filtered
-  std::vector<std::uint32_t> bordered;    // per level: nodes border-transferred
+  std::vector<std::uint32_t> bordered;    // per level: nodes whose final values were rewritten
+                                          // (leaves: border-transferred; above: mipmapped)
   std::vector<std::uint32_t> levelNodes;  // per level: nodes in the level's tiles
   std::uint32_t bricksUsed = 0;           // bricks handed out, static and dynamic
   std::uint32_t neighbourPointers = 0;    // static pointers pointed at new nodes

@@ -11,28 +11,30 @@ Mipmapper::Mipmapper(const gl::ShaderLibrary& shaders)
     : program_(shaders.build("mipmap", {"mipmap.comp"})),
       listProgram_(shaders.build("mipmap.list", {"mipmap.comp"}, {{"SVO_NODE_LIST", "1"}})) {}
 
-void Mipmapper::bind(const gl::Program& program, Octree& octree) {
+void Mipmapper::bind(const gl::Program& program, Octree& octree, int level) {
   const BrickPool& pool = octree.bricks;
   program.use();
+  glUniform1ui(program.uniform("level"), GLuint(level));
   glUniform1ui(program.uniform("depth"), GLuint(octree.depth()));
   glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+  // Reads the level below and writes this level's bricks, in the same textures.
   pool.textures.bindSamplers(0);
-  pool.staging.bindImages(0, GL_WRITE_ONLY);
+  pool.textures.bindImages(0, GL_WRITE_ONLY);
 }
 
-void Mipmapper::run(Octree& octree, BorderTransfer& border, Profiler& profiler) {
+void Mipmapper::run(Octree& octree, Profiler& profiler) {
   for (int level = octree.depth() - 1; level >= 1; --level) {
     {
       auto scope = profiler.scope("mipmap.level" + std::to_string(level));
-      bind(program_, octree);
+      bind(program_, octree, level);
       dispatchLevelNodes(octree, level, program_);
-      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+      glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                      GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }
     gl::checkErrors("mipmap");
-    border.run(octree, level, profiler);
   }
 }
 
@@ -40,9 +42,10 @@ void Mipmapper::filterList(Octree& octree, int level, const gl::Buffer& list,
                            Profiler& profiler) {
   {
     auto scope = profiler.scope("mipmap.level" + std::to_string(level));
-    bind(listProgram_, octree);
+    bind(listProgram_, octree, level);
     dispatchWorkList(list);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                    GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("mipmap.list");
 }

@@ -30,7 +30,7 @@ void OctreePipeline::buildValues(Octree& octree, const std::vector<const Fragmen
   bricks_.run(octree, profiler, options.brickPoolLimitBytes);
   writer_.run(octree, lists, profiler);
   border_.run(octree, octree.depth(), profiler);
-  mipmapper_.run(octree, border_, profiler);
+  mipmapper_.run(octree, profiler);
 }
 
 std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {

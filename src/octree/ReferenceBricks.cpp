@@ -2,6 +2,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include "shared/slab.h"
 #include "shared/voxel_fragment.h"
 
 namespace svo {
@@ -22,9 +23,12 @@ std::uint32_t key(glm::ivec3 p) {
   return shared::svoPackPosition(glm::uvec3(p));
 }
 
-// Every sample becomes the mean over the nodes sharing it (2 on a face, 4 on an edge, 8 at a
-// corner), nodes without a brick counting 0; summed in the GPU's order.
-Map transfer(const Map& own, glm::vec4 (*quantize)(glm::vec4)) {
+// The leaves' border transfer (border_transfer.comp): every sample becomes the mean over the
+// leaves sharing it (2 on a face, 4 on an edge, 8 at a corner), leaves without a brick counting
+// 0, summed in the GPU's order; for the directional opacity along an axis on which the sample
+// lies on a face, the two voxels' halves of its slab compose along that axis (shared/slab.h),
+// averaged over the pairs across the other shared axes.
+Map transfer(const Map& own, glm::vec4 (*quantize)(glm::vec4), bool directional) {
   Map out;
   for (const auto& [k, brick] : own) {
     const glm::ivec3 p(shared::svoUnpackPosition(k));
@@ -32,35 +36,55 @@ Map transfer(const Map& own, glm::vec4 (*quantize)(glm::vec4)) {
     for (int s = 0; s < 27; ++s) {
       const glm::ivec3 o = glm::ivec3(s % 3, (s / 3) % 3, s / 9) - 1;
       const glm::ivec3 self = glm::ivec3(glm::lessThan(o, glm::ivec3(0)));
+      const glm::ivec3 span = glm::abs(o);
+      std::array<glm::vec4, 8> member{};  // by side bits, 0 for non-members and empty leaves
       glm::vec4 sum(0.0f);
       int members = 0;
       for (int g = 0; g < 8; ++g) {
         const glm::ivec3 beta(g & 1, (g >> 1) & 1, (g >> 2) & 1);
-        if (glm::any(glm::greaterThan(beta, glm::abs(o)))) continue;
+        if (glm::any(glm::greaterThan(beta, span))) continue;
         ++members;
         const glm::ivec3 delta = beta - self;
         const glm::ivec3 q = p + delta;
         if (glm::any(glm::lessThan(q, glm::ivec3(0)))) continue;
         auto it = own.find(key(q));
         if (it == own.end()) continue;
-        sum += it->second[std::size_t(sampleIndex(o - 2 * delta + 1))];
+        member[std::size_t(g)] = it->second[std::size_t(sampleIndex(o - 2 * delta + 1))];
+        sum += member[std::size_t(g)];
       }
-      b[std::size_t(s)] = quantize(sum / float(members));
+      const float w = 1.0f / float(members);
+      glm::vec4 v = sum * w;
+      for (int axis = 0; directional && axis < 3; ++axis) {
+        if (span[axis] == 0) continue;
+        const int bit = 1 << axis;
+        float pairs = 0.0f;
+        for (int g = 0; g < 8; ++g) {
+          const glm::ivec3 beta(g & 1, (g >> 1) & 1, (g >> 2) & 1);
+          if ((g & bit) != 0 || glm::any(glm::greaterThan(beta, span))) continue;
+          pairs += shared::svoSlabOpacity(member[std::size_t(g)][axis], member[std::size_t(g | bit)][axis]);
+        }
+        v[axis] = pairs * 2.0f * w;
+      }
+      b[std::size_t(s)] = quantize(v);
     }
     out[k] = b;
   }
   return out;
 }
 
-// Lattice point a (0..4 per axis) of cell p's children: from the first child with a brick.
+// Lattice point a (-1..5 per axis) of cell p's children's lattice, extended by one point
+// into the neighbours' children (lib/brick_lattice.glsl): from the first cell holding it, in
+// (x, y, z) order, that has a brick; 0 where none does.
 glm::vec4 lattice(const Map& below, glm::ivec3 p, glm::ivec3 a) {
-  const glm::ivec3 lo(glm::greaterThanEqual(a, glm::ivec3(3)));
-  const glm::ivec3 hi(glm::greaterThanEqual(a, glm::ivec3(2)));
+  const glm::ivec3 lo = glm::ivec3(glm::floor(glm::vec3(a - 1) * 0.5f));
+  const glm::ivec3 hi = glm::ivec3(glm::floor(glm::vec3(a) * 0.5f));
   for (int cz = lo.z; cz <= hi.z; ++cz) {
     for (int cy = lo.y; cy <= hi.y; ++cy) {
       for (int cx = lo.x; cx <= hi.x; ++cx) {
         const glm::ivec3 c(cx, cy, cz);
-        auto it = below.find(key(2 * p + c));
+        const glm::ivec3 cell = 2 * p + c;
+        if (glm::any(glm::lessThan(cell, glm::ivec3(0)))) continue;
+        auto it = below.find(key(cell));
         if (it != below.end()) return it->second[std::size_t(sampleIndex(a - 2 * c))];
       }
     }
@@ -71,48 +95,35 @@ glm::vec4 lattice(const Map& below, glm::ivec3 p, glm::ivec3 a) {
 float weight(int d) {
   return d == 0 ? 0.5f : 0.25f;
 }
-bool inLattice(glm::ivec3 a) {
-  return !glm::any(glm::lessThan(a, glm::ivec3(0))) &&
-         !glm::any(glm::greaterThan(a, glm::ivec3(4)));
-}
 
-// The [1 2 1]/4 Gaussian of one parent sample over the lattice points inside it.
+// The [1 2 1]/4 Gaussian of one parent sample over its 3x3x3 lattice neighbourhood.
 glm::vec4 gaussian(const Map& below, glm::ivec3 p, glm::ivec3 centre) {
   glm::vec4 sum(0.0f);
-  float total = 0.0f;
   for (int n = 0; n < 27; ++n) {
     const glm::ivec3 d = glm::ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
-    if (!inLattice(centre + d)) continue;
-    const float w = weight(d.x) * weight(d.y) * weight(d.z);
-    sum += w * lattice(below, p, centre + d);
-    total += w;
+    sum += weight(d.x) * weight(d.y) * weight(d.z) * lattice(below, p, centre + d);
   }
-  return sum / total;
+  return sum;
 }
 
-// Directional opacity along `axis`: each lattice row through the sample composed front to
-// back from its two half-steps, then the Gaussian across the rows.
+// Directional opacity along `axis`: each lattice row through the sample composed from the
+// children's slabs one step before and after it (shared/slab.h), then the Gaussian across.
 float directional(const Map& below, glm::ivec3 p, glm::ivec3 centre, int axis) {
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-  float sum = 0.0f, total = 0.0f;
+  float sum = 0.0f;
   for (int du = -1; du <= 1; ++du) {
     for (int dv = -1; dv <= 1; ++dv) {
       glm::ivec3 base = centre;
       base[u] += du;
       base[v] += dv;
-      if (!inLattice(base)) continue;
-      const float r0 = lattice(below, p, base)[axis];
       glm::ivec3 lo = base, hi = base;
       lo[axis] -= 1;
       hi[axis] += 1;
-      const float rm = lo[axis] >= 0 ? lattice(below, p, lo)[axis] : r0;
-      const float rp = hi[axis] <= 4 ? lattice(below, p, hi)[axis] : r0;
-      const float a1 = 0.5f * (rm + r0), a2 = 0.5f * (r0 + rp);
-      sum += weight(du) * weight(dv) * (a1 + (1.0f - a1) * a2);
-      total += weight(du) * weight(dv);
+      const float row = shared::svoSlabOpacity(lattice(below, p, lo)[axis], lattice(below, p, hi)[axis]);
+      sum += weight(du) * weight(dv) * row;
     }
   }
-  return sum / total;
+  return sum;
 }
 
 }  // namespace
@@ -133,17 +144,15 @@ ReferenceBricks::ReferenceBricks(const ReferenceOctree& octree) {
     own.emission[leaf.position] = emission;
     own.opacity[leaf.position] = opacity;
   }
-  auto finish = [&](const ReferenceBrickLevel& staged, int l) {
-    ReferenceBrickLevel& out = levels_[std::size_t(l)];
-    out.albedo = transfer(staged.albedo, unorm8);
-    out.normal = transfer(staged.normal, unorm8);
-    out.emission = transfer(staged.emission, half);
-    out.opacity = transfer(staged.opacity, unorm8);
-  };
-  finish(own, D);
+  ReferenceBrickLevel& leaves = levels_[std::size_t(D)];
+  leaves.albedo = transfer(own.albedo, unorm8, false);
+  leaves.normal = transfer(own.normal, unorm8, false);
+  leaves.emission = transfer(own.emission, half, false);
+  leaves.opacity = transfer(own.opacity, unorm8, true);
+  // Interior levels: the whole kernel from the level below, no transfer.
   for (int l = D - 1; l >= 1; --l) {
     const ReferenceBrickLevel& below = levels_[std::size_t(l) + 1];
-    ReferenceBrickLevel staged;
+    ReferenceBrickLevel& out = levels_[std::size_t(l)];
     for (std::uint32_t k : octree.occupied(l)) {
       const glm::ivec3 p(shared::svoUnpackPosition(k));
       ReferenceBrick albedo, normal, emission, opacity;
@@ -156,12 +165,11 @@ ReferenceBricks::ReferenceBricks(const ReferenceOctree& octree) {
             directional(below.opacity, p, centre, 0), directional(below.opacity, p, centre, 1),
             directional(below.opacity, p, centre, 2), gaussian(below.opacity, p, centre).w));
       }
-      staged.albedo[k] = albedo;
-      staged.normal[k] = normal;
-      staged.emission[k] = emission;
-      staged.opacity[k] = opacity;
+      out.albedo[k] = albedo;
+      out.normal[k] = normal;
+      out.emission[k] = emission;
+      out.opacity[k] = opacity;
     }
-    finish(staged, l);
   }
 }
 

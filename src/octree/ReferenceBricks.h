@@ -1,7 +1,7 @@
-// The CPU reference of the brick values: the leaf means of ReferenceOctree, the border
-// transfer of every level and the bottom-up mipmap, by the same definitions as the GPU
-// passes (docs/octree-layout.md), rounded to the pool's formats after every step as the GPU
-// stores them. Used by the tests and by the export tools.
+// The CPU reference of the brick values: the leaf means of ReferenceOctree, the leaves' border
+// transfer and the bottom-up mipmap over each node's whole lattice, by the same definitions
+// as the GPU passes (docs/octree.md, shared/slab.h), rounded to the pool's formats after every
+// step as the GPU stores them. Used by the tests and by the export tools.
 #pragma once
 
 #include <array>
@@ -29,7 +29,7 @@ class ReferenceBricks {
  public:
   explicit ReferenceBricks(const ReferenceOctree& octree);
 
-  // Final (border-transferred) bricks of level 1..D.
+  // Final bricks of level 1..D (the leaves border-transferred, the others mipmapped).
   [[nodiscard]] const ReferenceBrickLevel& level(int l) const { return levels_[std::size_t(l)]; }
   [[nodiscard]] int depth() const { return int(levels_.size()) - 1; }
 
