@@ -106,6 +106,38 @@ float coneVolumeExit(vec3 u, vec3 dir) {
   return max(min(t.x, min(t.y, t.z)), 0.0);
 }
 
+// The level a sample of a cone of `diameter` reads: the one whose node size matches the
+// diameter, fractional, clamped to the levels that have bricks (1..D); the finer of the two
+// around it is `fine`. `nodeSize` is the node size of that fractional level: the diameter,
+// or the coarsest node where the cone is wider.
+struct ConeLevel {
+  uint fine;
+  uint coarse;
+  float coarseWeight;
+  float nodeSize;
+};
+
+ConeLevel coneLevel(float diameter, float leaf) {
+  ConeLevel c;
+  float level = clamp(float(coneDepth) - log2(diameter / leaf), 1.0, float(coneDepth));
+  c.fine = uint(ceil(level));
+  c.coarse = max(c.fine, 2u) - 1u;
+  c.coarseWeight = c.fine == c.coarse || c.fine == 1u ? 0.0 : float(c.fine) - level;
+  c.nodeSize = exp2(float(coneDepth) - level) * leaf;
+  return c;
+}
+
+// Composes sample s, which holds for a slab one node thick (shared/slab.h), over a step of
+// `stepLength`: its opacity corrected to 1 - (1 - a)^(step / node size), front to back.
+void coneComposite(inout ConeResult r, vec4 s, float stepLength, float nodeSize, float t) {
+  ++r.samples;
+  float alpha = 1.0 - pow(max(1.0 - s.a, 0.0), stepLength / nodeSize);
+  vec3 colour = s.a > 1e-6 ? s.rgb * (alpha / s.a) : vec3(0.0);
+  r.radiance += (1.0 - r.opacity) * colour;
+  r.occlusion += (1.0 - r.occlusion) * alpha / (1.0 + coneAoFalloff * t);
+  r.opacity += (1.0 - r.opacity) * alpha;
+}
+
 // Traces one cone from `origin` (grid units, inside the cube) along unit `dir` with full
 // aperture angle `aperture` (radians), from distance `start` up to `maxDistance`.
 ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float maxDistance) {
@@ -118,24 +150,19 @@ ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float m
   float R = float(1u << coneDepth);
   float leaf = 1.0 / R;
   float tanHalf = tan(0.5 * aperture);
-  float end = min(maxDistance, coneVolumeExit(origin, dir));
+  float volumeExit = coneVolumeExit(origin, dir);
+  float end = min(maxDistance, volumeExit);
+  // A point on a cell face belongs to the cell ahead of it along the cone.
+  vec3 ahead = vec3(lessThan(dir, vec3(0.0))) * 1e-4;
   float t = start;
   for (int guard = 0; guard < 4096 && t < end && r.opacity < 0.99; ++guard) {
-    float diameter = max(2.0 * t * tanHalf, leaf);
-    // Level whose node size matches the diameter, fractional; the finer one is ceil.
-    float level = clamp(float(coneDepth) - log2(diameter / leaf), 1.0, float(coneDepth));
-    uint fine = uint(ceil(level));
-    uint coarse = max(fine, 2u) - 1u;
-    float coarseWeight = fine == coarse ? 0.0 : float(fine) - level;
-    if (fine == 1u) coarseWeight = 0.0;
+    ConeLevel c = coneLevel(max(2.0 * t * tanHalf, leaf), leaf);
     vec3 u = origin + t * dir;
-    // A point on a cell face belongs to the cell ahead of it along the cone.
-    vec3 ahead = vec3(lessThan(dir, vec3(0.0))) * 1e-4;
     uvec3 p = uvec3(clamp(u * R - ahead, vec3(0.0), vec3(R - 1.0)));
     uint nodeCoarse, nodeFine;
-    uint empty = coneLookup(p, coarse, fine, nodeCoarse, nodeFine);
-    float stepLength = min(diameter * coneStepFactor, end - t);
-    if (coneSkipEmpty != 0 && empty != 0u && empty <= coarse) {
+    uint empty = coneLookup(p, c.coarse, c.fine, nodeCoarse, nodeFine);
+    float stepLength = min(c.nodeSize * coneStepFactor, end - t);
+    if (coneSkipEmpty != 0 && empty != 0u && empty <= c.coarse) {
       // Both samples would read empty space (0): jump past the empty node. The cone resumes
       // at the first position of its regular step sequence beyond the node's exit, so that
       // skipping changes which samples are taken, not where they are.
@@ -143,24 +170,32 @@ ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float m
       // samples there read a coarser, non-empty node.
       float exit = t + coneCellExit(u, dir, p, empty);
       while (t < exit && t < end) {
-        float d = max(2.0 * t * tanHalf, leaf);
-        float l = clamp(float(coneDepth) - log2(d / leaf), 1.0, float(coneDepth));
-        if (max(uint(ceil(l)), 2u) - 1u < empty) break;
-        t += min(d * coneStepFactor, end - t);
+        ConeLevel k = coneLevel(max(2.0 * t * tanHalf, leaf), leaf);
+        if (k.coarse < empty) break;
+        t += min(k.nodeSize * coneStepFactor, end - t);
       }
       ++r.skips;
       continue;
     }
-    vec4 s = mix(coneSampleNode(nodeFine, fine, u, dir), coneSampleNode(nodeCoarse, coarse, u, dir),
-                 coarseWeight);
-    ++r.samples;
-    // The sample's opacity holds for a node's size (the diameter): correct it for the step.
-    float alpha = 1.0 - pow(max(1.0 - s.a, 0.0), stepLength / diameter);
-    vec3 colour = s.a > 1e-6 ? s.rgb * (alpha / s.a) : vec3(0.0);
-    r.radiance += (1.0 - r.opacity) * colour;
-    r.occlusion += (1.0 - r.occlusion) * alpha / (1.0 + coneAoFalloff * t);
-    r.opacity += (1.0 - r.opacity) * alpha;
+    vec4 s = mix(coneSampleNode(nodeFine, c.fine, u, dir), coneSampleNode(nodeCoarse, c.coarse, u, dir),
+                 c.coarseWeight);
+    coneComposite(r, s, stepLength, c.nodeSize, t);
     t += stepLength;
+  }
+  // The cube's boundary: the samples on its faces hold slabs half outside it, where nothing
+  // is, so they describe what lies just inside. Trilinear filtering lets the cone see them
+  // over the half lattice spacing before the face only; the half after it, where the field
+  // would fall from the face's value to the next point's, lies outside. One last sample at
+  // the exit adds that missing part: a quarter of a node (docs/cone-tracing.md).
+  if (r.opacity < 0.99 && t >= end && volumeExit <= maxDistance) {
+    ConeLevel c = coneLevel(max(2.0 * end * tanHalf, leaf), leaf);
+    vec3 u = clamp(origin + end * dir, vec3(0.0), vec3(1.0 - 1e-6));  // in the cell behind the face
+    uvec3 p = uvec3(clamp(u * R, vec3(0.0), vec3(R - 1.0)));
+    uint nodeCoarse, nodeFine;
+    coneLookup(p, c.coarse, c.fine, nodeCoarse, nodeFine);
+    vec4 s = mix(coneSampleNode(nodeFine, c.fine, u, dir), coneSampleNode(nodeCoarse, c.coarse, u, dir),
+                 c.coarseWeight);
+    coneComposite(r, s, 0.25 * c.nodeSize, c.nodeSize, end);
   }
   return r;
 }
