@@ -81,7 +81,7 @@ void main() {
         towards = d / max(distance, 1e-6);
       }
       float leaf = 1.0 / float(1u << coneDepth);
-      ConeResult c = traceCone(origin, towards, shadowAperture, leaf, distance);
+      ConeResult c = traceCone(origin, towards, shadowAperture, leaf, distance, coneSurface(n));
       visibility[i] = 1.0 - c.opacity;
       samples += c.samples;
       skips += c.skips;

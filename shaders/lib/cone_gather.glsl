@@ -30,6 +30,14 @@ vec3 coneOrigin(vec3 world, vec3 n) {
   return coneGridPoint(world) + n * coneOffset * leaf;
 }
 
+// The surface a cone from coneOrigin(world, n) starts at: its samples keep clear of it.
+ConeSurface coneSurface(vec3 n) {
+  ConeSurface s;
+  s.normal = n;
+  s.height = coneOffset / float(1u << coneDepth);
+  return s;
+}
+
 Gather gatherDiffuse(vec3 world, vec3 n) {
   Gather g;
   g.irradiance = vec3(0.0);
@@ -41,10 +49,11 @@ Gather gatherDiffuse(vec3 world, vec3 n) {
   vec3 bitangent = cross(n, tangent);
   vec3 origin = coneOrigin(world, n);
   float leaf = 1.0 / float(1u << coneDepth);
+  ConeSurface surface = coneSurface(n);
   float occlusion = 0.0;
   for (int i = 0; i < coneCount; ++i) {
     vec3 d = normalize(coneSet[i].x * tangent + coneSet[i].y * bitangent + coneSet[i].z * n);
-    ConeResult r = traceCone(origin, d, coneAperture, leaf, coneMaxDistance);
+    ConeResult r = traceCone(origin, d, coneAperture, leaf, coneMaxDistance, surface);
     g.irradiance += coneSet[i].w * r.radiance;
     occlusion += coneSet[i].w * r.occlusion;
     g.samples += r.samples;
@@ -57,5 +66,5 @@ Gather gatherDiffuse(vec3 world, vec3 n) {
 // One cone along `dir` (e.g. the reflected view direction) from a surface point.
 ConeResult traceFromSurface(vec3 world, vec3 n, vec3 dir, float aperture) {
   float leaf = 1.0 / float(1u << coneDepth);
-  return traceCone(coneOrigin(world, n), dir, aperture, leaf, coneMaxDistance);
+  return traceCone(coneOrigin(world, n), dir, aperture, leaf, coneMaxDistance, coneSurface(n));
 }

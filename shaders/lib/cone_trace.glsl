@@ -29,6 +29,7 @@ uniform vec3 conePoolTexels;    // size of the pool textures in texels
 uniform float coneStepFactor;   // step length / cone diameter
 uniform int coneSkipEmpty;      // empty-space skipping on (1) or off (0)
 uniform float coneAoFalloff;    // occlusion weight 1 / (1 + falloff * distance in grid units)
+uniform float coneClearance;    // least height of a surface cone's sample above the surface, in node sizes
 
 struct ConeResult {
   vec3 radiance;    // radiance gathered along the cone
@@ -77,24 +78,9 @@ vec4 coneSampleNode(uint node, uint level, vec3 u, vec3 dir) {
   return vec4(w.x * rx + w.y * ry + w.z * rz, dot(w, a));
 }
 
-// Distance along dir from u to where it leaves the cell of `level` that holds leaf position
-// p (the cell the lookup used).
-float coneCellExit(vec3 u, vec3 dir, uvec3 p, uint level) {
-  float cellLeaves = float(1u << (coneDepth - level));
-  float R = float(1u << coneDepth);
-  vec3 lo = floor(vec3(p) / cellLeaves) * cellLeaves / R;
-  float size = cellLeaves / R;
-  vec3 t;
-  for (int i = 0; i < 3; ++i) {
-    if (dir[i] > 1e-8) {
-      t[i] = (lo[i] + size - u[i]) / dir[i];
-    } else if (dir[i] < -1e-8) {
-      t[i] = (lo[i] - u[i]) / dir[i];
-    } else {
-      t[i] = 1e30;
-    }
-  }
-  return max(min(t.x, min(t.y, t.z)), 0.0);
+// Whether leaf position q lies in the cell of `level` that holds leaf position p.
+bool coneSameCell(uvec3 q, uvec3 p, uint level) {
+  return all(equal(q >> (coneDepth - level), p >> (coneDepth - level)));
 }
 
 // Distance along dir from u (inside the unit cube) to the cube's boundary.
@@ -138,9 +124,32 @@ void coneComposite(inout ConeResult r, vec4 s, float stepLength, float nodeSize,
   r.opacity += (1.0 - r.opacity) * alpha;
 }
 
+// A surface cone (ConeSurface): the surface's normal and the origin's height above it (grid
+// units); a zero normal for cones that do not start at a surface.
+struct ConeSurface {
+  vec3 normal;
+  float height;
+};
+
+// Where the sample at distance t of a cone of node size s is taken: on the axis, lifted along
+// the surface's normal until it is at least coneClearance node sizes above the surface. A
+// plane's voxels reach one node above it at every level (docs/cone-tracing.md, "Self-
+// illumination"), so a sample nearer to its own surface than that reads the surface itself.
+// Only cones into the surface's front hemisphere and at least 30 degrees off its normal are
+// lifted: one along the normal would only be moved forward.
+vec3 conePoint(vec3 origin, vec3 dir, float t, float s, ConeSurface surface) {
+  vec3 u = origin + t * dir;
+  float along = dot(dir, surface.normal);
+  if (along <= 0.0 || along > 0.866) return u;
+  return u + surface.normal * max(0.0, coneClearance * s - (surface.height + t * along));
+}
+
+bool coneInside(vec3 u) { return all(greaterThanEqual(u, vec3(0.0))) && all(lessThan(u, vec3(1.0))); }
+
 // Traces one cone from `origin` (grid units, inside the cube) along unit `dir` with full
 // aperture angle `aperture` (radians), from distance `start` up to `maxDistance`.
-ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float maxDistance) {
+ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float maxDistance,
+                     ConeSurface surface) {
   ConeResult r;
   r.radiance = vec3(0.0);
   r.opacity = 0.0;
@@ -150,28 +159,34 @@ ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float m
   float R = float(1u << coneDepth);
   float leaf = 1.0 / R;
   float tanHalf = tan(0.5 * aperture);
-  float volumeExit = coneVolumeExit(origin, dir);
-  float end = min(maxDistance, volumeExit);
+  float end = min(maxDistance, coneVolumeExit(origin, dir));
   // A point on a cell face belongs to the cell ahead of it along the cone.
   vec3 ahead = vec3(lessThan(dir, vec3(0.0))) * 1e-4;
   float t = start;
+  bool left = false;  // a lifted sample left the cube before the axis did
+  vec3 last = origin + start * dir;
   for (int guard = 0; guard < 4096 && t < end && r.opacity < 0.99; ++guard) {
     ConeLevel c = coneLevel(max(2.0 * t * tanHalf, leaf), leaf);
-    vec3 u = origin + t * dir;
+    vec3 u = conePoint(origin, dir, t, c.nodeSize, surface);
+    if (!coneInside(u)) {
+      left = true;
+      break;
+    }
+    last = u;
     uvec3 p = uvec3(clamp(u * R - ahead, vec3(0.0), vec3(R - 1.0)));
     uint nodeCoarse, nodeFine;
     uint empty = coneLookup(p, c.coarse, c.fine, nodeCoarse, nodeFine);
     float stepLength = min(c.nodeSize * coneStepFactor, end - t);
     if (coneSkipEmpty != 0 && empty != 0u && empty <= c.coarse) {
-      // Both samples would read empty space (0): jump past the empty node. The cone resumes
-      // at the first position of its regular step sequence beyond the node's exit, so that
-      // skipping changes which samples are taken, not where they are.
-      // The skip also stops where the cone has grown wider than the empty node, because its
-      // samples there read a coarser, non-empty node.
-      float exit = t + coneCellExit(u, dir, p, empty);
-      while (t < exit && t < end) {
+      // Both samples read empty space (0), and so does every later sample of the regular step
+      // sequence that lies in the same empty node while the cone is no wider than it: jump to
+      // the first one that does not. Skipping changes which samples are taken, not where.
+      t += stepLength;
+      while (t < end) {
         ConeLevel k = coneLevel(max(2.0 * t * tanHalf, leaf), leaf);
         if (k.coarse < empty) break;
+        vec3 v = conePoint(origin, dir, t, k.nodeSize, surface);
+        if (!coneInside(v) || !coneSameCell(uvec3(clamp(v * R - ahead, vec3(0.0), vec3(R - 1.0))), p, empty)) break;
         t += min(k.nodeSize * coneStepFactor, end - t);
       }
       ++r.skips;
@@ -187,15 +202,18 @@ ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float m
   // over the half lattice spacing before the face only; the half after it, where the field
   // would fall from the face's value to the next point's, lies outside. One last sample at
   // the exit adds that missing part: a quarter of a node (docs/cone-tracing.md).
-  if (r.opacity < 0.99 && t >= end && volumeExit <= maxDistance) {
-    ConeLevel c = coneLevel(max(2.0 * end * tanHalf, leaf), leaf);
-    vec3 u = clamp(origin + end * dir, vec3(0.0), vec3(1.0 - 1e-6));  // in the cell behind the face
+  if (r.opacity < 0.99 && (left || (t >= end && end < maxDistance))) {
+    float te = left ? t : end;
+    ConeLevel c = coneLevel(max(2.0 * te * tanHalf, leaf), leaf);
+    // The last point inside, moved onto the face it leaves by (in the cell behind the face).
+    vec3 u = clamp(left ? conePoint(origin, dir, te, c.nodeSize, surface) : origin + end * dir, vec3(0.0),
+                   vec3(1.0 - 1e-6));
     uvec3 p = uvec3(clamp(u * R, vec3(0.0), vec3(R - 1.0)));
     uint nodeCoarse, nodeFine;
     coneLookup(p, c.coarse, c.fine, nodeCoarse, nodeFine);
     vec4 s = mix(coneSampleNode(nodeFine, c.fine, u, dir), coneSampleNode(nodeCoarse, c.coarse, u, dir),
                  c.coarseWeight);
-    coneComposite(r, s, 0.25 * c.nodeSize, c.nodeSize, end);
+    coneComposite(r, s, 0.25 * c.nodeSize, c.nodeSize, te);
   }
   return r;
 }

@@ -90,6 +90,7 @@ void ConeTracer::bind(const gl::Program& p, const Octree& octree, const Radiance
   glUniform4fv(p.uniform("coneSet"), GLsizei(packed.size()), &packed[0].x);
   glUniform1f(p.uniform("coneAperture"), s.apertureDegrees * kPi / 180.0f);
   glUniform1f(p.uniform("coneOffset"), s.offsetVoxels);
+  glUniform1f(p.uniform("coneClearance"), s.surfaceClearance);
   glUniform1f(p.uniform("coneMaxDistance"), s.maxDistance);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
   radiance.bindSamplers(8);

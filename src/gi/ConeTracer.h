@@ -28,6 +28,9 @@ struct ConeSettings {
   bool skipEmpty = true;          // empty-space skipping
   float aoFalloff = 2.0f;         // occlusion weight 1 / (1 + falloff * d), d in grid units
   float offsetVoxels = 1.75f;     // cone origin offset along the normal, in leaf voxels (> sqrt 3)
+  // Least height of a cone's sample above the surface it starts at, in node sizes of the level
+  // sampled: a surface's own voxels reach one node above it at every level (0: off).
+  float surfaceClearance = 1.0f;
   float maxDistance = 1.0f;       // in grid units (the cube's side is 1)
 };
 
