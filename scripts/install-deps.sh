@@ -13,6 +13,8 @@ packages=(
   libmeshoptimizer-dev gltfpack
   xvfb xauth
   libimgui-dev
+  libembree-dev
+  python3-matplotlib
 )
 
 missing=()
