@@ -45,6 +45,7 @@ void main() {
   atomicAdd(accumulators[base + 8u], weightSign * e.y);
   atomicAdd(accumulators[base + 9u], weightSign * e.z);
   atomicAdd(accumulators[base + 10u], weightSign);
+  if (any(greaterThan(e, ivec3(0)))) atomicAdd(accumulators[base + 12u], weightSign);
   // The same for all its fragments; a subtraction leaves it (the next writer replaces it).
   if (weightSign > 0) atomicExchange(accumulators[base + 11u], int(f.position));
 }

@@ -17,14 +17,15 @@
 
 namespace {
 
-// Bounds (docs/accuracy.md): the worse of depths 6 and 7 as measured when the test was
-// written (indirect-diffuse: relative error of the mean -70.1%, MRE 76.2%; AO +26.5%, 29.2%),
-// plus 3 points for the reference's noise and the drivers' rounding. A regression guard
-// until the cone tracer's errors are fixed; then tightened.
-constexpr double SVO_ACCURACY_INDIRECT_MEAN = 0.73;
-constexpr double SVO_ACCURACY_INDIRECT_MRE = 0.79;
-constexpr double SVO_ACCURACY_AO_MEAN = 0.30;
-constexpr double SVO_ACCURACY_AO_MRE = 0.32;
+// Bounds (docs/accuracy.md): the worse of depths 6 and 7 as measured after the fixes of the
+// slab composition, the cube's exit, the surface clearance and the emitters' leaf rule
+// (indirect-diffuse: relative error of the mean -34.5%, MRE 57.4%; AO -3.0%, 12.5%), plus 3
+// points for the reference's noise and the drivers' rounding. Before the fixes: -70.1%, 76.2%;
+// AO +26.5%, 29.2%. A regression guard: the indirect light is still too dark (floor and blocks).
+constexpr double SVO_ACCURACY_INDIRECT_MEAN = 0.38;
+constexpr double SVO_ACCURACY_INDIRECT_MRE = 0.61;
+constexpr double SVO_ACCURACY_AO_MEAN = 0.06;
+constexpr double SVO_ACCURACY_AO_MRE = 0.16;
 
 const svo::CachedReference& cornellReference() {
   static const svo::CachedReference ref = [] {
@@ -68,8 +69,8 @@ svo::PartComparison renderAndCompare(int depth) {
   for (const auto& [name, s] : cmp.parts)
     std::printf("[accuracy depth %d] %-16s %s\n", depth, name.c_str(), svo::describe(s).c_str());
   for (const auto& [name, s] : cmp.surfaces)
-    std::printf("[accuracy depth %d]   indirect on %-12s rel. mean %+.1f%%\n", depth,
-                name.c_str(), 100.0 * s.relativeErrorOfMean);
+    std::printf("[accuracy depth %d]   indirect on %-12s rel. mean %+.1f%%\n", depth, name.c_str(),
+                100.0 * s.relativeErrorOfMean);
   return cmp;
 }
 

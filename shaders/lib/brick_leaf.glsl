@@ -29,8 +29,10 @@ LeafValue leafMean(uint brickWord) {
                 (255.0 * count);
   vec3 n = vec3(accumulators[base + 4u], accumulators[base + 5u], accumulators[base + 6u]);
   n = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0);
-  vec3 e = vec3(accumulators[base + 7u], accumulators[base + 8u], accumulators[base + 9u]) /
-           (SVO_EMISSION_SCALE * count);
+  float emitting = float(accumulators[base + 12u]);
+  vec3 e = emitting > 0.0 ? vec3(accumulators[base + 7u], accumulators[base + 8u], accumulators[base + 9u]) /
+                                (SVO_EMISSION_SCALE * emitting)
+                          : vec3(0.0);
   // Fragments are opaque (opacity 1); the premultiplication matters once empty space mixes in.
   v.albedo = vec4(albedo * opacity, opacity);
   v.normal = vec4((n * 0.5 + 0.5) * opacity, opacity);

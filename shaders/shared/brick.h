@@ -12,8 +12,12 @@
 #define SVO_BRICK_SIZE 3u
 // Per-brick accumulator of the leaf write: fixed-point sums, order independent.
 //   [0..2] albedo rgb in 1/255 units, [3] opacity in 1/255, [4..6] normal xyz in 1/127,
-//   [7..9] emission rgb in 1/SVO_EMISSION_SCALE, [10] fragment count, [11] the leaf's packed position.
-#define SVO_ACCUMULATOR_WORDS 12u
+//   [7..9] emission rgb in 1/SVO_EMISSION_SCALE, [10] fragment count, [11] the leaf's packed position,
+//   [12] count of the emitting fragments (emission > 0). The leaf's emission is the mean over its
+//   emitting fragments only: a lamp lying on a ceiling shares its voxels with the ceiling's
+//   fragments, and the lamp (in front) is what the voxel shows; a mean over all fragments
+//   halved its emission (docs/octree.md, "Leaf values").
+#define SVO_ACCUMULATOR_WORDS 13u
 #define SVO_EMISSION_SCALE 64.0f
 
 SVO_NAMESPACE_BEGIN

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "shared/brick.h"
 #include "voxelize/VoxelSet.h"
 
 namespace svo {
@@ -28,6 +29,7 @@ struct Accumulator {
   double normal[3] = {0.0, 0.0, 0.0};
   double emission[3] = {0.0, 0.0, 0.0};
   std::uint32_t count = 0;
+  std::uint32_t emitting = 0;  // fragments with emission (the GPU's fixed-point value > 0)
 
   void add(const shared::VoxelFragment& f) {
     const glm::vec4 a = shared::unpackUnorm4x8(f.albedo);
@@ -40,6 +42,12 @@ struct Accumulator {
     }
     opacity += double(a.w);
     ++count;
+    // The GPU counts a fragment as emitting when a fixed-point component rounds above zero.
+    if (std::round(e.x * SVO_EMISSION_SCALE) > 0.0f ||
+        std::round(e.y * SVO_EMISSION_SCALE) > 0.0f ||
+        std::round(e.z * SVO_EMISSION_SCALE) > 0.0f) {
+      ++emitting;
+    }
   }
 
   ReferenceOctree::LeafValue mean(std::uint32_t position) const {
@@ -49,7 +57,8 @@ struct Accumulator {
     const double inv = 1.0 / double(count);
     for (int i = 0; i < 3; ++i) {
       v.albedo[i] = float(albedo[i] * inv);
-      v.emission[i] = float(emission[i] * inv);
+      // The mean over the emitting fragments: an emitter is not diluted by the surfaces it lies on.
+      v.emission[i] = emitting > 0 ? float(emission[i] / double(emitting)) : 0.0f;
     }
     v.opacity = float(opacity * inv);
     const double nx = normal[0] * inv, ny = normal[1] * inv, nz = normal[2] * inv;
