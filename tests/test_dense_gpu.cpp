@@ -215,7 +215,10 @@ TEST_CASE(
       "%.3f (with skipping %.3f)\n",
       double(aoGated), double(aoPlain), double(aoPlainSkip));
   CHECK(aoGated > 0.97f);
-  CHECK(aoPlain < aoGated - 0.1f);  // as measured: 0.81
+  // As measured: 0.943 (0.81 before the tracer lifted a surface cone's samples one node above
+  // its surface, docs/cone-tracing.md "Self-illumination"; the lift leaves less of the floor's
+  // smeared texels in the ring cones' way).
+  CHECK(aoPlain < aoGated - 0.03f);
   // The plain variant's skipping (the near bit) leaves out only samples that read 0.
   CHECK(std::abs(aoPlainSkip - aoPlain) < 1e-5f);
 }

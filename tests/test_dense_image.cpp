@@ -75,22 +75,23 @@ TEST_CASE("the octree and the dense store render the Cornell box alike at the sa
       describe(glossy).c_str(), describe(ao).c_str(), describe(total).c_str());
   if (maxVoxels > 0.0f) {
     // Where the structures coincide the images do: AO and the final image within 1% and 3%
-    // MRE (measured 0.3% and 1.2%; the rest is R11G11B10 against RGBA16F radiance and the
+    // MRE (measured 0.5% and 0.9%; the rest is R11G11B10 against RGBA16F radiance and the
     // brick's border-transferred face samples against the texels' trilinear filter at D - 1).
     CHECK(ao.meanRelativeError < 0.01);
     CHECK(total.meanRelativeError < 0.03);
     CHECK(std::abs(total.relativeErrorOfMean) < 0.02);
   } else {
     // The whole cones reach levels D - 2 and coarser, where the stores' filters differ: the
-    // octree's [1 2 1]/4 Gaussian on the brick lattice, normalised at the lattice's edge and
-    // border-transferred with empty neighbours as 0, holds less opacity and radiance than the
-    // dense grid's 2x2x2 box (the isotropic opacity of level 1..3 is 0.12-0.14 apart on
-    // average, test_dense_vdb.cpp). Measured: dense indirect +133%, AO -44%, total +30% of the
-    // octree's. These bounds guard that sign and size (docs/dense.md); they are not agreement.
-    CHECK(indirect.relativeErrorOfMean > 0.5);
-    CHECK(indirect.relativeErrorOfMean < 2.5);
-    CHECK(ao.relativeErrorOfMean < -0.2);
-    CHECK(ao.relativeErrorOfMean > -0.6);
-    CHECK(std::abs(total.relativeErrorOfMean) < 0.5);
+    // octree's [1 2 1]/4 Gaussian on the brick lattice (empty space and the outside read as 0)
+    // holds less opacity and radiance than the dense grid's 2x2x2 box, which conserves the
+    // mean (levels 1..3: octree 0.07-0.20, dense 0.19-0.30 mean opacity, test_dense_vdb.cpp).
+    // Measured: dense indirect +35%, AO -23%, total +18% of the octree's (+134%, -44%, +30%
+    // before the octree's slab composition and surface-cone lift, docs/dense.md). These bounds
+    // guard that sign and size; they are not agreement.
+    CHECK(indirect.relativeErrorOfMean > 0.1);
+    CHECK(indirect.relativeErrorOfMean < 0.7);
+    CHECK(ao.relativeErrorOfMean < -0.1);
+    CHECK(ao.relativeErrorOfMean > -0.4);
+    CHECK(std::abs(total.relativeErrorOfMean) < 0.35);
   }
 }

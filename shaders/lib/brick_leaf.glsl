@@ -30,8 +30,10 @@ LeafValue leafMeanAt(uint base) {
                 (255.0 * count);
   vec3 n = vec3(accumulators[base + 4u], accumulators[base + 5u], accumulators[base + 6u]);
   n = dot(n, n) > 0.0 ? normalize(n) : vec3(0.0);
-  vec3 e = vec3(accumulators[base + 7u], accumulators[base + 8u], accumulators[base + 9u]) /
-           (SVO_EMISSION_SCALE * count);
+  float emitting = float(accumulators[base + 12u]);
+  vec3 e = emitting > 0.0 ? vec3(accumulators[base + 7u], accumulators[base + 8u], accumulators[base + 9u]) /
+                                (SVO_EMISSION_SCALE * emitting)
+                          : vec3(0.0);
   // Fragments are opaque (opacity 1); the premultiplication matters once empty space mixes in.
   v.albedo = vec4(albedo * opacity, opacity);
   v.normal = vec4((n * 0.5 + 0.5) * opacity, opacity);
@@ -60,6 +62,7 @@ void leafAccumulate(uint base, VoxelFragment f, int weightSign) {
   atomicAdd(accumulators[base + 8u], weightSign * e.y);
   atomicAdd(accumulators[base + 9u], weightSign * e.z);
   atomicAdd(accumulators[base + 10u], weightSign);
+  if (any(greaterThan(e, ivec3(0)))) atomicAdd(accumulators[base + 12u], weightSign);
   // The same for all its fragments; a subtraction leaves it (the next writer replaces it).
   if (weightSign > 0) atomicExchange(accumulators[base + 11u], int(f.position));
 }

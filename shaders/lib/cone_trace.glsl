@@ -29,6 +29,7 @@ uniform vec3 conePoolTexels;    // size of the pool textures in texels
 uniform float coneStepFactor;   // step length / cone diameter
 uniform int coneSkipEmpty;      // empty-space skipping on (1) or off (0)
 uniform float coneAoFalloff;    // occlusion weight 1 / (1 + falloff * distance in grid units)
+uniform float coneClearance;    // least height of a surface cone's sample above the surface, in node sizes
 
 struct ConeResult {
   vec3 radiance;    // radiance gathered along the cone
@@ -85,24 +86,9 @@ vec4 coneSampleNode(uint node, uint level, vec3 u, vec3 dir) {
 
 #endif  // SVO_DENSE_STORE
 
-// Distance along dir from u to where it leaves the cell of `level` that holds leaf position
-// p (the cell the lookup used).
-float coneCellExit(vec3 u, vec3 dir, uvec3 p, uint level) {
-  float cellLeaves = float(1u << (coneDepth - level));
-  float R = float(1u << coneDepth);
-  vec3 lo = floor(vec3(p) / cellLeaves) * cellLeaves / R;
-  float size = cellLeaves / R;
-  vec3 t;
-  for (int i = 0; i < 3; ++i) {
-    if (dir[i] > 1e-8) {
-      t[i] = (lo[i] + size - u[i]) / dir[i];
-    } else if (dir[i] < -1e-8) {
-      t[i] = (lo[i] - u[i]) / dir[i];
-    } else {
-      t[i] = 1e30;
-    }
-  }
-  return max(min(t.x, min(t.y, t.z)), 0.0);
+// Whether leaf position q lies in the cell of `level` that holds leaf position p.
+bool coneSameCell(uvec3 q, uvec3 p, uint level) {
+  return all(equal(q >> (coneDepth - level), p >> (coneDepth - level)));
 }
 
 // Distance along dir from u (inside the unit cube) to the cube's boundary.
@@ -114,9 +100,64 @@ float coneVolumeExit(vec3 u, vec3 dir) {
   return max(min(t.x, min(t.y, t.z)), 0.0);
 }
 
+// The level a sample of a cone of `diameter` reads: the one whose node size matches the
+// diameter, fractional, clamped to the levels that have bricks (1..D); the finer of the two
+// around it is `fine`. `nodeSize` is the node size of that fractional level: the diameter,
+// or the coarsest node where the cone is wider.
+struct ConeLevel {
+  uint fine;
+  uint coarse;
+  float coarseWeight;
+  float nodeSize;
+};
+
+ConeLevel coneLevel(float diameter, float leaf) {
+  ConeLevel c;
+  float level = clamp(float(coneDepth) - log2(diameter / leaf), 1.0, float(coneDepth));
+  c.fine = uint(ceil(level));
+  c.coarse = max(c.fine, 2u) - 1u;
+  c.coarseWeight = c.fine == c.coarse || c.fine == 1u ? 0.0 : float(c.fine) - level;
+  c.nodeSize = exp2(float(coneDepth) - level) * leaf;
+  return c;
+}
+
+// Composes sample s, which holds for a slab one node thick (shared/slab.h), over a step of
+// `stepLength`: its opacity corrected to 1 - (1 - a)^(step / node size), front to back.
+void coneComposite(inout ConeResult r, vec4 s, float stepLength, float nodeSize, float t) {
+  ++r.samples;
+  float alpha = 1.0 - pow(max(1.0 - s.a, 0.0), stepLength / nodeSize);
+  vec3 colour = s.a > 1e-6 ? s.rgb * (alpha / s.a) : vec3(0.0);
+  r.radiance += (1.0 - r.opacity) * colour;
+  r.occlusion += (1.0 - r.occlusion) * alpha / (1.0 + coneAoFalloff * t);
+  r.opacity += (1.0 - r.opacity) * alpha;
+}
+
+// A surface cone (ConeSurface): the surface's normal and the origin's height above it (grid
+// units); a zero normal for cones that do not start at a surface.
+struct ConeSurface {
+  vec3 normal;
+  float height;
+};
+
+// Where the sample at distance t of a cone of node size s is taken: on the axis, lifted along
+// the surface's normal until it is at least coneClearance node sizes above the surface. A
+// plane's voxels reach one node above it at every level (docs/cone-tracing.md, "Self-
+// illumination"), so a sample nearer to its own surface than that reads the surface itself.
+// Only cones into the surface's front hemisphere and at least 30 degrees off its normal are
+// lifted: one along the normal would only be moved forward.
+vec3 conePoint(vec3 origin, vec3 dir, float t, float s, ConeSurface surface) {
+  vec3 u = origin + t * dir;
+  float along = dot(dir, surface.normal);
+  if (along <= 0.0 || along > 0.866) return u;
+  return u + surface.normal * max(0.0, coneClearance * s - (surface.height + t * along));
+}
+
+bool coneInside(vec3 u) { return all(greaterThanEqual(u, vec3(0.0))) && all(lessThan(u, vec3(1.0))); }
+
 // Traces one cone from `origin` (grid units, inside the cube) along unit `dir` with full
 // aperture angle `aperture` (radians), from distance `start` up to `maxDistance`.
-ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float maxDistance) {
+ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float maxDistance,
+                     ConeSurface surface) {
   ConeResult r;
   r.radiance = vec3(0.0);
   r.opacity = 0.0;
@@ -127,48 +168,60 @@ ConeResult traceCone(vec3 origin, vec3 dir, float aperture, float start, float m
   float leaf = 1.0 / R;
   float tanHalf = tan(0.5 * aperture);
   float end = min(maxDistance, coneVolumeExit(origin, dir));
+  // A point on a cell face belongs to the cell ahead of it along the cone.
+  vec3 ahead = vec3(lessThan(dir, vec3(0.0))) * 1e-4;
   float t = start;
+  bool left = false;  // a lifted sample left the cube before the axis did
+  vec3 last = origin + start * dir;
   for (int guard = 0; guard < 4096 && t < end && r.opacity < 0.99; ++guard) {
-    float diameter = max(2.0 * t * tanHalf, leaf);
-    // Level whose node size matches the diameter, fractional; the finer one is ceil.
-    float level = clamp(float(coneDepth) - log2(diameter / leaf), 1.0, float(coneDepth));
-    uint fine = uint(ceil(level));
-    uint coarse = max(fine, 2u) - 1u;
-    float coarseWeight = fine == coarse ? 0.0 : float(fine) - level;
-    if (fine == 1u) coarseWeight = 0.0;
-    vec3 u = origin + t * dir;
-    // A point on a cell face belongs to the cell ahead of it along the cone.
-    vec3 ahead = vec3(lessThan(dir, vec3(0.0))) * 1e-4;
+    ConeLevel c = coneLevel(max(2.0 * t * tanHalf, leaf), leaf);
+    vec3 u = conePoint(origin, dir, t, c.nodeSize, surface);
+    if (!coneInside(u)) {
+      left = true;
+      break;
+    }
+    last = u;
     uvec3 p = uvec3(clamp(u * R - ahead, vec3(0.0), vec3(R - 1.0)));
     uint nodeCoarse, nodeFine;
-    uint empty = coneLookup(p, coarse, fine, nodeCoarse, nodeFine);
-    float stepLength = min(diameter * coneStepFactor, end - t);
-    if (coneSkipEmpty != 0 && empty != 0u && empty <= coarse) {
-      // Both samples would read empty space (0): jump past the empty node. The cone resumes
-      // at the first position of its regular step sequence beyond the node's exit, so that
-      // skipping changes which samples are taken, not where they are.
-      // The skip also stops where the cone has grown wider than the empty node, because its
-      // samples there read a coarser, non-empty node.
-      float exit = t + coneCellExit(u, dir, p, empty);
-      while (t < exit && t < end) {
-        float d = max(2.0 * t * tanHalf, leaf);
-        float l = clamp(float(coneDepth) - log2(d / leaf), 1.0, float(coneDepth));
-        if (max(uint(ceil(l)), 2u) - 1u < empty) break;
-        t += min(d * coneStepFactor, end - t);
+    uint empty = coneLookup(p, c.coarse, c.fine, nodeCoarse, nodeFine);
+    float stepLength = min(c.nodeSize * coneStepFactor, end - t);
+    if (coneSkipEmpty != 0 && empty != 0u && empty <= c.coarse) {
+      // Both samples read empty space (0), and so does every later sample of the regular step
+      // sequence that lies in the same empty node while the cone is no wider than it: jump to
+      // the first one that does not. Skipping changes which samples are taken, not where.
+      t += stepLength;
+      while (t < end) {
+        ConeLevel k = coneLevel(max(2.0 * t * tanHalf, leaf), leaf);
+        if (k.coarse < empty) break;
+        vec3 v = conePoint(origin, dir, t, k.nodeSize, surface);
+        if (!coneInside(v) || !coneSameCell(uvec3(clamp(v * R - ahead, vec3(0.0), vec3(R - 1.0))), p, empty)) break;
+        t += min(k.nodeSize * coneStepFactor, end - t);
       }
       ++r.skips;
       continue;
     }
-    vec4 s = mix(coneSampleNode(nodeFine, fine, u, dir), coneSampleNode(nodeCoarse, coarse, u, dir),
-                 coarseWeight);
-    ++r.samples;
-    // The sample's opacity holds for a node's size (the diameter): correct it for the step.
-    float alpha = 1.0 - pow(max(1.0 - s.a, 0.0), stepLength / diameter);
-    vec3 colour = s.a > 1e-6 ? s.rgb * (alpha / s.a) : vec3(0.0);
-    r.radiance += (1.0 - r.opacity) * colour;
-    r.occlusion += (1.0 - r.occlusion) * alpha / (1.0 + coneAoFalloff * t);
-    r.opacity += (1.0 - r.opacity) * alpha;
+    vec4 s = mix(coneSampleNode(nodeFine, c.fine, u, dir), coneSampleNode(nodeCoarse, c.coarse, u, dir),
+                 c.coarseWeight);
+    coneComposite(r, s, stepLength, c.nodeSize, t);
     t += stepLength;
+  }
+  // The cube's boundary: the samples on its faces hold slabs half outside it, where nothing
+  // is, so they describe what lies just inside. Trilinear filtering lets the cone see them
+  // over the half lattice spacing before the face only; the half after it, where the field
+  // would fall from the face's value to the next point's, lies outside. One last sample at
+  // the exit adds that missing part: a quarter of a node (docs/cone-tracing.md).
+  if (r.opacity < 0.99 && (left || (t >= end && end < maxDistance))) {
+    float te = left ? t : end;
+    ConeLevel c = coneLevel(max(2.0 * te * tanHalf, leaf), leaf);
+    // The last point inside, moved onto the face it leaves by (in the cell behind the face).
+    vec3 u = clamp(left ? conePoint(origin, dir, te, c.nodeSize, surface) : origin + end * dir, vec3(0.0),
+                   vec3(1.0 - 1e-6));
+    uvec3 p = uvec3(clamp(u * R, vec3(0.0), vec3(R - 1.0)));
+    uint nodeCoarse, nodeFine;
+    coneLookup(p, c.coarse, c.fine, nodeCoarse, nodeFine);
+    vec4 s = mix(coneSampleNode(nodeFine, c.fine, u, dir), coneSampleNode(nodeCoarse, c.coarse, u, dir),
+                 c.coarseWeight);
+    coneComposite(r, s, 0.25 * c.nodeSize, c.nodeSize, te);
   }
   return r;
 }

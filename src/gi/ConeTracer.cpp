@@ -105,6 +105,7 @@ void ConeTracer::bindCones(const gl::Program& p, const Grid& grid, const ConeSet
   glUniform4fv(p.uniform("coneSet"), GLsizei(packed.size()), &packed[0].x);
   glUniform1f(p.uniform("coneAperture"), s.apertureDegrees * kPi / 180.0f);
   glUniform1f(p.uniform("coneOffset"), s.offsetVoxels);
+  glUniform1f(p.uniform("coneClearance"), s.surfaceClearance);
   glUniform1f(p.uniform("coneMaxDistance"), s.maxDistance);
 }
 
