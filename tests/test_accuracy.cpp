@@ -18,14 +18,15 @@
 namespace {
 
 // Bounds (docs/accuracy.md): the worse of depths 6 and 7 as measured after the fixes of the
-// slab composition, the cube's exit, the surface clearance and the emitters' leaf rule
-// (indirect-diffuse: relative error of the mean -34.5%, MRE 57.4%; AO -3.0%, 12.5%), plus 3
+// slab composition, the cube's exit, the surface clearance, the emitters' leaf rule and the AO
+// transmittance
+// (indirect-diffuse: relative error of the mean -34.5%, MRE 57.4%; AO +3.4%, 11.2%), plus 3
 // points for the reference's noise and the drivers' rounding. Before the fixes: -70.1%, 76.2%;
 // AO +26.5%, 29.2%. A regression guard: the indirect light is still too dark (floor and blocks).
 constexpr double SVO_ACCURACY_INDIRECT_MEAN = 0.38;
 constexpr double SVO_ACCURACY_INDIRECT_MRE = 0.61;
-constexpr double SVO_ACCURACY_AO_MEAN = 0.06;
-constexpr double SVO_ACCURACY_AO_MRE = 0.16;
+constexpr double SVO_ACCURACY_AO_MEAN = 0.065;
+constexpr double SVO_ACCURACY_AO_MRE = 0.145;
 
 const svo::CachedReference& cornellReference() {
   static const svo::CachedReference ref = [] {

@@ -120,7 +120,10 @@ void coneComposite(inout ConeResult r, vec4 s, float stepLength, float nodeSize,
   float alpha = 1.0 - pow(max(1.0 - s.a, 0.0), stepLength / nodeSize);
   vec3 colour = s.a > 1e-6 ? s.rgb * (alpha / s.a) : vec3(0.0);
   r.radiance += (1.0 - r.opacity) * colour;
-  r.occlusion += (1.0 - r.occlusion) * alpha / (1.0 + coneAoFalloff * t);
+  // The occlusion is the expected falloff weight at the first hit of the cone's rays: each
+  // sample's share is what reaches it, the transmittance 1 - opacity (not 1 - occlusion,
+  // which counted a sample behind a partly occluding one for more than reached it).
+  r.occlusion += (1.0 - r.opacity) * alpha / (1.0 + coneAoFalloff * t);
   r.opacity += (1.0 - r.opacity) * alpha;
 }
 
