@@ -85,7 +85,7 @@ TEST_CASE("the octree and the dense store render the Cornell box alike at the sa
     // octree's [1 2 1]/4 Gaussian on the brick lattice (empty space and the outside read as 0)
     // holds less opacity and radiance than the dense grid's 2x2x2 box, which conserves the
     // mean (levels 1..3: octree 0.07-0.20, dense 0.19-0.30 mean opacity, test_dense_vdb.cpp).
-    // Measured: dense indirect +35%, AO -23%, total +18% of the octree's (+134%, -44%, +30%
+    // Measured: dense indirect +35%, AO -18%, total +18% of the octree's (+134%, -44%, +30%
     // before the octree's slab composition and surface-cone lift, docs/dense.md). These bounds
     // guard that sign and size; they are not agreement.
     CHECK(indirect.relativeErrorOfMean > 0.1);
