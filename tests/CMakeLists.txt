@@ -4,7 +4,7 @@ include(Catch)
 file(GLOB SVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(svo_tests ${SVO_TEST_SOURCES})
 target_link_libraries(svo_tests PRIVATE svo_core svo_demo svo_vdb svo_reference Catch2::Catch2 nlohmann_json::nlohmann_json
-  ${STB_LIBRARY})
+  ${STB_LIBRARY} OpenVDB::openvdb)
 target_include_directories(svo_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(svo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(svo_tests PRIVATE
@@ -295,3 +295,81 @@ svo_cli_test("study rejects an unwritable output folder" "cpu;cli;study" fail
   "--out-dir: /proc/svo-cannot-write: cannot write" --
   $<TARGET_FILE:svo> study --out-dir /proc/svo-cannot-write)
 
+
+# Inputs that must give a clear error (issue 17). An output that is also an input is refused
+# before any work and the input is left as it was (each test works on a copy in cli-out).
+set(SVO_ROBUST_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/data/scene/two_shapes.obj)
+svo_cli_test("voxelize refuses -o equal to the scene" "cpu;cli;robust" fail
+  "-o: .*robust-in/v[.]obj is also the scene" --status 1 --
+  bash -c "mkdir -p ${SVO_CLI_OUT}/robust-in && cp ${SVO_ROBUST_SCENE} ${CMAKE_CURRENT_SOURCE_DIR}/data/scene/two_shapes.mtl ${SVO_CLI_OUT}/robust-in/ && cp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/v.obj && $<TARGET_FILE:svo> voxelize ${SVO_CLI_OUT}/robust-in/v.obj -o ${SVO_CLI_OUT}/robust-in/v.obj; s=$?; cmp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/v.obj && exit $s")
+svo_cli_test("voxelize refuses --json equal to the scene" "cpu;cli;robust" fail
+  "--json: .*robust-in/j[.]obj is also the scene" --status 1 --
+  bash -c "mkdir -p ${SVO_CLI_OUT}/robust-in && cp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/j.obj && $<TARGET_FILE:svo> voxelize ${SVO_CLI_OUT}/robust-in/j.obj -o ${SVO_CLI_OUT}/robust-in/j.png --json ${SVO_CLI_OUT}/robust-in/j.obj; s=$?; cmp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/j.obj && exit $s")
+svo_cli_test("render refuses -o equal to the scene" "cpu;cli;robust" fail
+  "-o: .*robust-in/r[.]obj is also the scene" --status 1 --
+  bash -c "mkdir -p ${SVO_CLI_OUT}/robust-in && cp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/r.obj && $<TARGET_FILE:svo> render ${SVO_CLI_OUT}/robust-in/r.obj -o ${SVO_CLI_OUT}/robust-in/r.obj; s=$?; cmp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/r.obj && exit $s")
+svo_cli_test("render refuses --pfm equal to -o" "cpu;cli;robust" fail
+  "--pfm: .*robust-same[.]png is also -o" --status 1 --
+  $<TARGET_FILE:svo> render -o ${SVO_CLI_OUT}/robust-same.png --pfm ${SVO_CLI_OUT}/robust-same.png)
+svo_cli_test("export-vdb refuses -o equal to the scene" "cpu;cli;vdb;robust" fail
+  "-o: .*robust-in/e[.]obj is also the scene" --status 1 --
+  bash -c "mkdir -p ${SVO_CLI_OUT}/robust-in && cp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/e.obj && $<TARGET_FILE:svo> export-vdb ${SVO_CLI_OUT}/robust-in/e.obj --source reference -o ${SVO_CLI_OUT}/robust-in/e.obj; s=$?; cmp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/e.obj && exit $s")
+svo_cli_test("export-vdb refuses --reference-out equal to -o" "cpu;cli;vdb;robust" fail
+  "--reference-out: .*robust-twice[.]vdb is also -o" --status 1 --
+  $<TARGET_FILE:svo> export-vdb -o ${SVO_CLI_OUT}/robust-twice.vdb --reference-out ${SVO_CLI_OUT}/robust-twice.vdb)
+svo_cli_test("compare-vdb refuses --json equal to an input" "cpu;cli;vdb;robust" fail
+  "--json: .*default5[.]vdb is also input a" --status 1 --
+  $<TARGET_FILE:svo> compare-vdb ${SVO_CLI_OUT}/default5.vdb ${SVO_CLI_OUT}/default5.vdb
+  --json ${SVO_CLI_OUT}/default5.vdb)
+set_tests_properties("cli: compare-vdb refuses --json equal to an input" PROPERTIES
+  DEPENDS "cli: export-vdb writes the default scene")
+svo_cli_test("render refuses -o naming a folder" "cpu;cli;robust" fail
+  "-o: .*tests/? is a folder, expected a file name" --status 1 --
+  $<TARGET_FILE:svo> render -o ${CMAKE_CURRENT_SOURCE_DIR})
+svo_cli_test("voxelize refuses -o naming a folder" "cpu;cli;robust" fail
+  "-o: .*tests/? is a folder, expected a file name" --status 1 --
+  $<TARGET_FILE:svo> voxelize -o ${CMAKE_CURRENT_SOURCE_DIR})
+# NaN and infinity: CLI::Range and NonNegativeNumber let NaN through (every comparison is false).
+foreach(bad "--exposure;nan" "--exposure;inf" "--ambient;inf" "--ambient;nan" "--w-direct;nan"
+        "--w-ao;1e999" "--camera-position;0,nan,3" "--camera-target;1e999,0,0" "--fov;nan")
+  list(GET bad 0 flag)
+  list(GET bad 1 value)
+  svo_cli_test("render refuses ${flag} ${value}" "cpu;cli;robust" fail
+    "${flag}: .*(is not a finite number|Value inf not in range)" --status 105 --
+    $<TARGET_FILE:svo> render ${flag} ${value} -o ${SVO_CLI_OUT}/robust-nan.png)
+endforeach()
+svo_cli_test("demo refuses --exposure nan" "cpu;cli;robust" fail
+  "--exposure: 'nan' is not a finite number" -- $<TARGET_FILE:svo> demo --exposure nan)
+svo_cli_test("compare-vdb refuses --max-error nan" "cpu;cli;vdb;robust" fail
+  "--max-error: 'nan' is not a finite number" --
+  $<TARGET_FILE:svo> compare-vdb a.vdb b.vdb --max-error nan)
+svo_cli_test("compare-vdb refuses --max-error inf" "cpu;cli;vdb;robust" fail
+  "--max-error: .*inf" --
+  $<TARGET_FILE:svo> compare-vdb a.vdb b.vdb --max-error inf)
+svo_cli_test("reference refuses --camera-position with nan" "cpu;cli;robust" fail
+  "--camera-position: 'nan' is not a finite number" --
+  $<TARGET_FILE:svo> reference --camera-position nan,0,0)
+# A camera looking straight down: its default up (+y) is parallel to the view.
+svo_cli_test("render picks another up for a camera looking straight down" "gl;cli;robust" ok
+  "camera: the camera's up [(]0, 1, 0[)] is parallel to its view direction [(]0, -1, 0[)]: using up [(]0, 0, -1[)]" --
+  $<TARGET_FILE:svo> render -d 4 --width 32 --height 32 --shadow-res 32 --camera-position 0,1.5,0
+  --camera-target 0,0,0 -o ${SVO_CLI_OUT}/robust-down.png)
+# A scene file whose name is not UTF-8: the JSON stats hold U+FFFD for the bad byte, the run
+# succeeds and writes both files (it used to fail in the JSON library after the PNG).
+svo_cli_test("voxelize --json with a scene name that is not UTF-8" "gl;cli;robust" ok
+  "wrote .*robust-utf8[.]json" --
+  bash -c "d=${SVO_CLI_OUT}/robust-utf8 && mkdir -p $d && cp ${SVO_ROBUST_SCENE} ${CMAKE_CURRENT_SOURCE_DIR}/data/scene/two_shapes.mtl $d/ && cp ${SVO_ROBUST_SCENE} $d/bad$'\\xff'name.obj && rm -f ${SVO_CLI_OUT}/robust-utf8.json && $<TARGET_FILE:svo> voxelize -d 4 --width 32 --height 32 $d/bad$'\\xff'name.obj -o ${SVO_CLI_OUT}/robust-utf8.png --json ${SVO_CLI_OUT}/robust-utf8.json && python3 -m json.tool ${SVO_CLI_OUT}/robust-utf8.json > /dev/null")
+svo_cli_test("render --json with a scene name that is not UTF-8" "gl;cli;robust" ok
+  "wrote .*robust-utf8-render[.]json" --
+  bash -c "d=${SVO_CLI_OUT}/robust-utf8 && mkdir -p $d && cp ${SVO_ROBUST_SCENE} ${CMAKE_CURRENT_SOURCE_DIR}/data/scene/two_shapes.mtl $d/ && cp ${SVO_ROBUST_SCENE} $d/bad$'\\xfe'render.obj && $<TARGET_FILE:svo> render -d 4 --width 32 --height 32 --shadow-res 32 $d/bad$'\\xfe'render.obj -o ${SVO_CLI_OUT}/robust-utf8-render.png --json ${SVO_CLI_OUT}/robust-utf8-render.json && python3 -m json.tool ${SVO_CLI_OUT}/robust-utf8-render.json > /dev/null")
+# Soak (short): 30 frames, the resident memory per frame flat (least-squares slope after the
+# first tenth below 64 KiB/frame), no GL error after any frame (checked by render itself).
+svo_cli_test("render soak" "gl;cli;robust" ok
+  "soak: 30 frames, resident memory .* slope -?[0-9.]+ KiB/frame" --
+  $<TARGET_FILE:svo> render -d 4 --width 32 --height 32 --shadow-res 32 --frames 30
+  -o ${SVO_CLI_OUT}/robust-soak.png --json ${SVO_CLI_OUT}/robust-soak.json)
+add_test(NAME "cli: render soak memory is flat"
+  COMMAND /usr/bin/python3 -c "import json,sys; s=json.load(open(sys.argv[1]))['soak']; print(s); assert s['frames'] == 30; assert s['rss_slope_kib_per_frame'] < 64, s"
+  ${SVO_CLI_OUT}/robust-soak.json)
+set_tests_properties("cli: render soak memory is flat" PROPERTIES
+  LABELS "cpu;cli;robust" DEPENDS "cli: render soak" TIMEOUT 60)

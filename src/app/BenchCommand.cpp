@@ -106,7 +106,7 @@ int runBenchVoxelize(const BenchVoxelizeArgs& args) {
     writeFileAtomic(args.json, nlohmann::json{{"renderer", context.info().renderer},
                                               {"results", results},
                                               {"failures", batch.failuresJson()}}
-                                       .dump(2) +
+                                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
                                    "\n");
   }
   return batch.finish();

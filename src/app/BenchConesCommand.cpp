@@ -118,7 +118,7 @@ int runBenchCones(const BenchConesArgs& args) {
     writeFileAtomic(args.json, nlohmann::json{{"renderer", context.info().renderer},
                                               {"results", results},
                                               {"failures", batch.failuresJson()}}
-                                       .dump(2) +
+                                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
                                    "\n");
     std::printf("wrote %s\n", args.json.c_str());
   }

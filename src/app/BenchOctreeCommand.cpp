@@ -214,7 +214,7 @@ int runBenchOctree(const BenchOctreeArgs& args) {
                                               {"results", results},
                                               {"dynamic", dynamicResults},
                                               {"failures", batch.failuresJson()}}
-                                       .dump(2) +
+                                       .dump(2, ' ', false, nlohmann::json::error_handler_t::replace) +
                                    "\n");
   }
   return batch.finish();

@@ -226,6 +226,7 @@ int runReference(const ReferenceArgs& args) {
   if (!(glm::length(camera.target - camera.position) > 0.0f)) {
     throw std::invalid_argument("--camera-target: the camera target equals its position");
   }
+  if (const auto note = fixCameraUp(camera)) std::fprintf(stderr, "camera: %s\n", note->c_str());
   if (args.defaultLight) {
     if (const std::optional<std::string> note = addDefaultLight(scene)) {
       std::fprintf(stderr, "light: %s (--no-default-light: none)\n", note->c_str());

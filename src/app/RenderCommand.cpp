@@ -9,6 +9,7 @@
 #include <random>
 #include <stdexcept>
 
+#include <glad/gl.h>
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
@@ -19,6 +20,8 @@
 #include "render/Image.h"
 #include "render/Renderer.h"
 #include "render/ToneMap.h"
+#include "gl/GlError.h"
+#include "report/FrameSoak.h"
 #include "report/OutputFiles.h"
 #include "report/Profiler.h"
 #include "scene/SceneDefaults.h"
@@ -130,6 +133,7 @@ int runRender(const RenderArgs& args) {
   if (glm::length(camera.target - camera.position) <= 0.0f) {
     throw std::invalid_argument("--camera-target: the camera target equals its position");
   }
+  if (const auto note = fixCameraUp(camera)) std::fprintf(stderr, "camera: %s\n", note->c_str());
   if (scene.lights.empty() && args.defaultLight) {
     const DefaultLight light = defaultLight(scene, fit);
     scene.lights.push_back(light.light);
@@ -183,10 +187,22 @@ int runRender(const RenderArgs& args) {
   GlobalIllumination gi(shaders);
   gi.build(scene, *geometry, depth, profiler);
   Renderer renderer(shaders, settings);
+  FrameSoak soak;  // with --frames > 1: memory and wall time per frame, GL errors checked
   for (int frame = 0; frame < args.frames; ++frame) {
-    auto scope = profiler.scope("frame");
-    gi.frame(renderer, scene, *geometry, camera, cones, profiler);
+    const auto start = std::chrono::steady_clock::now();
+    {
+      auto scope = profiler.scope("frame");
+      gi.frame(renderer, scene, *geometry, camera, cones, profiler);
+    }
+    if (args.frames > 1) {
+      glFinish();
+      gl::checkErrors(("render frame " + std::to_string(frame + 1)).c_str());
+      soak.sample(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() -
+                                                            start).count());
+    }
   }
+  const SoakSummary soakSummary = soak.summary();
+  if (args.frames > 1) std::printf("%s\n", soakSummary.text().c_str());
   const SparseVoxels& voxels = gi.voxels();
   const RadiancePool& radiance = gi.radiance();
   const ConeTracePass& conePass = gi.cones();
@@ -331,6 +347,17 @@ int runRender(const RenderArgs& args) {
                                {"bytes", v.bytes()}});
   }
   for (const PassTiming& p : profiler.passes()) stats["timings_ms"][p.name] = p.milliseconds;
+  if (args.frames > 1) {
+    stats["soak"] = {{"frames", soakSummary.frames},
+                     {"fitted_from_frame", soakSummary.firstFitted + 1},
+                     {"rss_first_mib", soakSummary.rssFirstMiB},
+                     {"rss_last_mib", soakSummary.rssLastMiB},
+                     {"rss_max_mib", soakSummary.rssMaxMiB},
+                     {"rss_slope_kib_per_frame", soakSummary.slopeKiBPerFrame},
+                     {"frame_ms_median", soakSummary.frameMsMedian},
+                     {"frame_ms_p95", soakSummary.frameMsP95},
+                     {"frame_ms_max", soakSummary.frameMsMax}};
+  }
 
   for (const PendingPng& p : pngs) {
     writePng(p.path, p.image.width, p.image.height, 3, p.image.rgb);
@@ -347,7 +374,7 @@ int runRender(const RenderArgs& args) {
                 args.partsDir.c_str());
   }
   if (!args.json.empty()) {
-    writeFileAtomic(args.json, stats.dump(2) + "\n");
+    writeFileAtomic(args.json, stats.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     std::printf("wrote            %s\n", args.json.c_str());
   }
   return 0;

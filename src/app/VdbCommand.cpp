@@ -226,7 +226,7 @@ int runCompareVdb(const CompareVdbArgs& args) {
   }
   json["tolerance_exceeded"] = exceeded;
   if (!args.json.empty()) {
-    writeFileAtomic(args.json, json.dump(2) + "\n");
+    writeFileAtomic(args.json, json.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     std::printf("wrote %s\n", args.json.c_str());
   }
   if (exceeded) {

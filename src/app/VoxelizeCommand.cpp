@@ -141,7 +141,7 @@ int runVoxelize(const VoxelizeArgs& args) {
     std::printf("wrote            %s (%dx%d)\n", args.image.c_str(), image.width, image.height);
   }
   if (!args.json.empty()) {
-    writeFileAtomic(args.json, stats.dump(2) + "\n");
+    writeFileAtomic(args.json, stats.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
     std::printf("wrote            %s\n", args.json.c_str());
   }
   return 0;

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/Commands.h"
+#include "app/InputChecks.h"
 #include "voxelize/Grid.h"
 
 int main(int argc, char** argv) {
@@ -376,8 +377,25 @@ int main(int argc, char** argv) {
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
 
+  app::requireFiniteNumbers(cli);
   CLI11_PARSE(cli, argc, argv);
   try {
+    // An output that is an input of the same run (or a folder) is refused before any work.
+    if (*voxelize) {
+      app::checkOutputs({{"the scene", vox.scene}}, {{"-o", vox.image}, {"--json", vox.json}});
+    }
+    if (*renderCmd) {
+      app::checkOutputs({{"the scene", render.scene}}, {{"-o", render.output},
+                         {"--pfm", render.pfm}, {"--json", render.json}});
+    }
+    if (*exportVdbCmd) {
+      app::checkOutputs({{"the scene", exportVdb.scene}},
+                        {{"-o", exportVdb.output}, {"--reference-out", exportVdb.referenceOutput}});
+    }
+    if (*compareVdbCmd) {
+      app::checkOutputs({{"input a", compareVdb.a}, {"input b", compareVdb.b}},
+                        {{"--json", compareVdb.json}});
+    }
     if (*voxelize) return app::runVoxelize(vox);
     if (*benchCmd) return app::runBenchVoxelize(bench);
     if (*memoryCmd) return app::runMemory(memory);

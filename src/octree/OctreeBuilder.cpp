@@ -152,8 +152,20 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
                                 "level that fits is " +
                                 std::to_string(deepest));
   }
+  const std::uint64_t countedTiles = tiles;
+  if (options.tileCapacityForTest > 0 && options.tileCapacityForTest < tiles) {
+    tiles = options.tileCapacityForTest;
+  }
   octree.tileCapacity = std::uint32_t(tiles);
-  octree.nodePool = gl::Buffer("octree.nodes", std::size_t(bytes));
+  // With a test capacity, guard tiles filled with a pattern follow the pool: after the build
+  // they must still hold it (nothing was written past the pool).
+  constexpr std::size_t kGuardTiles = 8;
+  const std::size_t tileBytes = 8 * sizeof(shared::OctreeNode);
+  const std::size_t guardBytes = options.tileCapacityForTest > 0 ? kGuardTiles * tileBytes : 0;
+  const std::vector<std::uint8_t> guardPattern(std::size_t(tiles) * tileBytes + guardBytes,
+                                               std::uint8_t(0xA5));
+  octree.nodePool = gl::Buffer("octree.nodes", std::size_t(tiles) * tileBytes + guardBytes,
+                               guardBytes > 0 ? guardPattern.data() : nullptr);
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory allocating the node pool of " +
                                 std::to_string(bytes) + " bytes");
@@ -187,9 +199,22 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   // One readback after the loop, for the report.
   shared::OctreeBuildState final{};
   state.download(&final, sizeof final);
+  if (guardBytes > 0) {
+    const std::vector<std::uint8_t> guard =
+        octree.nodePool.read<std::uint8_t>(guardBytes, std::size_t(tiles) * tileBytes);
+    if (guard != std::vector<std::uint8_t>(guardBytes, std::uint8_t(0xA5))) {
+      throw OctreeAllocationError("octree: the build wrote past the node pool of " +
+                                  std::to_string(tiles) + " tiles");
+    }
+  }
   if (final.overflow != 0) {
-    throw OctreeAllocationError("octree: the node pool of " + std::to_string(octree.tileCapacity) +
-                                " tiles overflowed; the counting step and the build disagree");
+    // The allocate step counts every request, also those past the pool, and writes none of
+    // those: tileCounter is the number of tiles the build needed.
+    throw OctreeAllocationError(
+        "octree: the node pool of " + std::to_string(octree.tileCapacity) +
+        " tiles overflowed: the build asked for " + std::to_string(final.tileCounter) +
+        " tiles (the counting step found " + std::to_string(countedTiles) +
+        "); no node past the pool was written");
   }
   octree.tilesUsed = final.tileCounter;
   octree.occupied[std::size_t(D)] = final.leafCount;

@@ -30,6 +30,9 @@ struct OctreeBuildOptions {
   // Bytes the brick textures may take, the build-time staging copy included; 0: no limit
   // beyond the driver's 3D texture size.
   std::uint64_t brickPoolLimitBytes = 0;
+  // > 0: a node pool of at most this many tiles instead of the counted size, so that tests
+  // can force the GPU's overflow path (the build then throws OctreeAllocationError).
+  std::uint32_t tileCapacityForTest = 0;
 };
 
 class OctreeBuilder {

@@ -198,7 +198,7 @@ std::string referenceJson(const ReferenceImages& images, const Scene& scene, con
   j["mesh_names"] = images.meshNames;
   j["files"] = nlohmann::json::array();
   for (const ImageFile& f : kFiles) j["files"].push_back(f.file);
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 void writeReference(const fs::path& folder, const ReferenceImages& images,

@@ -224,7 +224,7 @@ std::string memoryJson(const std::vector<MemoryRow>& rows, std::uint64_t allocat
     out.push_back(std::move(j));
   }
   doc["rows"] = std::move(out);
-  return doc.dump(2) + "\n";
+  return doc.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 void writeMemoryChart(const std::filesystem::path& png, const std::vector<MemoryRow>& rows,

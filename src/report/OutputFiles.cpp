@@ -13,6 +13,9 @@ namespace fs = std::filesystem;
 void writeFileAtomic(const fs::path& path, const std::string& bytes) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    throw OutputError(path.string() + ": is a folder, expected a file name");
+  }
   if (!fs::is_directory(dir, ec)) {
     fs::create_directories(dir, ec);
     if (ec || !fs::is_directory(dir)) {
@@ -35,8 +38,41 @@ void writeFileAtomic(const fs::path& path, const std::string& bytes) {
   }
   fs::rename(tmp, path, ec);
   if (ec) {
+    const std::string reason = ec.message();  // before remove() overwrites ec
     fs::remove(tmp, ec);
-    throw OutputError(path.string() + ": cannot replace the file: " + ec.message());
+    throw OutputError(path.string() + ": cannot replace the file: " + reason);
+  }
+}
+
+namespace {
+
+// The same file: equivalent() when both exist, else the same absolute normal path.
+bool sameFile(const fs::path& a, const fs::path& b) {
+  std::error_code ec;
+  if (fs::exists(a, ec) && fs::exists(b, ec)) {
+    const bool same = fs::equivalent(a, b, ec);
+    if (!ec) return same;
+  }
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, ec), ec);
+  return !ca.empty() && ca == cb;
+}
+
+}  // namespace
+
+void checkOutputFile(const fs::path& path, const std::string& flag,
+                     const std::vector<NamedPath>& inputs) {
+  if (path.empty()) return;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) {
+    throw OutputError(flag + ": " + path.string() + " is a folder, expected a file name");
+  }
+  for (const NamedPath& input : inputs) {
+    if (input.path.empty()) continue;
+    if (sameFile(path, input.path)) {
+      throw OutputError(flag + ": " + path.string() + " is also " + input.name +
+                        "; refusing to overwrite an input, expected a different output path");
+    }
   }
 }
 

@@ -3,6 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <exception>
@@ -29,6 +30,8 @@ using detail::throwError;
 
 namespace {
 
+void checkMtlLines(const std::string& text, const std::string& file);
+
 // Reads .mtl files next to the OBJ and remembers which file each material came from, so
 // that texture paths resolve relative to their own .mtl file.
 class MtlReader : public tinyobj::MaterialReader {
@@ -45,7 +48,11 @@ class MtlReader : public tinyobj::MaterialReader {
                "\" not found, faces use the default material\n";
       return false;
     }
-    tinyobj::LoadMtl(names, materials, &in, warn, err);
+    std::ostringstream text;
+    text << in.rdbuf();
+    checkMtlLines(text.str(), path.string());
+    std::istringstream mtl(text.str());
+    tinyobj::LoadMtl(names, materials, &mtl, warn, err);
     files.resize(materials->size(), path);
     return true;
   }
@@ -98,6 +105,92 @@ void checkVertexLines(const std::string& text, const std::string& file) {
       }
     }
     start = end + 1;
+  }
+}
+
+// tinyobjloader wraps an index that does not fit an int (1e20 reads as some small vertex) and
+// reads "NaN" in a material as 0, so face and material lines are checked here first too.
+// Face, line and point elements: each "v", "v/t", "v//n" or "v/t/n" part an integer of at most
+// kMaxObjIndex in magnitude.
+constexpr long long kMaxObjIndex = 2147483647LL;
+
+void checkIndexLines(const std::string& text, const std::string& file) {
+  std::size_t lineNumber = 0;
+  std::size_t start = 0;
+  while (start < text.size()) {
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    ++lineNumber;
+    std::size_t i = start;
+    while (i < end && (text[i] == ' ' || text[i] == '\t')) ++i;
+    const char kind = i < end ? text[i] : '\0';
+    if (end - i >= 2 && (kind == 'f' || kind == 'l' || kind == 'p') &&
+        (text[i + 1] == ' ' || text[i + 1] == '\t')) {
+      std::istringstream fields(text.substr(i + 2, end - i - 2));
+      const std::string where = "line " + std::to_string(lineNumber);
+      for (std::string token; fields >> token;) {
+        if (token[0] == '#') break;
+        std::size_t p = 0;
+        while (p <= token.size()) {
+          std::size_t q = token.find('/', p);
+          if (q == std::string::npos) q = token.size();
+          const std::string part = token.substr(p, q - p);
+          if (!part.empty()) {
+            std::size_t digits = part[0] == '-' || part[0] == '+' ? 1 : 0;
+            const bool integer = digits < part.size() &&
+                                 part.find_first_not_of("0123456789", digits) == std::string::npos;
+            const bool fits = integer && part.size() - digits <= 10 &&
+                              std::llabs(std::atoll(part.c_str())) <= kMaxObjIndex;
+            // (0 and other malformed faces are left to tinyobjloader's own message.)
+            if (!integer || !fits) {
+              throwError(file, where,
+                         std::string(integer ? "index " : "index \"") + part +
+                             (integer ? "" : "\"") + " in \"" + token + "\" is " +
+                             (!integer ? "not an integer" : "out of range"),
+                         "a non-zero integer index of magnitude at most " +
+                             std::to_string(kMaxObjIndex));
+            }
+          }
+          p = q + 1;
+        }
+      }
+    }
+    start = end + 1;
+  }
+}
+
+// MTL lines whose values tinyobjloader reads as numbers: each must be finite ("Kd NaN" and
+// "Kd inf" are errors, not black). Colours take 1 or 3 numbers, the rest one.
+void checkMtlLines(const std::string& text, const std::string& file) {
+  static const std::map<std::string, int> numeric{
+      {"Ka", 3}, {"Kd", 3}, {"Ks", 3}, {"Ke", 3}, {"Kt", 3}, {"Tf", 3}, {"Ns", 1},
+      {"Ni", 1}, {"d", 1},  {"Tr", 1}, {"Pr", 1}, {"Pm", 1}, {"Ps", 1}, {"Pc", 1},
+      {"Pcr", 1}, {"aniso", 1}, {"anisor", 1}, {"illum", 1}};
+  std::istringstream in(text);
+  std::size_t lineNumber = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++lineNumber;
+    std::istringstream fields(line);
+    std::string key;
+    if (!(fields >> key)) continue;
+    const auto it = numeric.find(key);
+    if (it == numeric.end()) continue;
+    const std::string where = "line " + std::to_string(lineNumber);
+    int count = 0;
+    for (std::string token; fields >> token && token[0] != '#'; ++count) {
+      if (count == 0 && it->second == 3 && (token == "spectral" || token == "xyz")) break;
+      if (token.size() > 1 && token[0] == '-' && std::isalpha(static_cast<unsigned char>(token[1]))) {
+        --count;  // an option such as "d -halo 0.5"
+        continue;
+      }
+      char* stop = nullptr;
+      const double value = std::strtod(token.c_str(), &stop);
+      if (stop == token.c_str() || *stop != '\0' || !std::isfinite(value) ||
+          !std::isfinite(static_cast<float>(value))) {
+        throwError(file, where, key + " value \"" + token + "\" is not a finite number",
+                   it->second == 3 ? key + " r g b: finite numbers" : key + " n: a finite number");
+      }
+    }
   }
 }
 
@@ -248,6 +341,7 @@ Scene loadObj(const fs::path& path) {
   const std::string file = path.string();
   const std::string text = detail::readFile(path);
   checkVertexLines(text, file);
+  checkIndexLines(text, file);
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;
@@ -260,6 +354,8 @@ Scene loadObj(const fs::path& path) {
   try {
     ok = tinyobj::LoadObj(&attrib, &shapes, &objMaterials, &warn, &err, &in, &mtlReader,
                           /*triangulate=*/true, /*default_vcols_fallback=*/false);
+  } catch (const SceneError&) {  // from checkMtlLines, through tinyobjloader
+    throw;
   } catch (const std::exception& e) {  // e.g. std::bad_alloc
     throwError(file, "", std::string("tinyobjloader failed: ") + e.what(), "a valid OBJ file");
   }

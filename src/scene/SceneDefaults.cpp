@@ -225,4 +225,31 @@ std::optional<std::string> addDefaultLight(Scene& scene) {
   return d.note;
 }
 
+std::optional<std::string> fixCameraUp(Camera& camera) {
+  const glm::vec3 view = camera.target - camera.position;
+  const float viewLength = glm::length(view);
+  const float upLength = glm::length(camera.up);
+  if (!(viewLength > 0.0f) || !(upLength > 0.0f)) return std::nullopt;
+  const glm::vec3 d = view / viewLength;
+  if (glm::length(glm::cross(d, camera.up / upLength)) >= 1e-3f) return std::nullopt;
+  const glm::vec3 old = camera.up;
+  // Looking down (or up) the y axis: -z (or +z) as up keeps +x to the right, as a top view.
+  const glm::vec3 a = glm::abs(d);
+  glm::vec3 up(0.0f);
+  if (a.y >= a.x && a.y >= a.z) {
+    up = glm::vec3(0.0f, 0.0f, d.y < 0.0f ? -1.0f : 1.0f);
+  } else {
+    up = glm::vec3(0.0f, 1.0f, 0.0f);
+    if (glm::length(glm::cross(d, up)) < 1e-3f) up = glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+  camera.up = up;
+  char note[256];
+  std::snprintf(note, sizeof note,
+                "the camera's up (%g, %g, %g) is parallel to its view direction (%g, %g, %g): "
+                "using up (%g, %g, %g)",
+                double(old.x), double(old.y), double(old.z), double(d.x), double(d.y),
+                double(d.z), double(up.x), double(up.y), double(up.z));
+  return std::string(note);
+}
+
 }  // namespace svo

@@ -46,4 +46,9 @@ DefaultLight defaultLight(const Scene& scene, const SceneFit& fit);
 // leaves the scene alone when it has lights.
 std::optional<std::string> addDefaultLight(Scene& scene);
 
+// A camera whose up is (nearly) parallel to its view direction has no defined roll and
+// renders nothing useful (glm::lookAt divides by zero). Picks the axis least parallel to the
+// view as up instead and returns a note saying so; nullopt when the up was fine.
+std::optional<std::string> fixCameraUp(Camera& camera);
+
 }  // namespace svo

@@ -10,6 +10,10 @@ namespace svo::detail {
 
 namespace {
 
+// Voxel bounds: coordinates beyond this (scene units) are rejected, so that the extent and
+// voxel size stay finite and meaningful in float.
+constexpr float kMaxBoundsCoordinate = 1e6f;
+
 float numberIn(const JsonNode& node, float lo, float hi, bool openLo, bool openHi) {
   const float v = node.asFloat();
   const bool below = openLo ? v <= lo : v < lo;
@@ -176,6 +180,16 @@ VoxelSettings parseVoxels(const JsonNode& node) {
     Bounds bounds;
     bounds.min = b->get("min").asVec3();
     bounds.max = b->get("max").asVec3();
+    // Float range alone is not enough: min -3.4e38, max 3.4e38 has an infinite extent.
+    for (int k = 0; k < 3; ++k) {
+      for (const JsonNode& corner : {b->get("min"), b->get("max")}) {
+        if (std::fabs(corner.asVec3()[k]) > kMaxBoundsCoordinate) {
+          corner.fail("coordinate " + formatNumber(corner.asVec3()[k]) + " on axis " + "xyz"[k] +
+                          " is too large",
+                      "coordinates within +-" + formatNumber(kMaxBoundsCoordinate));
+        }
+      }
+    }
     for (int k = 0; k < 3; ++k) {
       if (bounds.min[k] >= bounds.max[k]) {
         b->fail("min " + b->get("min").value().dump() + " is not below max " +

@@ -1,5 +1,7 @@
 // Writing and reading the .vdb files: the only file that includes OpenVDB.
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <mutex>
 #include <sstream>
@@ -13,6 +15,7 @@
 #include "report/OutputFiles.h"
 #include "shared/voxel_fragment.h"
 #include "vdb/VdbExport.h"
+#include "vdb/VdbRead.h"
 
 namespace svo {
 
@@ -207,8 +210,11 @@ void writeVdb(const std::filesystem::path& path, const OctreeLevels& input, cons
                   openvdb::DoubleMetadata(double(grid.extent) / double(1 << depth)));
   meta.insertMeta("svo_provenance", openvdb::StringMetadata(provenance));
 
-  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
   std::error_code dirError;
+  if (std::filesystem::is_directory(path, dirError)) {
+    throw OutputError(path.string() + ": is a folder, expected a file name");
+  }
+  const std::filesystem::path dir = path.parent_path().empty() ? "." : path.parent_path();
   if (!std::filesystem::is_directory(dir, dirError)) {
     std::filesystem::create_directories(dir, dirError);
     if (dirError || !std::filesystem::is_directory(dir)) {
@@ -231,7 +237,63 @@ void writeVdb(const std::filesystem::path& path, const OctreeLevels& input, cons
   }
 }
 
-VdbFile readVdb(const std::filesystem::path& path, int level) {
+namespace {
+
+// The limits of what an svo VDB file may hold, checked before the values are used.
+void requireLevel(const std::filesystem::path& path, int l, int depth, const std::string& what) {
+  if (l < 1 || l > depth) {
+    throw VdbError(path.string() + ": " + what + " " + std::to_string(l) + " is not in 1.." +
+                   std::to_string(depth) + " (svo_depth)");
+  }
+}
+
+// Type and transform of a grid from its metadata alone (no tree read): svo writes linear
+// transforms with a uniform voxel size of extent / 2^level.
+void checkGridHeader(const std::filesystem::path& path, openvdb::io::File& file,
+                     const std::string& name, const std::string& type, int l, double extent) {
+  const openvdb::GridBase::Ptr header = file.readGridMetadata(name);
+  if (!header || header->type() != type) {
+    throw VdbError(path.string() + ": " + name + " is a " + (header ? header->type() : "?") +
+                   " grid, expected " + type);
+  }
+  const openvdb::math::Transform& t = header->transform();
+  const openvdb::Vec3d size = t.voxelSize();
+  const double expected = std::isfinite(extent) && extent > 0.0 ? extent / double(1 << l) : 0.0;
+  const bool uniform = t.isLinear() && std::isfinite(size.x()) && size.x() > 0.0 &&
+                       std::fabs(size.y() - size.x()) <= 1e-9 * size.x() &&
+                       std::fabs(size.z() - size.x()) <= 1e-9 * size.x();
+  if (!uniform || (expected > 0.0 && std::fabs(size.x() - expected) > 1e-6 * expected)) {
+    throw VdbError(path.string() + ": " + name + " has voxel size (" + std::to_string(size.x()) +
+                   ", " + std::to_string(size.y()) + ", " + std::to_string(size.z()) +
+                   "), expected a linear transform with voxel size " +
+                   (expected > 0.0 ? std::to_string(expected) : std::string("> 0")) +
+                   " (svo_scene_extent / 2^" + std::to_string(l) + ")");
+  }
+}
+
+// Every active voxel of a level-l grid lies in [0, 2^l)^3 and there are at most 8^l of them.
+void checkBounds(const std::filesystem::path& path, const openvdb::GridBase& grid, int l) {
+  const openvdb::CoordBBox box = grid.evalActiveVoxelBoundingBox();
+  const int n = 1 << l;
+  if (!box.empty() && (box.min().x() < 0 || box.min().y() < 0 || box.min().z() < 0 ||
+                       box.max().x() >= n || box.max().y() >= n || box.max().z() >= n)) {
+    throw VdbError(path.string() + ": " + grid.getName() + " has voxels from (" +
+                   std::to_string(box.min().x()) + ", " + std::to_string(box.min().y()) + ", " +
+                   std::to_string(box.min().z()) + ") to (" + std::to_string(box.max().x()) +
+                   ", " + std::to_string(box.max().y()) + ", " + std::to_string(box.max().z()) +
+                   "), expected coordinates in 0.." + std::to_string(n - 1));
+  }
+}
+
+bool finite(const glm::vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+}  // namespace
+
+namespace detail {
+
+VdbFile readVdbInProcess(const std::filesystem::path& path, int level) {
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw VdbError(path.string() + ": no such VDB file");
@@ -239,7 +301,7 @@ VdbFile readVdb(const std::filesystem::path& path, int level) {
   initOpenVdb();
   openvdb::io::File file(path.string());
   try {
-    file.open();
+    file.open(/*delayLoad=*/false);  // read every value now, not on first access
   } catch (const std::exception& e) {
     throw VdbError(path.string() + ": not a VDB file (" + e.what() + ")");
   }
@@ -251,36 +313,68 @@ VdbFile readVdb(const std::filesystem::path& path, int level) {
       out.metadata[it->first] = metaText(*it->second);
     }
     out.depth = meta->metaValue<openvdb::Int32>("svo_depth");
+    if (out.depth < 1 || out.depth > kMaxDepth) {
+      throw VdbError(path.string() + ": svo_depth " + std::to_string(out.depth) +
+                     " is not in 1.." + std::to_string(kMaxDepth));
+    }
     const bool attributes = meta->metaValue<bool>("svo_attributes");
+    const double extent = (*meta)["svo_scene_extent"]
+                              ? meta->metaValue<double>("svo_scene_extent")
+                              : std::numeric_limits<double>::quiet_NaN();
     std::vector<int> wanted;
     if (level != 0) {
+      requireLevel(path, level, out.depth, "level");
       wanted.push_back(level);
     } else {
       std::istringstream in(meta->metaValue<std::string>("svo_levels"));
-      for (std::string item; std::getline(in, item, ',');) wanted.push_back(std::stoi(item));
+      for (std::string item; std::getline(in, item, ',');) {
+        std::size_t used = 0;
+        int l = 0;
+        try {
+          l = std::stoi(item, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != item.size()) {
+          throw VdbError(path.string() + ": svo_levels item \"" + item +
+                         "\" is not an integer, expected levels such as 1,2,3");
+        }
+        requireLevel(path, l, out.depth, "svo_levels lists level");
+        if (std::find(wanted.begin(), wanted.end(), l) != wanted.end()) {
+          throw VdbError(path.string() + ": svo_levels lists level " + std::to_string(l) +
+                         " twice");
+        }
+        wanted.push_back(l);
+      }
     }
     for (int l : wanted) {
-      const auto fetch = [&](const std::string& channel) {
+      const auto fetch = [&](const std::string& channel, const std::string& type) {
         const std::string name = vdbGridName(channel, l);
         if (!file.hasGrid(name)) {
           throw VdbError(path.string() + ": no grid named " + name);
         }
-        return file.readGrid(name);
+        checkGridHeader(path, file, name, type, l, extent);
+        openvdb::GridBase::Ptr grid = file.readGrid(name);
+        checkBounds(path, *grid, l);
+        return grid;
       };
       VdbLevel vl;
       vl.level = l;
-      vl.voxelSize = fetch("occupancy")->voxelSize().x();
-      auto occ = openvdb::gridPtrCast<openvdb::BoolGrid>(fetch("occupancy"));
+      auto occ = openvdb::gridPtrCast<openvdb::BoolGrid>(
+          fetch("occupancy", openvdb::BoolGrid::gridType()));
       if (!occ) throw VdbError(path.string() + ": " + vdbGridName("occupancy", l) + " is not bool");
+      vl.voxelSize = occ->voxelSize().x();
       for (auto it = occ->cbeginValueOn(); it; ++it) {
         const openvdb::Coord c = it.getCoord();
         vl.voxels[vdbKey(c.x(), c.y(), c.z())] = VdbVoxel{};
       }
       if (attributes) {
-        auto albedo = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("albedo"));
-        auto opacity = openvdb::gridPtrCast<openvdb::FloatGrid>(fetch("opacity"));
-        auto normal = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("normal"));
-        auto emission = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("emission"));
+        const std::string vec3 = openvdb::Vec3SGrid::gridType();
+        auto albedo = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("albedo", vec3));
+        auto opacity = openvdb::gridPtrCast<openvdb::FloatGrid>(
+            fetch("opacity", openvdb::FloatGrid::gridType()));
+        auto normal = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("normal", vec3));
+        auto emission = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("emission", vec3));
         if (!albedo || !opacity || !normal || !emission) {
           throw VdbError(path.string() + ": attribute grids of level " + std::to_string(l) +
                          " have the wrong types");
@@ -297,16 +391,29 @@ VdbFile readVdb(const std::filesystem::path& path, int level) {
           v.opacity = oAcc.getValue(c);
           v.normal = fromVdb(nAcc.getValue(c));
           v.emission = fromVdb(eAcc.getValue(c));
+          if (!finite(v.albedo) || !std::isfinite(v.opacity) || !finite(v.normal) ||
+              !finite(v.emission)) {
+            throw VdbError(path.string() + ": level " + std::to_string(l) + " voxel (" +
+                           std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " +
+                           std::to_string(c.z()) + ") has a non-finite value, expected finite "
+                           "albedo, opacity, normal and emission");
+          }
         }
         const std::string radianceName = vdbGridName("radiance", l);
         if (file.hasGrid(radianceName)) {
-          auto rad = openvdb::gridPtrCast<openvdb::Vec3SGrid>(file.readGrid(radianceName));
+          auto rad = openvdb::gridPtrCast<openvdb::Vec3SGrid>(fetch("radiance", vec3));
           if (!rad) throw VdbError(path.string() + ": " + radianceName + " is not Vec3S");
           vl.hasRadiance = true;
           auto rAcc = rad->getConstAccessor();
           for (auto it = occ->cbeginValueOn(); it; ++it) {
             const openvdb::Coord c = it.getCoord();
-            vl.voxels[vdbKey(c.x(), c.y(), c.z())].radiance = fromVdb(rAcc.getValue(c));
+            glm::vec3& r = vl.voxels[vdbKey(c.x(), c.y(), c.z())].radiance;
+            r = fromVdb(rAcc.getValue(c));
+            if (!finite(r)) {
+              throw VdbError(path.string() + ": " + radianceName + " is not finite at (" +
+                             std::to_string(c.x()) + ", " + std::to_string(c.y()) + ", " +
+                             std::to_string(c.z()) + ")");
+            }
           }
         }
       }
@@ -314,11 +421,17 @@ VdbFile readVdb(const std::filesystem::path& path, int level) {
     }
   } catch (const VdbError&) {
     throw;
+  } catch (const std::bad_alloc&) {
+    throw;  // readVdb names the memory limit
   } catch (const std::exception& e) {
     throw VdbError(path.string() + ": not an svo VDB file (" + e.what() + ")");
   }
   file.close();
+  std::sort(out.levels.begin(), out.levels.end(),
+            [](const VdbLevel& a, const VdbLevel& b) { return a.level < b.level; });
   return out;
 }
+
+}  // namespace detail
 
 }  // namespace svo

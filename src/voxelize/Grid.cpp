@@ -16,7 +16,19 @@ Grid fitGrid(const Bounds& bounds, int depth, float margin) {
   if (bounds.empty()) throw SceneError("the grid bounds are empty");
   const glm::vec3 size = bounds.size();
   float side = std::max({size.x, size.y, size.z});
-  if (!(side > 0.0f) || !std::isfinite(side)) {
+  const auto finite = [](const glm::vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  if (!finite(bounds.min) || !finite(bounds.max) || !std::isfinite(side) ||
+      !std::isfinite(side * (1.0f + 2.0f * margin))) {
+    // E.g. bounds of -3.4e38 to 3.4e38: each corner is a float, the size is not.
+    throw SceneError("the grid bounds (" + std::to_string(bounds.min.x) + ", " +
+                     std::to_string(bounds.min.y) + ", " + std::to_string(bounds.min.z) +
+                     ") to (" + std::to_string(bounds.max.x) + ", " +
+                     std::to_string(bounds.max.y) + ", " + std::to_string(bounds.max.z) +
+                     ") have no finite size, expected a finite box");
+  }
+  if (!(side > 0.0f)) {
     // A flat or point-like scene still gets a usable cube.
     side = std::max(1e-3f, std::abs(bounds.center().x) * 1e-3f);
   }
