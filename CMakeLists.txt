@@ -12,6 +12,7 @@ endif()
 option(SVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SVO_WERROR "Treat warnings as errors" OFF)
 option(SVO_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(SVO_FUZZ "Build the libFuzzer harnesses in fuzz/ (Clang; see docs/robustness.md)" OFF)
 
 include(cmake/Warnings.cmake)
 include(cmake/Glad.cmake)
@@ -116,6 +117,10 @@ target_compile_definitions(svo PRIVATE SVO_VERSION="${PROJECT_VERSION}"
 target_include_directories(svo SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(svo PRIVATE ${STB_LIBRARY})
 svo_set_warnings(svo)
+
+if(SVO_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(SVO_BUILD_TESTS)
   enable_testing()

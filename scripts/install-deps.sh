@@ -15,6 +15,7 @@ packages=(
   libimgui-dev
   libembree-dev
   python3-matplotlib
+  clang libclang-rt-14-dev
 )
 
 missing=()
