@@ -20,6 +20,9 @@
 #define SVO_ASAN 1
 #endif
 #endif
+#ifdef SVO_ASAN
+#include <sanitizer/common_interface_defs.h>
+#endif
 
 namespace svo {
 
@@ -132,6 +135,14 @@ std::uint64_t addressSpaceNow() {
 
 [[noreturn]] void child(int fd, const std::filesystem::path& path, int level,
                         std::uint64_t fileBytes) {
+  // The parent's handlers are not the child's business: a test framework's fatal-signal
+  // report or a fuzzer's crash report would describe the parent. The child just dies.
+  for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT, SIGALRM, SIGXCPU}) {
+    std::signal(sig, SIG_DFL);
+  }
+#ifdef SVO_ASAN
+  __sanitizer_set_death_callback(nullptr);
+#endif
   const unsigned seconds = detail::vdbReaderSeconds(fileBytes);
   ::alarm(seconds);
   rlimit cpu{seconds, seconds};
