@@ -31,7 +31,9 @@ add_library(svo_fuzz_vdb STATIC ${PROJECT_SOURCE_DIR}/src/vdb/VdbIo.cpp
 target_link_libraries(svo_fuzz_vdb PUBLIC svo_fuzz_readers PRIVATE OpenVDB::openvdb glad_gl)
 # TBB's concurrent_hash_map (inside OpenVDB's value accessors) casts a sentinel pointer (0x3)
 # to a node type: a report of UBSan's alignment check on every file, not a fault of the input.
-target_compile_options(svo_fuzz_vdb PRIVATE -fno-sanitize=alignment)
+# (A source property: it comes after the -fsanitize flags that svo_fuzz_readers passes on.)
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/vdb/VdbIo.cpp PROPERTIES
+  COMPILE_OPTIONS -fno-sanitize=alignment)
 
 foreach(harness obj gltf scene_json camera_path vdb)
   add_executable(fuzz_${harness} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${harness}.cpp)

@@ -302,6 +302,8 @@ VdbFile readVdbInProcess(const std::filesystem::path& path, int level) {
   openvdb::io::File file(path.string());
   try {
     file.open(/*delayLoad=*/false);  // read every value now, not on first access
+  } catch (const std::bad_alloc&) {
+    throw;  // readVdb names the memory limit
   } catch (const std::exception& e) {
     throw VdbError(path.string() + ": not a VDB file (" + e.what() + ")");
   }
