@@ -9,8 +9,8 @@
 #ifndef SVO_LIGHT_TYPE
 #error "light_injection_resolve.comp needs SVO_LIGHT_TYPE (0 point, 1 spot, 2 directional)"
 #endif
-#include "lib/work_nodes.glsl"
 #include "shared/brick.h"
+#include "shared/dispatch.h"
 #include "shared/light_params.h"
 #include "shared/octree.h"
 #include "shared/radiance.h"
@@ -19,10 +19,18 @@
 layout(local_size_x = 64) in;
 
 layout(std140, binding = 0) uniform LightBlock { LightParams light; };
+layout(std430, binding = 16) restrict buffer Injection { uint injection[]; };
+#ifdef SVO_DENSE_STORE
+// Dense-store hook (docs/dense.md): one thread per slot of the dense store's voxel list
+// (binding 1), its normal from the dense normal texture; the rest is the octree's code.
+#include "lib/dense_slots.glsl"
+layout(binding = 1) uniform sampler3D denseNormal;
+#else
+#include "lib/work_nodes.glsl"
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 8) readonly restrict buffer NodePositions { uint positions[]; };
-layout(std430, binding = 16) restrict buffer Injection { uint injection[]; };
 layout(binding = 1) uniform sampler3D normalPool;
+#endif
 #if SVO_LIGHT_TYPE == 0
 layout(binding = 3) uniform samplerCubeShadow shadowMap;
 #else
@@ -38,10 +46,10 @@ uniform int gather;      // evaluate the light at leaves without texels (1) or n
 
 float spotFactor(float cosAngle) { return smoothstep(light.spotCos.y, light.spotCos.x, cosAngle); }
 
-vec3 gatherLight(uint node, ivec3 brickOrigin) {
-  vec4 n4 = texelFetch(normalPool, brickOrigin + 1, 0);
+// n4: the leaf's mean normal, (n * 0.5 + 0.5) * opacity and opacity; p: its leaf position.
+vec3 gatherLight(vec4 n4, uvec3 p) {
   vec3 n = n4.a > 0.0 ? (n4.rgb / n4.a) * 2.0 - 1.0 : vec3(0.0);
-  vec3 centre = gridOrigin + (vec3(svoUnpackPosition(positions[node])) + 0.5) * leafSize;
+  vec3 centre = gridOrigin + (vec3(p) + 0.5) * leafSize;
   vec3 l;
   vec3 irradiance = light.radiantColor.rgb;
   float distanceToLight = 1.0;
@@ -73,18 +81,31 @@ vec3 gatherLight(uint node, ivec3 brickOrigin) {
 }
 
 void main() {
+#ifdef SVO_DENSE_STORE
+  uint slot = svoThreadIndex();
+  if (slot >= min(voxelCount, slotCapacity)) return;
+  uvec3 p = svoUnpackPosition(voxels[slot]);
+  if (!insideGrid(p)) return;
+  uint base = slot * SVO_INJECTION_WORDS;
+#else
   uint node;
   if (!workNode(node)) return;
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
   uvec3 brick = svoUnpackBrick(nodes[node].brick);
   uint base = svoBrickIndex(brick, brickGrid) * SVO_INJECTION_WORDS;
+#endif
   uint texels = injection[base + 6u];
   vec3 e = vec3(0.0);
   if (texels > 0u) {
     e = vec3(uintBitsToFloat(injection[base + 3u]), uintBitsToFloat(injection[base + 4u]),
              uintBitsToFloat(injection[base + 5u])) / float(texels);
   } else if (gather != 0) {
-    e = gatherLight(node, ivec3(brick * SVO_BRICK_SIZE));
+#ifdef SVO_DENSE_STORE
+    e = gatherLight(texelFetch(denseNormal, ivec3(p), 0), p);
+#else
+    e = gatherLight(texelFetch(normalPool, ivec3(brick * SVO_BRICK_SIZE) + 1, 0),
+                    svoUnpackPosition(positions[node]));
+#endif
   }
   for (uint c = 0u; c < 3u; ++c) {
     injection[base + c] = floatBitsToUint(uintBitsToFloat(injection[base + c]) + e[c]);

@@ -1,10 +1,17 @@
-// Scenes of axis-aligned planes for the cone tracer's analytic tests, and their octree and
-// radiance (lit from the scene's lights, through the light views, when it has any).
+// Helpers for the cone tracer's tests (test_cone_gpu.cpp), for both voxel stores: scenes of
+// axis-aligned planes on a grid whose voxels are unit cubes, the store of a scene with its
+// light injected and its radiance filtered, probes through either store, and the injected
+// irradiance per leaf voxel.
 #pragma once
+
+#include <vector>
 
 #include <glm/glm.hpp>
 
+#include "dense/DenseStore.h"
+#include "gi/ConeTracer.h"
 #include "gi/RadiancePool.h"
+#include "gi/StoreKind.h"
 #include "octree/OctreePipeline.h"
 #include "scene/Scene.h"
 
@@ -21,12 +28,24 @@ struct PlaneScene {
   void slab(int axis, int from, int to, glm::vec2 lo, glm::vec2 hi);
 };
 
+// A scene's voxels in one store, lit: with lights, injected from their views (256^2) first.
 struct Traced {
-  SparseVoxels voxels;
+  StoreKind store = StoreKind::Octree;
+  SparseVoxels voxels;  // the octree's
   RadiancePool radiance;
-};
+  DenseStore dense;  // the dense store's
 
-// The scene's octree and radiance; with lights, injected from their views first (256^2).
-Traced traceScene(const Scene& scene);
+  [[nodiscard]] std::vector<ConeProbeResult> probe(const ConeSettings& settings,
+                                                   const std::vector<ConeProbe>& probes) const;
+};
+Traced build(const Scene& scene, StoreKind store);
+
+// Per leaf position (x + R (y + R z)): the injected irradiance (the sum over the lights of
+// the mean over each light's texels, or the light gathered at a leaf no texel reached).
+struct Injected {
+  glm::vec3 irradiance{0.0f};
+  bool lit = false;  // irradiance > 0
+};
+std::vector<Injected> injectedPerLeaf(const Traced& traced);
 
 }  // namespace svo::test

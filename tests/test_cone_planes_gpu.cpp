@@ -24,7 +24,8 @@ struct PlaneCase {
 
 // The plane lit along its normal (from the +axis side), 60-degree cones towards it from
 // `heights` (leaves, from the plane to the cone's origin); returns the worst opacity.
-float tracePlane(const PlaneCase& c, const std::vector<float>& heights, float* worstRelative) {
+float tracePlane(const PlaneCase& c, const std::vector<float>& heights, float* worstRelative,
+                 StoreKind store) {
   const int depth = 6;
   const float R = float(1 << depth);
   const float albedo = 0.5f, E = 1.0f;
@@ -37,8 +38,7 @@ float tracePlane(const PlaneCase& c, const std::vector<float>& heights, float* w
   sun.intensity = E;
   sun.direction = -n;
   s.scene.lights.push_back(sun);
-  const test::Traced t = test::traceScene(s.scene);
-  ConeTracer tracer(test::shaderLibrary());
+  const test::Traced t = test::build(s.scene, store);
   ConeSettings settings;
   std::vector<ConeProbe> probes;
   // Off the grid's lattice in the plane, so that no probe sits on a node face.
@@ -48,11 +48,11 @@ float tracePlane(const PlaneCase& c, const std::vector<float>& heights, float* w
     at[c.axis] = c.position + h + settings.offsetVoxels;
     probes.push_back({at, -n, -n, kPi / 3.0f});
   }
-  const std::vector<ConeProbeResult> r = tracer.probe(t.voxels.octree, t.radiance, settings, probes);
+  const std::vector<ConeProbeResult> r = t.probe(settings, probes);
   const float L = albedo * E / kPi;
   float worst = 1.0f;
   *worstRelative = 0.0f;
-  std::printf("[cone] %s, L = %.4f:", c.name, double(L));
+  std::printf("[cone %s] %s, L = %.4f:", storeName(store), c.name, double(L));
   for (std::size_t i = 0; i < r.size(); ++i) {
     const float seen = r[i].coneRadiance.x / std::max(r[i].coneOpacity, 1e-6f);
     std::printf(" h %.0f: a %.3f L/a %.4f;", double(heights[i]), double(r[i].coneOpacity), double(seen));
@@ -67,20 +67,31 @@ float tracePlane(const PlaneCase& c, const std::vector<float>& heights, float* w
 
 TEST_CASE("60-degree cones towards an infinite lit plane see rho E / pi and end opaque",
           "[gl][cone]") {
+  const StoreKind store = GENERATE(StoreKind::Octree, StoreKind::Dense);
+  INFO(storeName(store));
   // Heights from 2 leaves to 24 leaves: every level from the leaves to level 2 is sampled.
   const std::vector<float> heights{2, 3, 4, 6, 8, 12, 16, 24};
   for (const PlaneCase& c : {PlaneCase{"floor in the middle of the grid", 1, 32.5f},
                              PlaneCase{"floor two leaves inside the grid's face", 1, 2.5f},
                              PlaneCase{"wall two leaves inside the grid's face", 0, 2.5f}}) {
     float relative = 0.0f;
-    const float opacity = tracePlane(c, heights, &relative);
+    const float opacity = tracePlane(c, heights, &relative, store);
     // Opacity at least 0.8. A one-voxel plane is opaque at the two lattice points of every
     // level whose slabs hold it (shared/slab.h), so a sample between them reads 1; where the
     // cone's fractional level blends in the finer level, whose lattice spacing is below the
     // step, one sample can fall on the ramp beyond them (0.853 measured at 8 leaves, mid-grid).
     // Before the slab composition and the whole-lattice mipmap: 0.15 to 0.64 mid-grid, 0.08
     // to 0.33 at the face.
-    CHECK(opacity >= 0.8f);
+    if (store == StoreKind::Octree) {
+      CHECK(opacity >= 0.8f);
+    } else {
+      // The dense store's texel holding the plane has directional opacity 1 at every level
+      // (seed eq. 3.2), but the trilinear filter blends it with its empty neighbours: a sample
+      // half a texel off reads 0.5, and a cone's samples fall anywhere between texel centres.
+      // Measured worst 0.50 (0.55-0.90 at most heights): the seed's thin walls let light
+      // through (docs/dense.md). A guard on that, not a target.
+      CHECK(opacity >= 0.45f);
+    }
     // Radiance per opacity within 4%: R11G11B10 (2-3%) and the albedo's 1/255 steps.
     CHECK(relative < 0.04f);
   }

@@ -39,6 +39,12 @@ struct ConeResult {
   uint skips;       // empty nodes jumped over
 };
 
+#ifdef SVO_DENSE_STORE
+// Dense-store hook (docs/dense.md): compiled with SVO_DENSE_STORE, the dense store's
+// coneLookup and coneSampleNode (textureLod in its mip chains) replace the three octree
+// functions below; everything else in this file is shared by both stores.
+#include "lib/dense_sample.glsl"
+#else
 bool coneHasContent(uint node) {
   return (nodes[node].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) != 0u;
 }
@@ -77,6 +83,8 @@ vec4 coneSampleNode(uint node, uint level, vec3 u, vec3 dir) {
   vec3 rz = dir.z < 0.0 ? textureLod(coneZn, t, 0.0).rgb : textureLod(coneZp, t, 0.0).rgb;
   return vec4(w.x * rx + w.y * ry + w.z * rz, dot(w, a));
 }
+
+#endif  // SVO_DENSE_STORE
 
 // Whether leaf position q lies in the cell of `level` that holds leaf position p.
 bool coneSameCell(uvec3 q, uvec3 p, uint level) {
@@ -120,7 +128,10 @@ void coneComposite(inout ConeResult r, vec4 s, float stepLength, float nodeSize,
   float alpha = 1.0 - pow(max(1.0 - s.a, 0.0), stepLength / nodeSize);
   vec3 colour = s.a > 1e-6 ? s.rgb * (alpha / s.a) : vec3(0.0);
   r.radiance += (1.0 - r.opacity) * colour;
-  r.occlusion += (1.0 - r.occlusion) * alpha / (1.0 + coneAoFalloff * t);
+  // The occlusion is the expected falloff weight at the first hit of the cone's rays: each
+  // sample's share is what reaches it, the transmittance 1 - opacity (not 1 - occlusion,
+  // which counted a sample behind a partly occluding one for more than reached it).
+  r.occlusion += (1.0 - r.opacity) * alpha / (1.0 + coneAoFalloff * t);
   r.opacity += (1.0 - r.opacity) * alpha;
 }
 
