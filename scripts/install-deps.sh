@@ -15,7 +15,6 @@ packages=(
   libimgui-dev
   libembree-dev
   python3-matplotlib
-  clang libclang-rt-14-dev
 )
 
 missing=()
