@@ -26,7 +26,9 @@ struct ProbeResultGpu {
 
 }  // namespace
 
-std::vector<Cone> diffuseCones(ConeSet set) {
+namespace {
+
+std::vector<Cone> computeDiffuseCones(ConeSet set) {
   std::vector<Cone> cones;
   if (set == ConeSet::NormalPlusSix) {
     cones.push_back({{0, 0, 1}, 0});
@@ -52,8 +54,18 @@ std::vector<Cone> diffuseCones(ConeSet set) {
   }
   normal *= 2.0 * double(ring);  // both sides of every ring cone
   cones[0].weight = float(normal);
-  for (std::size_t i = 1; i < cones.size(); ++i) cones[i].weight = float((kPi - normal) / double(ring));
+  for (std::size_t i = 1; i < cones.size(); ++i)
+    cones[i].weight = float((kPi - normal) / double(ring));
   return cones;
+}
+
+}  // namespace
+
+// The weights are a 100,000-step integral: computed once per set, not on every bind.
+std::vector<Cone> diffuseCones(ConeSet set) {
+  static const std::vector<Cone> normalPlusSix = computeDiffuseCones(ConeSet::NormalPlusSix);
+  static const std::vector<Cone> icosahedron = computeDiffuseCones(ConeSet::Icosahedron);
+  return set == ConeSet::NormalPlusSix ? normalPlusSix : icosahedron;
 }
 
 float glossyApertureRadians(float roughness) {
@@ -143,7 +155,7 @@ std::vector<ConeProbeResult> ConeTracer::runProbe(const gl::Program& program,
   const std::vector<ProbeResultGpu> r = resultBuffer.read<ProbeResultGpu>(in.size());
   for (std::size_t i = 0; i < r.size(); ++i) {
     out[i] = {glm::vec3(r[i].diffuse), r[i].diffuse.w, glm::vec3(r[i].cone), r[i].cone.w,
-              r[i].counts.x, r[i].counts.y, r[i].counts.z, r[i].counts.w};
+              r[i].counts.x,           r[i].counts.y,  r[i].counts.z,        r[i].counts.w};
   }
   return out;
 }
