@@ -24,7 +24,9 @@ ConeTracePass::ConeTracePass(const gl::ShaderLibrary& shaders)
     : program_(shaders.build("cones", {"cone_trace.comp"})),
       dense_(shaders.build("cones.dense", {"cone_trace.comp"}, {{"SVO_DENSE_STORE", "1"}})) {}
 
-std::size_t ConeTracePass::bytes() const { return std::size_t(width_) * std::size_t(height_) * 8 * 4; }
+std::size_t ConeTracePass::bytes() const {
+  return std::size_t(width_) * std::size_t(height_) * 8 * 4;
+}
 
 IndirectInputs ConeTracePass::run(const GBuffer& g, const Octree& octree,
                                   const RadiancePool& radiance, const std::vector<Light>& lights,
@@ -88,16 +90,20 @@ IndirectInputs ConeTracePass::trace(const gl::Program& program, const GBuffer& g
   glBindImageTexture(1, glossy_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   glBindImageTexture(2, ao_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
   glBindImageTexture(3, visibility_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  const std::uint32_t zero[2] = {0, 0};
-  gl::Buffer counters("cones.counters", sizeof zero, zero);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counters.id());
+  if (!counters_) {
+    const std::uint32_t zero[2] = {0, 0};
+    counters_ = gl::Buffer("cones.counters", sizeof zero, zero);
+  } else {
+    counters_.clearToZero();
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counters_.id());
   glDispatchCompute(GLuint((w + 7) / 8), GLuint((h + 7) / 8), 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                   GL_BUFFER_UPDATE_BARRIER_BIT);
   gl::checkErrors("cones");
   if (stats != nullptr) {
     std::uint32_t c[2] = {0, 0};
-    counters.download(c, sizeof c);
+    counters_.download(c, sizeof c);
     stats->coneSamples = c[0];
     stats->skips = c[1];
   }

@@ -22,12 +22,12 @@ namespace svo {
 
 struct IndirectSettings {
   ConeSettings cones;
-  bool diffuse = true;               // diffuse cones (indirect diffuse and AO)
-  bool glossy = true;                // the reflected cone
-  bool softShadows = false;          // shadow cones towards the first four lights
+  bool diffuse = true;                 // diffuse cones (indirect diffuse and AO)
+  bool glossy = true;                  // the reflected cone
+  bool softShadows = false;            // shadow cones towards the first four lights
   float shadowApertureDegrees = 6.0f;  // full angle of a shadow cone
-  int scale = 1;                     // the indirect targets are the frame / scale per axis
-  float glossyRoughness = -1.0f;     // >= 0: this roughness for every glossy cone (benchmarks)
+  int scale = 1;                       // the indirect targets are the frame / scale per axis
+  float glossyRoughness = -1.0f;       // >= 0: this roughness for every glossy cone (benchmarks)
 };
 
 struct IndirectStats {
@@ -61,6 +61,7 @@ class ConeTracePass {
   gl::Program program_;
   gl::Program dense_;
   gl::Texture diffuse_, glossy_, ao_, visibility_;
+  gl::Buffer counters_;  // the cone samples and skips, made once and cleared every frame
   int width_ = 0, height_ = 0;
 };
 
