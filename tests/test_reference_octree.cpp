@@ -504,3 +504,26 @@ TEST_CASE("describeDifference names flipped and missing nodes", "[cpu][octree]")
                                       " more differences"));
   CHECK(std::count(limited.begin(), limited.end(), '\n') == 4);
 }
+
+TEST_CASE("ReferenceOctree: a leaf's emission is the mean over its emitting fragments only",
+          "[cpu][octree]") {
+  // A lamp lying on a ceiling: both surfaces' fragments fall in the same voxel. The voxel shows
+  // the lamp; a mean over all fragments would halve its emission (docs/octree.md, "Leaf values").
+  const std::vector<VoxelFragment> fragments{
+      fragment(3, 5, 7, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f), glm::vec3(0, -1, 0),
+               glm::vec3(4.0f, 2.0f, 1.0f)),
+      fragment(3, 5, 7, glm::vec4(0.7f, 0.7f, 0.7f, 1.0f), glm::vec3(0, -1, 0)),
+      fragment(3, 5, 7, glm::vec4(0.7f, 0.7f, 0.7f, 1.0f), glm::vec3(0, -1, 0)),
+      fragment(9, 5, 7, glm::vec4(0.7f, 0.7f, 0.7f, 1.0f), glm::vec3(0, -1, 0))};
+  const ReferenceOctree tree(fragments, 4);
+  const ReferenceOctree::LeafValue* lamp = tree.findLeaf(pack(3, 5, 7));
+  REQUIRE(lamp != nullptr);
+  CHECK(lamp->fragments == 3);
+  CHECK(lamp->emission.x == Approx(4.0f));
+  CHECK(lamp->emission.y == Approx(2.0f));
+  CHECK(lamp->emission.z == Approx(1.0f));
+  CHECK(lamp->albedo.x == Approx((0.5f + 0.7f + 0.7f) / 3.0f).margin(0.01f));  // all fragments
+  const ReferenceOctree::LeafValue* ceiling = tree.findLeaf(pack(9, 5, 7));
+  REQUIRE(ceiling != nullptr);
+  CHECK(ceiling->emission.x == 0.0f);
+}

@@ -41,7 +41,7 @@ class ReferenceOctree {
     float opacity = 0.0f;         // mean of unpackUnorm4x8(albedo).a
     glm::vec3 normal{0.0f};       // mean of unpackSnorm4x8(normal).xyz, normalised;
                                   // zero when the mean (nearly) cancels
-    glm::vec3 emission{0.0f};     // mean of svoUnpackRgb9e5(emission)
+    glm::vec3 emission{0.0f};     // mean of svoUnpackRgb9e5(emission) over the emitting fragments
     std::uint32_t fragments = 0;  // how many fragments fell in this voxel
   };
 
