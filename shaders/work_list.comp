@@ -80,9 +80,8 @@ void main() {
     }
   } else if (mode == 3u) {
     if (!hasBrick(node)) return;
-    for (int n = 0; n < 27; ++n) {
-      ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
-      add(n == 13 ? node : offsetNode(node, level, delta));
-    }
+    uint around[27];
+    gatherNeighbourhood(node, level, around);
+    for (int n = 0; n < 27; ++n) add(around[n]);
   }
 }

@@ -6,10 +6,10 @@
 // The brick origins (in texels) of the 27 nodes around `node` of `level` (offsets -1..1,
 // index (dx + 1) + 3 (dy + 1) + 9 (dz + 1)); x < 0 where there is no node or no brick.
 void gatherAround(uint node, uint level, out ivec3 around[27]) {
+  uint m[27];
+  gatherNeighbourhood(node, level, m);
   for (int n = 0; n < 27; ++n) {
-    ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
-    uint m = n == 13 ? node : offsetNode(node, level, delta);
-    around[n] = hasBrick(m) ? ivec3(svoUnpackBrick(nodes[m].brick) * SVO_BRICK_SIZE) : ivec3(-1);
+    around[n] = hasBrick(m[n]) ? ivec3(svoUnpackBrick(nodes[m[n]].brick) * SVO_BRICK_SIZE) : ivec3(-1);
   }
 }
 

@@ -19,9 +19,11 @@ int cellIndex(ivec3 c) { return (c.x + 1) + 4 * (c.y + 1) + 16 * (c.z + 1); }
 
 void loadLattice(uint node, uint level) {
   for (int i = 0; i < 64; ++i) cellOrigin[i] = ivec3(-1);
+  uint around[27];
+  gatherNeighbourhood(node, level, around);
   for (int n = 0; n < 27; ++n) {
     ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
-    uint m = n == 13 ? node : offsetNode(node, level, delta);
+    uint m = around[n];
     if (m == SVO_NO_NEIGHBOUR) continue;
     uint word = nodes[m].child;
     if ((word & SVO_NODE_SUBDIVIDE) == 0u) continue;

@@ -34,21 +34,33 @@ uint findNode(uint level, ivec3 q) {
   return node;
 }
 
-// The node at offset `delta` (components -1, 0 or 1) from `node` of level `level`, along
-// the neighbour pointers in any axis order, or, where every such path crosses empty space
-// (cells that touch only diagonally), by descent from the root.
-uint offsetNode(uint node, uint level, ivec3 delta) {
-  const uvec3 orders[6] = uvec3[6](uvec3(0, 1, 2), uvec3(0, 2, 1), uvec3(1, 0, 2),
-                                   uvec3(1, 2, 0), uvec3(2, 0, 1), uvec3(2, 1, 0));
-  for (int k = 0; k < 6; ++k) {
-    uint m = node;
-    for (int j = 0; j < 3; ++j) m = neighbourOf(m, orders[k][j], delta[orders[k][j]]);
-    if (m != SVO_NO_NEIGHBOUR) return m;
-  }
-  int axes = abs(delta.x) + abs(delta.y) + abs(delta.z);
-  if (axes < 2) return SVO_NO_NEIGHBOUR;
+// The 27 nodes around `node` of `level` (offsets -1..1, index (dx + 1) + 3 (dy + 1) +
+// 9 (dz + 1)); SVO_NO_NEIGHBOUR where the cell is outside the grid or in empty space. The
+// nodes with k non-zero offsets are found one neighbour pointer away from those with k - 1
+// (already found, by a pointer or a descent), so the steps along the pointers are shared; a
+// node that no such step reaches (cells that touch only diagonally across empty space) is
+// found by descent from the root. A corner costs one pointer read, not one per axis order.
+void gatherNeighbourhood(uint node, uint level, out uint around[27]) {
+  for (int n = 0; n < 27; ++n) around[n] = SVO_NO_NEIGHBOUR;
+  around[13] = node;
   ivec3 own = ivec3(svoUnpackPosition(positions[node]));
-  return findNode(level, own + delta);
+  for (int k = 1; k <= 3; ++k) {
+    for (int n = 0; n < 27; ++n) {
+      ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
+      ivec3 off = abs(delta);
+      if (off.x + off.y + off.z != k) continue;
+      uint m = SVO_NO_NEIGHBOUR;
+      for (int axis = 0; axis < 3 && m == SVO_NO_NEIGHBOUR; ++axis) {
+        if (delta[axis] == 0) continue;
+        ivec3 from = delta;
+        from[axis] = 0;
+        uint p = around[(from.x + 1) + 3 * (from.y + 1) + 9 * (from.z + 1)];
+        if (p != SVO_NO_NEIGHBOUR) m = neighbourOf(p, uint(axis), delta[axis]);
+      }
+      if (m == SVO_NO_NEIGHBOUR && k >= 2) m = findNode(level, own + delta);
+      around[n] = m;
+    }
+  }
 }
 
 bool hasBrick(uint node) {
