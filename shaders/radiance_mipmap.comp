@@ -5,7 +5,9 @@
 // travel, the child slab one step before the sample and the one after it (seed thesis eq.
 // 3.1, premultiplied, with the overlapping covers of shared/slab.h), their opacities from
 // the brick pool's directional opacity; the rows are then averaged with the [1 2 1]/4
-// Gaussian across them. Shared samples see their whole kernel, so the
+// Gaussian across them, separably (across u, then across v), so that a row or a partial
+// sum between two samples is computed once. Shared samples see their whole kernel and are
+// computed from the same points in the same order in every node holding them, so the
 // duplicates agree without a border transfer.
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
@@ -28,17 +30,41 @@ uniform uint level;
 
 // Radiance of direction d at texel t (the six samplers by name).
 vec3 fetchRadiance(int d, ivec3 t) {
-  return d == 0   ? texelFetch(inXp, t, 0).rgb
-         : d == 1 ? texelFetch(inXn, t, 0).rgb
-         : d == 2 ? texelFetch(inYp, t, 0).rgb
-         : d == 3 ? texelFetch(inYn, t, 0).rgb
-         : d == 4 ? texelFetch(inZp, t, 0).rgb
-                  : texelFetch(inZn, t, 0).rgb;
+  switch (d) {
+    case 0: return texelFetch(inXp, t, 0).rgb;
+    case 1: return texelFetch(inXn, t, 0).rgb;
+    case 2: return texelFetch(inYp, t, 0).rgb;
+    case 3: return texelFetch(inYn, t, 0).rgb;
+    case 4: return texelFetch(inZp, t, 0).rgb;
+    default: return texelFetch(inZn, t, 0).rgb;
+  }
 }
 
 ivec3 texel[SVO_LATTICE_POINTS];
 vec3 alpha[SVO_LATTICE_POINTS];
-vec3 value[SVO_LATTICE_POINTS];
+// The lattice points that the two directions along an axis read: those one step before or
+// after a sample along the axis (odd coordinate on the axis, k = 0..3 for -1, 1, 3, 5), any
+// on the other two (i, j = 0..6 for -1..5); index k + 4 (i + 7 j). Their radiance in the +
+// and the - direction, and their opacity along the axis.
+vec3 valueP[196];
+vec3 valueN[196];
+float alphaAxis[196];
+// Rows filtered across u, per direction: sample m (0..2) along the axis, su (0..2) along u,
+// lattice j along v; index m + 3 (su + 3 j).
+vec3 acrossUP[63];
+vec3 acrossUN[63];
+
+ivec3 onAxes(int axis, int u, int v, int pa, int pu, int pv) {
+  ivec3 p;
+  p[axis] = pa;
+  p[u] = pu;
+  p[v] = pv;
+  return p;
+}
+
+vec3 gaussian3(vec3 a, vec3 b, vec3 c) {
+  return latticeWeight(-1) * a + latticeWeight(0) * b + latticeWeight(1) * c;
+}
 
 void main() {
   uint node;
@@ -48,35 +74,51 @@ void main() {
   loadLattice(node, level);
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
 
-  // The lattice's texels and directional opacity, once per node; each direction then reads
-  // its lattice values once (not once per sample and row).
+  // The lattice's texels and directional opacity, once per node. Points even on all three
+  // axes are on no row (every row steps along its axis from an even sample to odd points).
   for (int a = 0; a < SVO_LATTICE_POINTS; ++a) {
-    texel[a] = latticeTexel(latticePoint(a));
+    ivec3 p = latticePoint(a);
+    bool onRow = ((p.x & 1) | (p.y & 1) | (p.z & 1)) != 0;
+    texel[a] = onRow ? latticeTexel(p) : ivec3(-1);
     alpha[a] = texel[a].x < 0 ? vec3(0.0) : texelFetch(opacityPool, texel[a], 0).xyz;
   }
-  for (int d = 0; d < 6; ++d) {
-    int axis = d / 2;
-    bool negative = (d & 1) != 0;
+  // The two directions along an axis share their points and opacities.
+  for (int axis = 0; axis < 3; ++axis) {
     int u = (axis + 1) % 3, v = (axis + 2) % 3;
-    ivec3 step = ivec3(0);
-    step[axis] = negative ? -1 : 1;  // towards the back of the row
-    for (int a = 0; a < SVO_LATTICE_POINTS; ++a) {
-      value[a] = texel[a].x < 0 ? vec3(0.0) : fetchRadiance(d, texel[a]);
+    for (int c = 0; c < 196; ++c) {
+      int a = latticeIndex(onAxes(axis, u, v, 2 * (c % 4) - 1, (c / 4) % 7 - 1, c / 28 - 1));
+      ivec3 t = texel[a];
+      valueP[c] = t.x < 0 ? vec3(0.0) : fetchRadiance(2 * axis, t);
+      valueN[c] = t.x < 0 ? vec3(0.0) : fetchRadiance(2 * axis + 1, t);
+      alphaAxis[c] = alpha[a][axis];
     }
-    for (int s = 0; s < 27; ++s) {
-      ivec3 centre = 2 * ivec3(s % 3, (s / 3) % 3, s / 9);
-      vec3 sum = vec3(0.0);
-      for (int du = -1; du <= 1; ++du) {
-        for (int dv = -1; dv <= 1; ++dv) {
-          ivec3 base = centre;
-          base[u] += du;
-          base[v] += dv;
-          int front = latticeIndex(base - step), back = latticeIndex(base + step);
-          vec3 row = svoSlabRadiance(value[front], alpha[front][axis], value[back], alpha[back][axis]);
-          sum += latticeWeight(du) * latticeWeight(dv) * row;
+    // The rows through the samples' lattice positions (sample m on the axis, every lattice
+    // position across it), composed front to back (+: from point m to m + 1; -: back), then
+    // filtered across u ([1 2 1]/4): a row between two samples along u serves both.
+    for (int m = 0; m < 3; ++m) {
+      for (int j = 0; j < 7; ++j) {
+        vec3 rowP[7], rowN[7];
+        for (int i = 0; i < 7; ++i) {
+          int lo = m + 4 * (i + 7 * j), hi = lo + 1;
+          rowP[i] = svoSlabRadiance(valueP[lo], alphaAxis[lo], valueP[hi], alphaAxis[hi]);
+          rowN[i] = svoSlabRadiance(valueN[hi], alphaAxis[hi], valueN[lo], alphaAxis[lo]);
+        }
+        for (int su = 0; su < 3; ++su) {
+          acrossUP[m + 3 * (su + 3 * j)] = gaussian3(rowP[2 * su], rowP[2 * su + 1], rowP[2 * su + 2]);
+          acrossUN[m + 3 * (su + 3 * j)] = gaussian3(rowN[2 * su], rowN[2 * su + 1], rowN[2 * su + 2]);
         }
       }
-      storeRadiance(d, origin + centre / 2, sum);
+    }
+    // Then across v, and store.
+    for (int m = 0; m < 3; ++m) {
+      for (int su = 0; su < 3; ++su) {
+        for (int sv = 0; sv < 3; ++sv) {
+          int k = m + 3 * (su + 3 * (2 * sv));
+          ivec3 t = origin + onAxes(axis, u, v, m, su, sv);
+          storeRadiance(2 * axis, t, gaussian3(acrossUP[k], acrossUP[k + 9], acrossUP[k + 18]));
+          storeRadiance(2 * axis + 1, t, gaussian3(acrossUN[k], acrossUN[k + 9], acrossUN[k + 18]));
+        }
+      }
     }
   }
 }

@@ -20,8 +20,7 @@ void RadiancePool::bindImages(GLuint firstUnit, GLenum access) const {
 }
 
 RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
-    : resolve_(shaders.build("radiance.resolve", {"radiance_resolve.comp"})),
-      border_(shaders.build("radiance.border", {"radiance_border.comp"})),
+    : leaves_(shaders.build("radiance.leaves", {"radiance_leaves.comp"})),
       mipmap_(shaders.build("radiance.mipmap", {"radiance_mipmap.comp"})) {}
 
 void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
@@ -56,30 +55,23 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
   const BrickPool& bricks = octree.bricks;
   auto scope = profiler.scope("radiance");
   {
+    // Resolve and border transfer at once (radiance_leaves.comp); interior levels need no
+    // transfer (radiance_mipmap.comp).
     auto s = profiler.scope("radiance.leaves");
-    resolve_.use();
-    glUniform3ui(resolve_.uniform("brickGrid"), bricks.grid.x, bricks.grid.y, bricks.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, pool.injection.id());
-    glBindTextureUnit(0, bricks.textures.albedo.id());
-    glBindTextureUnit(2, bricks.textures.emission.id());
-    pool.bindImages(0, GL_WRITE_ONLY);
-    dispatchLevelNodes(octree, D, resolve_);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
-  }
-  {
-    // The leaves' border transfer; interior levels need none (radiance_mipmap.comp).
-    auto s = profiler.scope("radiance.border.level" + std::to_string(D));
-    border_.use();
-    glUniform1ui(border_.uniform("level"), GLuint(D));
-    glUniform1ui(border_.uniform("depth"), GLuint(D));
-    glUniform1ui(border_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+    leaves_.use();
+    glUniform3ui(leaves_.uniform("brickGrid"), bricks.grid.x, bricks.grid.y, bricks.grid.z);
+    glUniform1ui(leaves_.uniform("level"), GLuint(D));
+    glUniform1ui(leaves_.uniform("depth"), GLuint(D));
+    glUniform1ui(leaves_.uniform("nodeCount"), GLuint(octree.nodeCount()));
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, pool.injection.id());
+    glBindTextureUnit(0, bricks.textures.albedo.id());
+    glBindTextureUnit(2, bricks.textures.emission.id());
     glBindTextureUnit(6, bricks.textures.opacity.id());
-    pool.bindImages(0, GL_READ_WRITE);
-    dispatchLevelNodes(octree, D, border_);
+    pool.bindImages(0, GL_WRITE_ONLY);
+    dispatchLevelNodes(octree, D, leaves_);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   }
   for (int level = D - 1; level >= 1; --level) {

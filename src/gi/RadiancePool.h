@@ -38,15 +38,14 @@ class RadianceBuilder {
   // Clears the injection sums.
   static void prepare(const Octree& octree, RadiancePool& pool);
 
-  // Leaf radiance (emission plus the injected irradiance reflected by the albedo), the
-  // leaves' border transfer, then bottom-up the directional mipmap of every interior level
-  // (over each node's whole lattice: no transfer follows). Needs the octree's neighbour pool
-  // and node positions.
+  // Leaf radiance (emission plus the injected irradiance reflected by the albedo) with the
+  // leaves' border transfer in one pass, then bottom-up the directional mipmap of every
+  // interior level (over each node's whole lattice: no transfer follows). Needs the octree's
+  // neighbour pool and node positions.
   void run(const Octree& octree, RadiancePool& pool, Profiler& profiler);
 
  private:
-  gl::Program resolve_;
-  gl::Program border_;
+  gl::Program leaves_;
   gl::Program mipmap_;
 };
 
