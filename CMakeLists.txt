@@ -107,7 +107,7 @@ target_link_libraries(imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glad
 # The interactive demo (svo demo): camera, controls, views, panel and window loop.
 file(GLOB SVO_DEMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
 add_library(svo_demo STATIC ${SVO_DEMO_SOURCES})
-target_link_libraries(svo_demo PUBLIC svo_core PRIVATE imgui_backends glfw)
+target_link_libraries(svo_demo PUBLIC svo_core PRIVATE imgui_backends glfw nlohmann_json::nlohmann_json)
 svo_set_warnings(svo_demo)
 
 file(GLOB SVO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)

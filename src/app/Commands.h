@@ -177,6 +177,7 @@ struct DemoArgs {
   bool ui = true;
   bool bench = false;
   int benchFrames = 10;
+  std::string benchJson;  // --bench: also write the results as JSON here
   bool debug = false;
 };
 int runDemo(const DemoArgs& args);

@@ -64,6 +64,7 @@ int runDemo(const DemoArgs& args) {
     b.width = args.width;
     b.height = args.height;
     b.frames = args.benchFrames;
+    b.json = args.benchJson;
     b.debug = args.debug;
     c.depth = args.depth > 0 ? args.depth : 6;
     c.voxelLevel = c.depth - 1;

@@ -396,6 +396,7 @@ int main(int argc, char** argv) {
   demoCmd->add_option("--bench-frames", demo.benchFrames, "Timed frames per benchmark case")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
+  demoCmd->add_option("--bench-json", demo.benchJson, "--bench: also write the results as JSON here");
   demoCmd->add_flag("--debug", demo.debug, "Debug GL context; KHR_debug messages to stderr");
 
   app::ReferenceArgs reference;

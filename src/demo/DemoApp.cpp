@@ -15,6 +15,7 @@
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <nlohmann/json.hpp>
 
 #include "demo/CameraController.h"
 #include "demo/CameraPath.h"
@@ -164,6 +165,8 @@ class DemoWindow {
         frameOnce(0.0f, glm::ivec2(fw, fh), rendered, rendered + 1);
       }
     }
+    // The frames whose timer queries are still pending (GPU timers), waiting for them.
+    while (profiler_.resolveFrame()) takeCompleted();
     std::printf("demo: %d frames rendered\n", rendered);
     return 0;
   }
@@ -232,8 +235,19 @@ class DemoWindow {
     camera_.update(in);
   }
 
+  // Adds the newest frame read back by the profiler to the history (and the recorded frames).
+  void takeCompleted() {
+    taken_ = profiler_.completedFrameIndex();
+    history_.add(profiler_.completedFrame());
+    history_.endFrame();
+    if (recordFrames) {
+      std::map<std::string, double> times;
+      for (const PassTiming& p : profiler_.completedFrame()) times[p.name] += p.totalMs;
+      frameTimes.push_back(std::move(times));
+    }
+  }
+
   void frameOnce(float dt, glm::ivec2 fb, int index, int frames) {
-    profiler_.clear();
     if (options_.cycleViews) controls_.view = View(index % kViewCount);
     std::optional<Profiler::Scope> frameScope;
     frameScope.emplace(profiler_, "frame");
@@ -295,13 +309,9 @@ class DemoWindow {
     if (lastFrame) printDynamic(index);
     window_.swapBuffers();
     frameScope.reset();
-    history_.add(profiler_.passes());
-    history_.endFrame();
-    if (recordFrames) {
-      std::map<std::string, double> times;
-      for (const PassTiming& p : profiler_.passes()) times[p.name] += p.totalMs;
-      frameTimes.push_back(std::move(times));
-    }
+    // With GPU timers a frame's times arrive kLatency frames later (nothing waits here).
+    profiler_.endFrame();
+    if (profiler_.completedFrameIndex() > taken_) takeCompleted();
     if (index % 10 == 0 || memory_.empty()) memory_ = session_->memory();
   }
 
@@ -310,6 +320,7 @@ class DemoWindow {
   gl::WindowContext window_;
   gl::ShaderLibrary shaders_;
   Profiler profiler_;
+  int taken_ = -1;  // the newest frame whose times were taken
   bool imgui_ = false;
   std::unique_ptr<DemoSession> session_;
   CameraController camera_;
@@ -429,6 +440,19 @@ int runDemoBench(const BenchOptions& options, const DemoControls& controls) {
   std::printf("%-26s", "dynamic fragments");
   for (const Case& c : cases) std::printf(" %22u", c.fragments);
   std::printf("\n");
+  if (!options.json.empty()) {
+    nlohmann::json out = {{"width", options.width}, {"height", options.height},
+                          {"depth", controls.depth}, {"frames", options.frames},
+                          {"warmup", options.warmup}, {"clock", clock}};
+    for (const Case& c : cases) {
+      out["cases"].push_back({{"scene", c.scene},
+                              {"moving", c.moving},
+                              {"dynamic_fragments", c.fragments},
+                              {"median_ms", c.medians}});
+    }
+    writeFileAtomic(options.json, out.dump(2) + "\n");
+    std::printf("wrote %s\n", options.json.c_str());
+  }
   return 0;
 }
 

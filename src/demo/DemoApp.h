@@ -34,6 +34,7 @@ struct BenchOptions {
   int warmup = 3;
   int frames = 10;  // timed frames per case (medians)
   bool debug = false;
+  std::string json;  // also write the results here (empty: no file)
 };
 
 // For each scene: the dynamic object still, then moving; per-pass medians and frame times.

@@ -13,6 +13,7 @@ DemoSession::DemoSession(const gl::ShaderLibrary& shaders, DemoScene scene,
       gi_(shaders),
       renderer_(std::make_unique<Renderer>(shaders, renderSettings(controls, frame.x, frame.y))),
       views_(std::make_unique<DemoViews>(shaders)) {
+  gi_.setStatistics(false);  // the demo shows no cone statistics: its frames read nothing back
   {
     auto s = profiler.scope("upload.geometry");
     geometry_ = std::make_unique<GpuGeometry>(scene_.scene, flatten(scene_.scene));

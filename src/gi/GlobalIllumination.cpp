@@ -140,12 +140,12 @@ Bounds GlobalIllumination::dynamicFragmentBounds() const {
 
 IndirectInputs GlobalIllumination::traceCones(const Renderer& renderer, const Scene& scene,
                                               const IndirectSettings& settings,
-                                              Profiler& profiler) {
+                                              Profiler& profiler, IndirectStats* stats) {
   if (store_ == StoreKind::Dense) {
-    return cones_.run(renderer.gbuffer(), dense_, scene.lights, settings, profiler, &stats_);
+    return cones_.run(renderer.gbuffer(), dense_, scene.lights, settings, profiler, stats);
   }
   return cones_.run(renderer.gbuffer(), voxels_.octree, radiance_, scene.lights, settings, profiler,
-                    &stats_);
+                    stats);
 }
 
 void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const GpuGeometry& geometry,
@@ -161,11 +161,16 @@ void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const Gpu
     radianceBuilder_.run(voxels_.octree, radiance_, profiler);
   }
   renderer.renderGBuffer(geometry, camera, profiler);
-  glFinish();
-  const auto t0 = std::chrono::steady_clock::now();
-  const IndirectInputs in = traceCones(renderer, scene, settings, profiler);
-  coneMs_ =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  IndirectInputs in;
+  if (statistics_) {
+    glFinish();
+    const auto t0 = std::chrono::steady_clock::now();
+    in = traceCones(renderer, scene, settings, profiler, &stats_);
+    coneMs_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  } else {
+    in = traceCones(renderer, scene, settings, profiler, nullptr);
+  }
   renderer.setConeVisibility(settings.softShadows ? cones_.visibility().id() : 0);
   renderer.renderDirect(profiler);
   renderer.setIndirect(in);
@@ -176,7 +181,7 @@ double GlobalIllumination::traceOnly(const Renderer& renderer, const Scene& scen
                                      const IndirectSettings& settings, Profiler& profiler) {
   glFinish();
   const auto t0 = std::chrono::steady_clock::now();
-  (void)traceCones(renderer, scene, settings, profiler);
+  (void)traceCones(renderer, scene, settings, profiler, &stats_);
   glFinish();
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }

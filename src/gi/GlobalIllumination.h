@@ -87,13 +87,20 @@ class GlobalIllumination {
   [[nodiscard]] const ConeTracePass& cones() const { return cones_; }
   [[nodiscard]] const IndirectStats& coneStats() const { return stats_; }
   [[nodiscard]] double coneMilliseconds() const { return coneMs_; }  // wall time, last frame
+  // Whether frame() gathers the statistics above: the cone pass's sample counts are read
+  // back and its wall time taken between two glFinish calls, so a frame with them waits
+  // for the GPU. On by default (the command-line reports print them); a real-time loop
+  // switches them off, and its frame then reads nothing back (traceOnly() always does).
+  void setStatistics(bool on) { statistics_ = on; }
+  [[nodiscard]] bool statistics() const { return statistics_; }
 
  private:
   void buildDense(const Scene& scene, const GpuGeometry* geometry, int depth, Profiler& profiler,
                   bool dynamic);
   void makeDensePasses();
   IndirectInputs traceCones(const Renderer& renderer, const Scene& scene,
-                            const IndirectSettings& settings, Profiler& profiler);
+                            const IndirectSettings& settings, Profiler& profiler,
+                            IndirectStats* stats);
   const gl::ShaderLibrary* shaders_;
   OctreePipeline pipeline_;
   RadianceBuilder radianceBuilder_;
@@ -103,6 +110,7 @@ class GlobalIllumination {
   RadiancePool radiance_;
   IndirectStats stats_;
   double coneMs_ = 0.0;
+  bool statistics_ = true;
   // Dynamic geometry (buildDynamic): made on first use.
   std::unique_ptr<VoxelizePass> voxelize_;
   std::unique_ptr<OctreeBuilder> builder_;

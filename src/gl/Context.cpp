@@ -1,5 +1,7 @@
 #include "gl/Context.h"
 
+#include "gl/Checks.h"
+
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 #include <glad/gl.h>
@@ -81,7 +83,10 @@ void initializeGl(ContextInfo& info, const ContextOptions& options) {
     throw ContextError("OpenGL 4.5 core profile is required, but the context is " + info.version +
                        " (" + info.renderer + ")");
   }
-  if (options.debug) installDebugCallback(true);
+  if (options.debug) {
+    installDebugCallback(true);
+    setChecks(true);  // a debug context asks for the checks (gl/Checks.h)
+  }
   info.timerQueries = probeTimerQueries(info.renderer);
   if (options.verbose) std::fprintf(stderr, "svo: %s\n", info.summary().c_str());
 }

@@ -26,7 +26,7 @@ struct ContextInfo {
 };
 
 struct ContextOptions {
-  bool debug = false;   // KHR_debug context; messages go to stderr
+  bool debug = false;   // KHR_debug context, messages to stderr; asks for gl/Checks.h's checks
   bool verbose = true;  // print the renderer string at start-up
 };
 

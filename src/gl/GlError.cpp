@@ -1,6 +1,9 @@
 #include "gl/GlError.h"
 
+#include "gl/Checks.h"
+
 #include <cstdio>
+#include <cstdlib>
 #include <string>
 
 #include <glad/gl.h>
@@ -26,7 +29,25 @@ void GLAD_API_PTR onDebugMessage(GLenum source, GLenum type, GLuint id, GLenum s
   }
 }
 
+bool defaultChecks() {
+  const char* env = std::getenv("SVO_GL_CHECKS");
+  if (env != nullptr && *env != '\0') return std::string(env) != "0";
+#ifdef NDEBUG
+  return false;
+#else
+  return true;
+#endif
+}
+
+bool& checksFlag() {
+  static bool on = defaultChecks();
+  return on;
+}
+
 }  // namespace
+
+bool checksEnabled() { return checksFlag(); }
+void setChecks(bool on) { checksFlag() = on; }
 
 const char* errorName(unsigned int error) {
   switch (error) {
@@ -50,6 +71,7 @@ const char* errorName(unsigned int error) {
 }
 
 void checkErrors(const char* pass) {
+  if (!checksEnabled()) return;
   std::string errors;
   for (int i = 0; i < 16; ++i) {
     GLenum e = glGetError();

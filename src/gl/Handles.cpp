@@ -1,11 +1,13 @@
 #include "gl/Handles.h"
 
+#include "gl/Checks.h"
+
 #include <algorithm>
 
 namespace svo::gl {
 namespace {
 void setLabel(GLenum type, GLuint id, std::string_view text) {
-  if (!text.empty()) glObjectLabel(type, id, GLsizei(text.size()), text.data());
+  if (!text.empty() && checksEnabled()) glObjectLabel(type, id, GLsizei(text.size()), text.data());
 }
 }  // namespace
 

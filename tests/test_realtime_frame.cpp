@@ -1,0 +1,219 @@
+// The real-time frame (issue 16): timer queries come from a pool and are read back two
+// frames later; a frame without statistics and without checks waits for nothing and reads
+// nothing back, counted by hooking the GL entry points that do.
+#include <catch2/catch.hpp>
+
+#include <glad/gl.h>
+
+#include "GlTestContext.h"
+#include "RenderTestUtil.h"
+#include "gi/GlobalIllumination.h"
+#include "gl/Checks.h"
+#include "gl/GlError.h"
+#include "report/Profiler.h"
+#include "scene/SceneLoader.h"
+#include "scene/TriangleSoup.h"
+
+using namespace svo;
+
+TEST_CASE("GPU timer queries come from a pool and are read back at the end of the frame two later",
+          "[gl][profiler]") {
+  test::glContext();
+  // Forced on: llvmpipe's timestamps read 0, but the queries, their pool and their read-back
+  // order are the same as on a GPU.
+  Profiler profiler(Profiler::Clock::GpuTimer);
+  const auto frame = [&] {
+    {
+      auto outer = profiler.scope("pass");
+      auto inner = profiler.scope("pass.inner");
+    }
+    profiler.endFrame();
+  };
+  frame();  // frame 0
+  CHECK(profiler.queriesRead() == 0);
+  CHECK(profiler.pendingScopes() == 2);
+  CHECK(profiler.completedFrameIndex() == -1);
+  frame();  // frame 1
+  CHECK(profiler.queriesRead() == 0);
+  CHECK(profiler.pendingScopes() == 4);
+  frame();  // frame 2: frame 0 is read back
+  CHECK(profiler.queriesRead() == 4);
+  CHECK(profiler.pendingScopes() == 4);
+  CHECK(profiler.completedFrameIndex() == 0);
+  REQUIRE(profiler.completedFrame().size() == 2);
+  CHECK(profiler.completedFrame()[0].name == "pass.inner");
+  CHECK(profiler.completedFrame()[1].name == "pass");
+  CHECK(profiler.completedFrame()[1].calls == 1);
+  CHECK(profiler.completedFrame()[1].gpuTimer);
+  for (int f = 3; f < 12; ++f) frame();
+  CHECK(profiler.completedFrameIndex() == 9);
+  // Four queries a frame, three frames in flight: the pool stops growing.
+  CHECK(profiler.queryPoolSize() == 12);
+  // Asking for all the times waits for the pending frames.
+  const PassTiming* p = profiler.find("pass");
+  REQUIRE(p != nullptr);
+  CHECK(p->calls == 12);
+  CHECK(profiler.pendingScopes() == 0);
+  CHECK(profiler.queriesRead() == 48);
+  CHECK_FALSE(profiler.resolveFrame());
+}
+
+TEST_CASE("the CPU clock completes a frame's times at its end", "[gl][profiler]") {
+  test::glContext();
+  Profiler profiler(Profiler::Clock::CpuFinish);
+  { auto s = profiler.scope("pass"); }
+  CHECK(profiler.completedFrameIndex() == -1);
+  profiler.endFrame();
+  CHECK(profiler.completedFrameIndex() == 0);
+  REQUIRE(profiler.completedFrame().size() == 1);
+  CHECK(profiler.completedFrame()[0].name == "pass");
+  CHECK_FALSE(profiler.completedFrame()[0].gpuTimer);
+  CHECK(profiler.queriesRead() == 0);
+  CHECK(profiler.queryPoolSize() == 0);
+}
+
+namespace {
+
+// Counts the calls that wait for the GPU or read its results back (and glGetError), by
+// replacing glad's entry points with counting wrappers for the life of the object.
+struct StallCounter {
+  static inline int waits = 0, readbacks = 0, errorChecks = 0;
+  static inline PFNGLFINISHPROC finish = nullptr;
+  static inline PFNGLGETNAMEDBUFFERSUBDATAPROC getNamedBufferSubData = nullptr;
+  static inline PFNGLGETBUFFERSUBDATAPROC getBufferSubData = nullptr;
+  static inline PFNGLGETTEXTUREIMAGEPROC getTextureImage = nullptr;
+  static inline PFNGLREADPIXELSPROC readPixels = nullptr;
+  static inline PFNGLGETQUERYOBJECTUI64VPROC getQueryObjectui64v = nullptr;
+  static inline PFNGLMAPNAMEDBUFFERRANGEPROC mapNamedBufferRange = nullptr;
+  static inline PFNGLCLIENTWAITSYNCPROC clientWaitSync = nullptr;
+  static inline PFNGLGETERRORPROC getError = nullptr;
+
+  StallCounter() {
+    waits = readbacks = errorChecks = 0;
+    finish = glad_glFinish;
+    getNamedBufferSubData = glad_glGetNamedBufferSubData;
+    getBufferSubData = glad_glGetBufferSubData;
+    getTextureImage = glad_glGetTextureImage;
+    readPixels = glad_glReadPixels;
+    getQueryObjectui64v = glad_glGetQueryObjectui64v;
+    mapNamedBufferRange = glad_glMapNamedBufferRange;
+    clientWaitSync = glad_glClientWaitSync;
+    getError = glad_glGetError;
+    glad_glFinish = [] { ++waits; finish(); };
+    glad_glClientWaitSync = [](GLsync s, GLbitfield f, GLuint64 t) {
+      ++waits;
+      return clientWaitSync(s, f, t);
+    };
+    glad_glGetNamedBufferSubData = [](GLuint b, GLintptr o, GLsizeiptr n, void* d) {
+      ++readbacks;
+      getNamedBufferSubData(b, o, n, d);
+    };
+    glad_glGetBufferSubData = [](GLenum t, GLintptr o, GLsizeiptr n, void* d) {
+      ++readbacks;
+      getBufferSubData(t, o, n, d);
+    };
+    glad_glGetTextureImage = [](GLuint t, GLint l, GLenum f, GLenum ty, GLsizei n, void* d) {
+      ++readbacks;
+      getTextureImage(t, l, f, ty, n, d);
+    };
+    glad_glReadPixels = [](GLint x, GLint y, GLsizei w, GLsizei h, GLenum f, GLenum t, void* d) {
+      ++readbacks;
+      readPixels(x, y, w, h, f, t, d);
+    };
+    glad_glGetQueryObjectui64v = [](GLuint q, GLenum p, GLuint64* v) {
+      ++readbacks;
+      getQueryObjectui64v(q, p, v);
+    };
+    glad_glMapNamedBufferRange = [](GLuint b, GLintptr o, GLsizeiptr n, GLbitfield a) {
+      ++readbacks;
+      return mapNamedBufferRange(b, o, n, a);
+    };
+    glad_glGetError = [] {
+      ++errorChecks;
+      return getError();
+    };
+  }
+  ~StallCounter() {
+    glad_glFinish = finish;
+    glad_glGetNamedBufferSubData = getNamedBufferSubData;
+    glad_glGetBufferSubData = getBufferSubData;
+    glad_glGetTextureImage = getTextureImage;
+    glad_glReadPixels = readPixels;
+    glad_glGetQueryObjectui64v = getQueryObjectui64v;
+    glad_glMapNamedBufferRange = mapNamedBufferRange;
+    glad_glClientWaitSync = clientWaitSync;
+    glad_glGetError = getError;
+  }
+  StallCounter(const StallCounter&) = delete;
+  StallCounter& operator=(const StallCounter&) = delete;
+};
+
+// Restores the checks' setting on leaving.
+struct ChecksSetting {
+  bool before = gl::checksEnabled();
+  ~ChecksSetting() { gl::setChecks(before); }
+};
+
+}  // namespace
+
+TEST_CASE("a frame without statistics or checks waits for nothing and reads nothing back",
+          "[gl][profiler]") {
+  const Scene scene = loadDefaultScene();
+  REQUIRE(scene.camera);
+  GlobalIllumination gi(test::shaderLibrary());
+  const TriangleSoup soup = flatten(scene);
+  const GpuGeometry geometry(scene, soup);
+  Profiler build(false);
+  gi.build(scene, geometry, 5, build);
+  Renderer renderer(test::shaderLibrary(), test::testSettings(64, 64));
+  IndirectSettings cones;
+  Profiler profiler(Profiler::Clock::GpuTimer);
+  gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);  // allocates the targets
+  ChecksSetting restore;
+  SECTION("without statistics and checks: no wait, no read-back, no glGetError") {
+    gl::setChecks(false);
+    gi.setStatistics(false);
+    Profiler timers(Profiler::Clock::GpuTimer);
+    StallCounter count;
+    for (int f = 0; f < Profiler::kLatency; ++f) {  // no frame's queries are due yet
+      gi.frame(renderer, scene, geometry, *scene.camera, cones, timers);
+      timers.endFrame();
+    }
+    CHECK(StallCounter::waits == 0);
+    CHECK(StallCounter::readbacks == 0);
+    CHECK(StallCounter::errorChecks == 0);
+    CHECK(timers.pendingScopes() > 0);
+  }
+  SECTION("with statistics: the cone pass's counters are read back after a glFinish") {
+    gl::setChecks(false);
+    gi.setStatistics(true);
+    StallCounter count;
+    gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);
+    CHECK(StallCounter::waits > 0);
+    CHECK(StallCounter::readbacks > 0);
+    CHECK(StallCounter::errorChecks == 0);
+    CHECK(gi.coneStats().coneSamples > 0);
+  }
+  SECTION("with checks: glGetError after the passes") {
+    gl::setChecks(true);
+    gi.setStatistics(false);
+    StallCounter count;
+    gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);
+    CHECK(StallCounter::errorChecks > 0);
+    CHECK(StallCounter::readbacks == 0);
+  }
+}
+
+TEST_CASE("without checks, GL errors are not looked for", "[gl][profiler]") {
+  test::glContext();
+  ChecksSetting restore;
+  gl::setChecks(false);
+  {
+    StallCounter count;
+    glBindBuffer(0x1234, 0);  // GL_INVALID_ENUM
+    CHECK_NOTHROW(gl::checkErrors("unchecked"));
+    CHECK(StallCounter::errorChecks == 0);
+  }
+  gl::setChecks(true);
+  CHECK_THROWS(gl::checkErrors("checked"));  // the error is still there when asked for
+}
