@@ -420,3 +420,10 @@ add_test(NAME "cli: render soak memory is flat"
   ${SVO_CLI_OUT}/robust-soak.json)
 set_tests_properties("cli: render soak memory is flat" PROPERTIES
   LABELS "cpu;cli;robust" DEPENDS "cli: render soak" TIMEOUT 60)
+# scripts/gpu-bench.sh at its tiny sizes on this build (no configure, no rebuild): every step
+# runs and writes its JSON (the script checks each file at its end).
+add_test(NAME "cli: gpu-bench.sh runs every benchmark at tiny sizes on an existing build"
+         COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gpu-bench.sh --tiny --no-build
+                 --build-dir $<TARGET_FILE_DIR:svo> --out ${SVO_CLI_OUT}/gpu-bench)
+set_tests_properties("cli: gpu-bench.sh runs every benchmark at tiny sizes on an existing build"
+                     PROPERTIES LABELS "gl;cli;bench" TIMEOUT 900)
