@@ -4,6 +4,7 @@
 // floor and a wall two leaves inside the grid's face, as every wall of the Cornell box is.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstdio>
 
 #include "ConeTestUtil.h"
@@ -25,7 +26,7 @@ struct PlaneCase {
 // The plane lit along its normal (from the +axis side), 60-degree cones towards it from
 // `heights` (leaves, from the plane to the cone's origin); returns the worst opacity.
 float tracePlane(const PlaneCase& c, const std::vector<float>& heights, float* worstRelative,
-                 StoreKind store) {
+                 StoreKind store, float tiltDegrees = 0.0f) {
   const int depth = 6;
   const float R = float(1 << depth);
   const float albedo = 0.5f, E = 1.0f;
@@ -42,17 +43,25 @@ float tracePlane(const PlaneCase& c, const std::vector<float>& heights, float* w
   ConeSettings settings;
   std::vector<ConeProbe> probes;
   // Off the grid's lattice in the plane, so that no probe sits on a node face.
-  glm::vec3 at = glm::vec3(0.5f * R) + glm::vec3(0.37f, 0.29f, 0.21f);
+  const glm::vec3 centre = glm::vec3(0.5f * R) + glm::vec3(0.37f, 0.29f, 0.21f);
+  // A tilted cone leans towards the next axis; it starts off centre so that its axis meets
+  // the plane at the centre.
+  glm::vec3 side(0.0f);
+  side[(c.axis + 1) % 3] = 1.0f;
+  const float tilt = glm::radians(tiltDegrees);
+  const glm::vec3 dir = -n * std::cos(tilt) + side * std::sin(tilt);
   for (float h : heights) {
-    // The cone starts `offsetVoxels` along the probe's normal (here -n, towards the plane).
-    at[c.axis] = c.position + h + settings.offsetVoxels;
-    probes.push_back({at, -n, -n, kPi / 3.0f});
+    // The cone starts `offsetVoxels` along the probe's normal (here the cone's direction).
+    const float height = h + settings.offsetVoxels;
+    glm::vec3 at = centre - side * (height * std::tan(tilt));
+    at[c.axis] = c.position + height;
+    probes.push_back({at, dir, dir, kPi / 3.0f});
   }
   const std::vector<ConeProbeResult> r = t.probe(settings, probes);
   const float L = albedo * E / kPi;
   float worst = 1.0f;
   *worstRelative = 0.0f;
-  std::printf("[cone %s] %s, L = %.4f:", storeName(store), c.name, double(L));
+  std::printf("[cone %s] %s, tilt %.0f, L = %.4f:", storeName(store), c.name, double(tiltDegrees), double(L));
   for (std::size_t i = 0; i < r.size(); ++i) {
     const float seen = r[i].coneRadiance.x / std::max(r[i].coneOpacity, 1e-6f);
     std::printf(" h %.0f: a %.3f L/a %.4f;", double(heights[i]), double(r[i].coneOpacity), double(seen));
@@ -94,5 +103,66 @@ TEST_CASE("60-degree cones towards an infinite lit plane see rho E / pi and end 
     }
     // Radiance per opacity within 4%: R11G11B10 (2-3%) and the albedo's 1/255 steps.
     CHECK(relative < 0.04f);
+  }
+}
+
+// The same plane crossed obliquely: most of a room's cone-surface crossings are, and a plane is
+// as opaque to a tilted cone as to a perpendicular one. A known failure (issue 11,
+// docs/accuracy.md "Oblique cones pass through planes"): a sample mixes the three axes'
+// opacities with weights dir^2, so the plane's edge-on opacity dilutes its face-on one. Measured
+// worst opacity 0.51 / 0.37 / 0.27 at 30 / 45 / 60 degrees; the max-of-projected-axes mix
+// (docs/accuracy.md) reaches 0.82 / 1.00 / 0.53 but is not adopted yet. [!mayfail] keeps the
+// failure visible in every run without failing it, until the fix lands.
+TEST_CASE("60-degree cones crossing an infinite lit plane obliquely end opaque",
+          "[gl][cone][!mayfail]") {
+  const float tilt = GENERATE(30.0f, 45.0f, 60.0f);
+  INFO("tilt " << tilt);
+  const std::vector<float> heights{2, 3, 4, 6, 8, 12, 16};
+  float relative = 0.0f;
+  const float opacity = tracePlane(PlaneCase{"floor in the middle of the grid", 1, 32.5f}, heights,
+                                   &relative, StoreKind::Octree, tilt);
+  CHECK(opacity >= 0.8f);
+  CHECK(relative < 0.04f);
+}
+
+// A point on an infinite plane sees nothing but empty space in its hemisphere: its diffuse
+// cones must gather no light from the plane itself and no occlusion (AO 1). Whatever they
+// gather is self-illumination and self-occlusion by the plane's own voxels. A known failure
+// (issue 11, docs/accuracy.md "Self-occlusion on a bare plane"): measured AO 0.877 and E/pi
+// 16% of the plane's L, a ring cone's opacity 0.12-0.13; the samples' clearance counts the
+// fractional level's node, but the coarser level of the blend reaches twice as far. Lifting
+// every front-hemisphere cone's samples one coarse node (plus half a leaf) above the surface
+// gives AO 0.990 and 1.5%; not adopted yet because the Cornell box's AO then loses the
+// self-occlusion that hid the oblique pass-through (+8.1% on the mean at depth 6).
+TEST_CASE("a point on an infinite lit plane gathers neither its own light nor occlusion",
+          "[gl][cone][!mayfail]") {
+  const int depth = 6;
+  const float R = float(1 << depth);
+  const float albedo = 0.5f, E = 1.0f;
+  test::PlaneScene s(depth, glm::vec3(albedo), glm::vec3(0.0f));
+  const float position = 32.5f;
+  s.plane(1, position, glm::vec2(0.0f), glm::vec2(R));
+  Light sun;
+  sun.type = LightType::Directional;
+  sun.intensity = E;
+  sun.direction = glm::vec3(0.0f, -1.0f, 0.0f);
+  s.scene.lights.push_back(sun);
+  const test::Traced t = test::build(s.scene, StoreKind::Octree);
+  ConeSettings settings;
+  std::vector<ConeProbe> probes;
+  for (float dx : {0.0f, 0.25f, 0.5f, 0.75f}) {
+    const glm::vec3 at(0.5f * R + 0.37f + dx * 3.0f, position, 0.5f * R + 0.21f + dx);
+    // The extra cone along the ring of the default set (60 degrees off the normal).
+    const float ring = kPi / 3.0f, azimuth = dx * kPi;
+    const glm::vec3 d(std::sin(ring) * std::cos(azimuth), std::cos(ring), std::sin(ring) * std::sin(azimuth));
+    probes.push_back({at, glm::vec3(0, 1, 0), d, kPi / 3.0f});
+  }
+  const std::vector<ConeProbeResult> r = t.probe(settings, probes);
+  const float L = albedo * E / kPi;
+  for (const ConeProbeResult& p : r) {
+    std::printf("[cone] on the plane: E/pi %.4f (of the plane's L %.4f), AO %.4f; a ring cone: L %.4f, opacity %.4f\n",
+                double(p.irradiance.x / kPi), double(L), double(p.ao), double(p.coneRadiance.x), double(p.coneOpacity));
+    CHECK(p.ao > 0.97f);
+    CHECK(p.irradiance.x / kPi < 0.03f * L);
   }
 }
