@@ -35,8 +35,9 @@ list(APPEND CMAKE_MODULE_PATH /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenV
   /usr/lib/cmake/OpenVDB /usr/local/lib/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
 
-# Shaders are read at run time from the source tree (hot reload later), and also
-# embedded so an installed binary works without the tree.
+# Shaders are read at run time, when a program is built, from $SVO_SHADER_DIR or else this
+# source tree's shaders/ (compiled in below): the binary needs the tree, and a changed shader
+# takes effect on the next run, not while one runs. Only the default scene is embedded.
 set(SVO_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
 set(SVO_SHARED_SCENES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/scenes")
 

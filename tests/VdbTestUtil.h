@@ -9,21 +9,12 @@
 #include <string>
 
 #include "GlTestContext.h"
+#include "SharedScene.h"
 #include "TestMeshes.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneTransform.h"
 
 namespace svo::test {
-
-// The shared scene at `relative` (under SVO_SHARED_SCENES_DIR), or nullopt after a WARN.
-inline std::optional<Scene> sharedScene(const std::string& relative) {
-  const std::filesystem::path path = std::filesystem::path(SVO_SHARED_SCENES_DIR) / relative;
-  if (!std::filesystem::exists(path)) {
-    WARN("skipped: the shared scene " << path.string() << " is missing");
-    return std::nullopt;
-  }
-  return loadScene(path);
-}
 
 // What the transformed scenes use: scale (0.6, 1.4, 0.9), 37 degrees about (1, 2, 3), then a
 // translation, the same flags a user gives svo export-vdb.

@@ -12,6 +12,7 @@
 #include <glm/gtc/packing.hpp>
 
 #include "GlTestContext.h"
+#include "SharedScene.h"
 #include "OctreeTestUtil.h"
 #include "octree/BrickPool.h"
 #include "octree/OctreeBuilder.h"
@@ -225,9 +226,7 @@ TEST_CASE("leaf bricks hold the exact mean and equal duplicated borders: Cornell
 
 TEST_CASE("leaf bricks hold the exact mean and equal duplicated borders: bunny 128^3",
           "[gl][bricks]") {
-  checkBricks(
-      loadScene(std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj"), 7,
-      "bunny");
+  if (const auto bunny = test::sharedScene("bunny/stanford-bunny.obj")) checkBricks(*bunny, 7, "bunny");
 }
 
 TEST_CASE("a brick pool over its limit names the bytes and the deepest level that fits",

@@ -4,6 +4,8 @@
 // view in turn without a GL error (the demo exits non-zero on one).
 #include <catch2/catch.hpp>
 
+#include "TempDir.h"
+
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -42,9 +44,8 @@ Run run(const std::string& arguments) {
 TEST_CASE("demo window: a scripted run moves the object and writes a real screenshot",
           "[demo-window]") {
   if (std::getenv("DISPLAY") == nullptr) FAIL("DISPLAY is not set: run under xvfb-run");
-  const fs::path out = fs::temp_directory_path() / "svo-demo-window";
-  fs::remove_all(out);
-  const fs::path png = out / "demo.png";
+  const svo::test::TempDir out("svo-demo-window");
+  const fs::path png = out.path / "demo.png";
   const Run r =
       run("demo --width 160 --height 120 -d 5 --shadow-res 64 --frames 6 "
           "--camera-path orbit --time-step 0.25 --screenshot " +
@@ -81,7 +82,6 @@ TEST_CASE("demo window: a scripted run moves the object and writes a real screen
   stbi_image_free(pixels);
   CHECK(colours.size() > 50);
   CHECK(sum > 0);
-  fs::remove_all(out);
 }
 
 TEST_CASE("demo window: every view in turn, without the panel, exits 0", "[demo-window]") {

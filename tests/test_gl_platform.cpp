@@ -1,6 +1,8 @@
 // The GL platform layer: context, RAII handles, errors that name the pass, the profiler.
 #include <catch2/catch.hpp>
 
+#include <chrono>
+
 #include <string>
 
 #include "GlTestContext.h"
@@ -74,6 +76,8 @@ TEST_CASE("GL errors surface as exceptions naming the pass", "[gl][platform]") {
 TEST_CASE("profiler names and times passes", "[gl][platform]") {
   test::glContext();
   Profiler profiler(test::glContext().info().timerQueries);
+  glFinish();
+  const auto start = std::chrono::steady_clock::now();
   {
     auto s = profiler.scope("clear");
     gl::Buffer b("test.profiled", 1 << 20);
@@ -82,8 +86,14 @@ TEST_CASE("profiler names and times passes", "[gl][platform]") {
   { auto s = profiler.scope("clear"); }
   const PassTiming* p = profiler.find("clear");
   REQUIRE(p != nullptr);
+  glFinish();
+  const double wallMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   CHECK(p->calls == 2);
-  CHECK(p->milliseconds >= 0.0);
+  // A 1 MiB allocation and clear takes time on either clock, and no more than the wall time
+  // around both scopes (the table is read after them).
+  CHECK(p->milliseconds > 0.0);
+  CHECK(p->milliseconds <= wallMs);
   CHECK(p->gpuTimer == test::glContext().info().timerQueries);
   CHECK_THAT(profiler.table(), Catch::Contains("clear"));
   CHECK(profiler.find("missing") == nullptr);

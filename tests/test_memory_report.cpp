@@ -1,6 +1,8 @@
 // The memory report: dense-grid formulas, totals, table, JSON and the PNG chart.
 #include <catch2/catch.hpp>
 
+#include "TempDir.h"
+
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -50,11 +52,6 @@ std::vector<MemoryRow> sampleRows() {
   return {a, b, c};
 }
 
-fs::path scratchDir() {
-  const fs::path dir = fs::temp_directory_path() / "svo-test-memory-report";
-  fs::create_directories(dir);
-  return dir;
-}
 
 std::string readAll(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -203,8 +200,8 @@ TEST_CASE("the bar chart renders text, bars and hatching", "[cpu][memory]") {
 }
 
 TEST_CASE("the memory chart PNG is written and not uniform", "[cpu][memory]") {
-  const fs::path png = scratchDir() / "memory.png";
-  fs::remove(png);
+  const svo::test::TempDir dir("svo-test-memory-report");
+  const fs::path png = dir.path / "memory.png";
   svo::writeMemoryChart(png, sampleRows(), 100ull << 20);
   REQUIRE(fs::exists(png));
   const std::string bytes = readAll(png);

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "GlTestContext.h"
+#include "SharedScene.h"
 #include "OctreeTestUtil.h"
 #include "octree/ReferenceBricks.h"
 #include "octree/ReferenceOctree.h"
@@ -57,7 +58,5 @@ TEST_CASE("mipmapped bricks equal the CPU reference on every level: Cornell box 
 }
 
 TEST_CASE("mipmapped bricks equal the CPU reference on every level: bunny 64^3", "[gl][mipmap]") {
-  checkMipmap(
-      loadScene(std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj"), 6,
-      "bunny");
+  if (const auto bunny = test::sharedScene("bunny/stanford-bunny.obj")) checkMipmap(*bunny, 6, "bunny");
 }

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "GlTestContext.h"
+#include "SharedScene.h"
 #include "OctreeTestUtil.h"
 #include "gl/GlError.h"
 #include "octree/NodePool.h"
@@ -56,8 +57,9 @@ TEST_CASE("GPU octree topology equals the reference on the default Cornell box a
 
 TEST_CASE("GPU octree topology equals the reference on the bunny at 128^3 and 256^3",
           "[gl][octree]") {
-  const Scene bunny =
-      loadScene(std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj");
+  const auto loaded = test::sharedScene("bunny/stanford-bunny.obj");
+  if (!loaded) return;
+  const Scene& bunny = *loaded;
   checkTopology(bunny, 7, "bunny");
   checkTopology(bunny, 8, "bunny");
 }
@@ -84,8 +86,9 @@ TEST_CASE("a node pool that does not fit names the bytes and the deepest level t
 TEST_CASE("neighbour pointers point to the same-level node next door, symmetrically",
           "[gl][octree]") {
   static OctreeNeighbours neighbours(test::shaderLibrary());
-  const Scene bunny =
-      loadScene(std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj");
+  const auto loaded = test::sharedScene("bunny/stanford-bunny.obj");
+  if (!loaded) return;
+  const Scene& bunny = *loaded;
   for (const auto& [scene, depth] :
        {std::pair<const Scene*, int>{&bunny, 6}, std::pair<const Scene*, int>{nullptr, 6}}) {
     const Scene cornell = loadDefaultScene();

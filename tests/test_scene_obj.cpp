@@ -1,6 +1,8 @@
 // OBJ/MTL loading: the shared Cornell box and bunny, hand-made files, and bad input.
 #include <catch2/catch.hpp>
 
+#include "TempDir.h"
+
 #include "SceneTestUtil.h"
 
 #include <cmath>
@@ -185,9 +187,8 @@ TEST_CASE("obj: a file without faces has no triangles", "[cpu][scene]") {
 }
 
 TEST_CASE("obj: a missing material library is a warning", "[cpu][scene]") {
-  const auto dir = std::filesystem::temp_directory_path() / "svo_test_scene_obj";
-  std::filesystem::create_directories(dir);
-  const auto path = dir / "no_mtl.obj";
+  const svo::test::TempDir dir("svo-test-scene-obj");
+  const auto path = dir.path / "no_mtl.obj";
   {
     std::ofstream out(path);
     out << "mtllib no_such_library.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl stone\nf 1 2 3\n";
@@ -199,5 +200,4 @@ TEST_CASE("obj: a missing material library is a warning", "[cpu][scene]") {
   REQUIRE_FALSE(scene.stats.warnings.empty());
   CHECK_THAT(scene.stats.warnings[0], Contains("no_mtl.obj"));
   CHECK_THAT(scene.stats.warnings[0], Contains("no_such_library.mtl"));
-  std::filesystem::remove_all(dir);
 }

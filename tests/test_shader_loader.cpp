@@ -3,6 +3,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -93,7 +96,88 @@ TEST_CASE("missing includes, missing files and #version are errors", "[gl][shade
   CHECK_THROWS_AS(gl::ShaderLibrary(dir.root / "absent"), gl::ShaderError);
 }
 
+// Every program the passes build, with the defines they build it with (the same lists as the
+// passes' constructors), and every stage file under shaders/ in at least one of them: a new
+// shader without an entry here fails the second check.
 TEST_CASE("every pass shader in shaders/ compiles", "[gl][shaders]") {
+  struct Program {
+    std::vector<std::string> files;
+    std::vector<gl::ShaderDefine> defines;
+  };
+  const std::vector<gl::ShaderDefine> dense{{"SVO_DENSE_STORE", "1"}}, list{{"SVO_NODE_LIST", "1"}};
+  std::vector<Program> programs{
+      {{"voxelize.vert", "voxelize.geom", "voxelize.frag"}, {}},
+      {{"octree_count.comp"}, {}},
+      {{"octree_flag.comp"}, {}},
+      {{"octree_allocate.comp"}, {}},
+      {{"octree_init.comp"}, {}},
+      {{"octree_prepare.comp"}, {}},
+      {{"octree_neighbours.comp"}, {}},
+      {{"octree_restore.comp"}, {}},
+      {{"brick_allocate.comp"}, {}},
+      {{"brick_writer_accumulate.comp"}, {}},
+      {{"brick_writer_resolve.comp"}, {}},
+      {{"brick_writer_resolve.comp"}, list},
+      {{"border_transfer.comp"}, {}},
+      {{"border_transfer.comp"}, list},
+      {{"mipmap.comp"}, {}},
+      {{"mipmap.comp"}, list},
+      {{"work_list.comp"}, {}},
+      {{"dynamic_neighbours.comp"}, {}},
+      {{"light_injection.comp"}, {}},
+      {{"light_injection.comp"}, {{"SVO_CUBE", "1"}}},
+      {{"light_injection.comp"}, dense},
+      {{"light_injection.comp"}, {{"SVO_DENSE_STORE", "1"}, {"SVO_CUBE", "1"}}},
+      {{"radiance_resolve.comp"}, {}},
+      {{"radiance_border.comp"}, {}},
+      {{"radiance_mipmap.comp"}, {}},
+      {{"cone_trace.comp"}, {}},
+      {{"cone_trace.comp"}, dense},
+      {{"cone_probe.comp"}, {}},
+      {{"cone_probe.comp"}, dense},
+      {{"dense_mark.comp"}, {}},
+      {{"dense_slot.comp"}, {}},
+      {{"dense_accumulate.comp"}, {}},
+      {{"dense_resolve.comp"}, {}},
+      {{"dense_occupancy.comp"}, {}},
+      {{"dense_radiance.comp"}, {}},
+      {{"dense_mipmap.comp"}, {}},
+      {{"render/scene.vert", "render/shadow_map.frag"}, {}},
+      {{"render/scene.vert", "render/gbuffer.frag"}, {}},
+      {{"render/direct_light_init.comp"}, {}},
+      {{"render/composite.comp"}, {}},
+      {{"demo/view.vert", "demo/view.frag"}, {}},
+      {{"demo/voxels.comp"}, {}},
+      {{"demo/boxes.vert", "demo/boxes.frag"}, {}},
+      {{"test/dispatch.comp"}, {}},
+      {{"test/shared_layout.comp"}, {}},
+  };
+  for (const char* type : {"0", "1", "2"}) {
+    programs.push_back({{"light_injection_resolve.comp"}, {{"SVO_LIGHT_TYPE", type}}});
+    programs.push_back({{"light_injection_resolve.comp"}, {{"SVO_DENSE_STORE", "1"}, {"SVO_LIGHT_TYPE", type}}});
+    programs.push_back({{"render/direct_light.comp"}, {{"SVO_LIGHT_TYPE", type}}});
+  }
   const gl::ShaderLibrary& lib = test::shaderLibrary();
-  CHECK_NOTHROW(lib.build("voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"}));
+  std::set<std::string> built;
+  for (const Program& p : programs) {
+    std::string name;
+    for (const std::string& f : p.files) name += f + " ";
+    for (const gl::ShaderDefine& d : p.defines) name += d.name + "=" + d.value + " ";
+    INFO(name);
+    CHECK_NOTHROW(lib.build(name, p.files, p.defines));
+    built.insert(p.files.begin(), p.files.end());
+  }
+  // Every stage file in the tree (lib/ and shared/ hold includes only).
+  namespace fs = std::filesystem;
+  const fs::path root(SVO_SHADER_DIR);
+  int stages = 0;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(root)) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".comp" && ext != ".vert" && ext != ".geom" && ext != ".frag") continue;
+    const std::string rel = fs::relative(e.path(), root).generic_string();
+    ++stages;
+    INFO(rel << " is a stage file that no program above builds");
+    CHECK(built.count(rel) == 1);
+  }
+  CHECK(stages >= 40);
 }

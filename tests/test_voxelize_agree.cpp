@@ -13,6 +13,7 @@
 #include <random>
 
 #include "GlTestContext.h"
+#include "SharedScene.h"
 #include "TestMeshes.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
@@ -148,11 +149,11 @@ Grid unitGrid(int depth) {
 // so that its bounds are centred on x = 0, vertices within 1 % of the width of the plane put
 // on it, and the mirror image added. The fitted grid is centred on x = 0, so those vertices
 // and their edges lie on the voxel face x = R / 2 at every depth.
+// Empty where the shared scene is missing (after a warning).
 std::vector<glm::vec3> symmetricBunny() {
-  const std::filesystem::path path =
-      std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj";
-  REQUIRE(std::filesystem::exists(path));
-  const TriangleSoup soup = flatten(loadScene(path));
+  const auto bunny = test::sharedScene("bunny/stanford-bunny.obj");
+  if (!bunny) return {};
+  const TriangleSoup soup = flatten(*bunny);
   Bounds b;
   for (const glm::vec3& p : soup.positions) b.extend(p);
   const float cx = b.center().x, snap = 0.01f * b.size().x;
@@ -211,7 +212,9 @@ TEST_CASE("GPU fragments are the reference's pairs on a symmetric mesh in its fi
 
 TEST_CASE("GPU fragment counts and values per voxel equal the reference's on a symmetric bunny",
           "[gl][voxelize]") {
-  const Scene scene = test::sceneFromTriangles(symmetricBunny());
+  const std::vector<glm::vec3> triangles = symmetricBunny();
+  if (triangles.empty()) return;
+  const Scene scene = test::sceneFromTriangles(triangles);
   const TriangleSoup soup = flatten(scene);
   for (int depth : {5, 6, 7}) {
     const Grid grid = makeGrid(scene, depth);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "GlTestContext.h"
+#include "SharedScene.h"
 #include "TestMeshes.h"
 #include "scene/SceneError.h"
 #include "scene/SceneLoader.h"
@@ -130,10 +131,9 @@ TEST_CASE("GPU voxelization equals the reference on the default Cornell box at 6
 
 TEST_CASE("GPU voxelization equals the reference on the Stanford bunny at 128^3",
           "[gl][voxelize]") {
-  const std::filesystem::path path =
-      std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj";
-  REQUIRE(std::filesystem::exists(path));
-  const Scene scene = loadScene(path);
+  const auto loaded = test::sharedScene("bunny/stanford-bunny.obj");
+  if (!loaded) return;
+  const Scene& scene = *loaded;
   const Grid grid = makeGrid(scene, 7);
   compareScene(scene, grid, VoxelMode::Conservative, "bunny");
 }

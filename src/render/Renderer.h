@@ -1,8 +1,10 @@
-// Orders one frame of the deferred renderer:
-//   shadow maps -> G-buffer -> direct light -> [cone tracer: setIndirect] -> composite
-// and owns the targets in between. The steps are public so that light injection (which reads
-// lightViews()) and the cone tracer (which reads gbuffer() and calls setIndirect) can run
-// between them; renderFrame runs them all, with an optional indirect stage.
+// The passes of one frame of the deferred renderer, and the targets in between. renderFrame
+// runs them in this order, with an optional indirect stage:
+//   shadow maps -> G-buffer -> direct light -> [indirect stage: setIndirect] -> composite
+// The steps are public so that other orders can be built from them. GlobalIllumination::frame
+// runs: shadow maps -> light injection and radiance update (they read lightViews()) ->
+// G-buffer -> cone tracer (reads gbuffer(); its soft-shadow visibility feeds the direct light
+// through setConeVisibility) -> direct light -> setIndirect -> composite.
 #pragma once
 
 #include <cstddef>
