@@ -166,3 +166,46 @@ TEST_CASE("a point on an infinite lit plane gathers neither its own light nor oc
     CHECK(p.irradiance.x / kPi < 0.03f * L);
   }
 }
+
+// The furnace: a closed box whose walls emit radiance 1 and reflect nothing. Every direction
+// from a point on a wall sees radiance 1, so the diffuse cones must gather E / pi = 1 (the set's
+// weights sum to pi) and end opaque. A known failure (issue 11, docs/accuracy.md "The
+// furnace"): measured E/pi mean 0.684 (worst 0.604) with the walls two leaves inside the grid's
+// faces, as the Cornell box's are, and 0.715 (0.654) in the middle of the grid: the cones end
+// with opacity near 0.8, not 1, where they cross a wall obliquely or leave the cube beside it
+// (`svo cone-check tests/data/cone-check/emissive-box.json --per-cone` shows it per cone).
+TEST_CASE("a point inside a closed emissive box gathers the walls' radiance",
+          "[gl][cone][!mayfail]") {
+  const int depth = 6;
+  const float R = float(1 << depth);
+  for (const float lo : {2.5f, 16.5f}) {
+    const float hi = R - lo;
+    test::PlaneScene s(depth, glm::vec3(0.0f), glm::vec3(1.0f));
+    for (int axis = 0; axis < 3; ++axis) {
+      s.plane(axis, lo, glm::vec2(lo - 0.5f), glm::vec2(hi + 0.5f));
+      s.plane(axis, hi, glm::vec2(lo - 0.5f), glm::vec2(hi + 0.5f));
+    }
+    const test::Traced t = test::build(s.scene, StoreKind::Octree);
+    std::vector<ConeProbe> probes;
+    const float mid = 0.5f * (lo + hi);
+    for (const float f : {0.2f, 0.45f, 0.7f}) {
+      const float a = lo + f * (hi - lo), b = lo + (1.0f - f) * (hi - lo);
+      probes.push_back({glm::vec3(a, lo, b), glm::vec3(0, 1, 0), glm::vec3(0, 1, 0), kPi / 3.0f});
+      probes.push_back({glm::vec3(lo, a, b), glm::vec3(1, 0, 0), glm::vec3(1, 0, 0), kPi / 3.0f});
+      probes.push_back({glm::vec3(a, b, hi), glm::vec3(0, 0, -1), glm::vec3(0, 0, -1), kPi / 3.0f});
+    }
+    probes.push_back({glm::vec3(mid, hi, mid), glm::vec3(0, -1, 0), glm::vec3(0, -1, 0), kPi / 3.0f});
+    const std::vector<ConeProbeResult> r = t.probe(ConeSettings{}, probes);
+    float worst = 1.0f, sum = 0.0f;
+    for (const ConeProbeResult& p : r) {
+      const float e = p.irradiance.x / kPi;
+      worst = std::min(worst, e);
+      sum += e;
+    }
+    std::printf("[cone] closed emissive box, walls at %.1f and %.1f of %d: E/pi mean %.3f, worst "
+                "%.3f (1 expected)\n",
+                double(lo), double(hi), int(R), double(sum / float(r.size())), double(worst));
+    INFO("walls at " << lo << " and " << hi);
+    CHECK(worst > 0.95f);
+  }
+}

@@ -206,6 +206,25 @@ int runReference(const ReferenceArgs& args);
 // Adds `svo reference` and its options to `cli` (src/app/ReferenceCommand.cpp).
 CLI::App* addReferenceCommand(CLI::App& cli, ReferenceArgs& args);
 
+struct ConeCheckArgs {
+  std::string scene;  // empty: the embedded default scene
+  int depth = 0;      // 0: the scene's
+  int width = 128;    // the image the points come from
+  int height = 128;
+  int stride = 4;     // every stride-th pixel in x and y
+  int coneRays = 256;
+  int hemisphereRays = 1024;
+  std::string coneSet = "7";
+  float apertureDegrees = 60.0f;
+  std::string store = "octree";
+  std::uint64_t seed = 1;
+  bool perCone = false;
+  std::string json;
+};
+int runConeCheck(const ConeCheckArgs& args);
+// Adds `svo cone-check` and its options to `cli` (src/app/ConeCheckCommand.cpp).
+CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args);
+
 struct StudyArgs {
   std::string scene;  // empty: the embedded default scene
   StudyGridArgs grid;

@@ -404,6 +404,9 @@ int main(int argc, char** argv) {
   app::StudyArgs study;
   CLI::App* studyCmd = app::addStudyCommand(cli, study);
 
+  app::ConeCheckArgs coneCheck;
+  CLI::App* coneCheckCmd = app::addConeCheckCommand(cli, coneCheck);
+
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
@@ -442,6 +445,7 @@ int main(int argc, char** argv) {
     }
     if (*referenceCmd) return app::runReference(reference);
     if (*studyCmd) return app::runStudy(study);
+    if (*coneCheckCmd) return app::runConeCheck(coneCheck);
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());
