@@ -217,3 +217,32 @@ TEST_CASE("without checks, GL errors are not looked for", "[gl][profiler]") {
   gl::setChecks(true);
   CHECK_THROWS(gl::checkErrors("checked"));  // the error is still there when asked for
 }
+
+namespace {
+int uniformLookups = 0;
+PFNGLGETUNIFORMLOCATIONPROC getUniformLocation = nullptr;
+}  // namespace
+
+TEST_CASE("a program asks GL for each uniform location once", "[gl][profiler]") {
+  gl::Program p = test::shaderLibrary().build("test.uniforms", {"test/dispatch.comp"});
+  getUniformLocation = glad_glGetUniformLocation;
+  uniformLookups = 0;
+  glad_glGetUniformLocation = [](GLuint program, const GLchar* name) {
+    ++uniformLookups;
+    return getUniformLocation(program, name);
+  };
+  const GLint first = p.uniform("threadCount");
+  const GLint again = p.uniform("threadCount");
+  const GLint absent = p.uniform("noSuchUniform");
+  (void)p.uniform("noSuchUniform");
+  gl::Program moved = std::move(p);
+  const GLint afterMove = moved.uniform("threadCount");
+  const int lookups = uniformLookups;
+  glad_glGetUniformLocation = getUniformLocation;
+  CHECK(first >= 0);
+  CHECK(again == first);
+  CHECK(afterMove == first);
+  CHECK(absent == -1);
+  CHECK(lookups == 2);  // threadCount and noSuchUniform, once each
+  CHECK(first == glGetUniformLocation(moved.id(), "threadCount"));
+}

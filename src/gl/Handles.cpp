@@ -63,9 +63,19 @@ Program::Program(std::string_view name) : label_(name) {
   setLabel(GL_PROGRAM, id_, name);
 }
 
+GLint Program::uniform(const char* name) const {
+  for (const auto& [n, location] : uniforms_) {
+    if (n == name) return location;
+  }
+  const GLint location = glGetUniformLocation(id_, name);
+  uniforms_.emplace_back(name, location);
+  return location;
+}
+
 void Program::reset() {
   if (id_ != 0) glDeleteProgram(id_);
   id_ = 0;
+  uniforms_.clear();
 }
 
 Framebuffer::Framebuffer(std::string_view name) {

@@ -99,13 +99,19 @@ class Program : public Handle {
   SVO_GL_MOVE_ASSIGN(Program)
 
   void use() const { glUseProgram(id_); }
-  [[nodiscard]] GLint uniform(const char* name) const { return glGetUniformLocation(id_, name); }
+  // The location of uniform `name` (-1 if the program has none), asked of GL once per name;
+  // a program is linked once, so its locations do not change.
+  [[nodiscard]] GLint uniform(const char* name) const;
   [[nodiscard]] const std::string& label() const { return label_; }
   void reset();
 
  private:
-  void moveExtra(Program& other) { label_ = std::move(other.label_); }
+  void moveExtra(Program& other) {
+    label_ = std::move(other.label_);
+    uniforms_ = std::exchange(other.uniforms_, {});
+  }
   std::string label_;
+  mutable std::vector<std::pair<std::string, GLint>> uniforms_;  // the locations asked for
 };
 
 class Framebuffer : public Handle {
