@@ -36,6 +36,20 @@ TEST_CASE("diffuse cone weights sum to pi and favour the normal", "[cpu][cone]")
       CHECK(cones[i].weight == Approx(cones[1].weight).epsilon(1e-3));  // the ring is symmetric
     }
   }
+  // The 19-cone set's weights come from a grid over the hemisphere: they sum to pi, each ring
+  // is symmetric, and nearer the normal means more cosine (normal > ring of 6 > ring of 12).
+  {
+    const std::vector<Cone> cones = diffuseCones(ConeSet::Nineteen);
+    REQUIRE(cones.size() == 19u);
+    float sum = 0.0f;
+    for (const Cone& c : cones) sum += c.weight;
+    CHECK(sum == Approx(kPi).epsilon(1e-5));
+    for (std::size_t i = 1; i < 7; ++i) CHECK(cones[i].weight == Approx(cones[1].weight).epsilon(1e-3));
+    for (std::size_t i = 7; i < 19; ++i) CHECK(cones[i].weight == Approx(cones[7].weight).epsilon(1e-3));
+    CHECK(cones[0].weight > cones[1].weight);
+    CHECK(cones[1].weight > cones[7].weight);
+    CHECK(parseConeSet("19") == ConeSet::Nineteen);
+  }
   CHECK_THROWS_WITH(parseConeSet("5"), Catch::Contains("cone set \"5\""));
   CHECK(glossyApertureRadians(0.0f) == Approx(kPi / 180.0f));
   CHECK(glossyApertureRadians(1.0f) == Approx(kPi / 2.0f));

@@ -4,7 +4,7 @@
 // coneGridOrigin and coneGridScale (1 / the cube's side).
 #include "lib/cone_trace.glsl"
 
-#define SVO_MAX_CONES 16
+#define SVO_MAX_CONES 24
 
 uniform vec3 coneGridOrigin;
 uniform float coneGridScale;

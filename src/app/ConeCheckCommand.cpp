@@ -161,8 +161,8 @@ CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args) {
   cmd->add_option("--hemisphere-rays", args.hemisphereRays, "Cosine-weighted rays per point")
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
-  cmd->add_option("--cones", args.coneSet, "Diffuse cone set: 7 (normal plus six) or 6")
-      ->check(CLI::IsMember({"6", "7"}))
+  cmd->add_option("--cones", args.coneSet, "Diffuse cone set: 7 (normal plus six), 6 or 19")
+      ->check(CLI::IsMember({"6", "7", "19"}))
       ->capture_default_str();
   cmd->add_option("--aperture", args.apertureDegrees, "Diffuse cones' full angle, degrees")
       ->check(CLI::Range(5.0f, 120.0f))

@@ -297,7 +297,7 @@ int runRender(const RenderArgs& args) {
   std::printf(
       "cones            %s set, %.0f deg, step %.2f, skipping %s, indirect %s, glossy %s, "
       "AO %s, shadows %s; %llu samples, %llu empty nodes skipped, %.3g samples/s\n",
-      args.coneSet == "7" ? "normal + 6" : "icosahedron 6", double(args.apertureDegrees),
+      args.coneSet == "7" ? "normal + 6" : args.coneSet == "19" ? "19" : "icosahedron 6", double(args.apertureDegrees),
       double(args.stepFactor), args.skipEmpty ? "on" : "off", args.indirect ? "on" : "off",
       args.glossy ? "on" : "off", args.ao ? "on" : "off", args.softShadows ? "cones" : "maps",
       static_cast<unsigned long long>(coneStats.coneSamples),

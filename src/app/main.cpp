@@ -224,8 +224,8 @@ int main(int argc, char** argv) {
                       "neighbours) instead of empty cells reading 0 as in the octree");
   renderCmd->add_option("-d,--depth", render.depth, "Octree depth D (default: the scene's)")
       ->check(CLI::Range(kMinDepth, kMaxDepth));
-  renderCmd->add_option("--cones", render.coneSet, "Diffuse cone set: 7 (normal plus six) or 6 (icosahedron)")
-      ->check(CLI::IsMember({"6", "7"}))
+  renderCmd->add_option("--cones", render.coneSet, "Diffuse cone set: 7 (normal plus six), 6 (icosahedron) or 19 (for apertures near 37)")
+      ->check(CLI::IsMember({"6", "7", "19"}))
       ->capture_default_str();
   renderCmd->add_option("--aperture", render.apertureDegrees, "Diffuse cones' full angle, degrees")
       ->check(CLI::Range(5.0f, 120.0f))
@@ -317,8 +317,8 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   demoCmd->add_option("-d,--depth", demo.depth, "Octree depth D (default: the scene's)")
       ->check(CLI::Range(kMinDepth, kMaxDepth));
-  demoCmd->add_option("--cones", demo.coneSet, "Diffuse cone set: 7 (normal plus six) or 6")
-      ->check(CLI::IsMember({"6", "7"}))
+  demoCmd->add_option("--cones", demo.coneSet, "Diffuse cone set: 7 (normal plus six), 6 or 19")
+      ->check(CLI::IsMember({"6", "7", "19"}))
       ->capture_default_str();
   demoCmd->add_option("--aperture", demo.apertureDegrees, "Diffuse cones' full angle, degrees")
       ->check(CLI::Range(5.0f, 120.0f))

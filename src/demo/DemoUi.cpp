@@ -65,8 +65,9 @@ void drawControlsWindow(DemoControls& c, UiStatus& status) {
     ImGui::RadioButton("dense grid (seed thesis)", &store, int(VoxelStore::DenseGrid));
     c.store = VoxelStore(store);
     ImGui::SliderInt("depth (rebuilds)", &c.depth, 4, status.maxDepth);
-    static const char* sets[] = {"normal + 6 (7 cones)", "icosahedron (6 cones)"};
-    enumCombo("cone set", c.coneSet, sets, 2);
+    static const char* sets[] = {"normal + 6 (7 cones)", "icosahedron (6 cones)",
+                                 "19 cones (aperture ~37)"};
+    enumCombo("cone set", c.coneSet, sets, 3);
     ImGui::SliderFloat("aperture (deg)", &c.apertureDegrees, 5.0f, 120.0f, "%.0f");
     ImGui::SliderFloat("step factor", &c.stepFactor, 0.1f, 2.0f, "%.2f");
     ImGui::Checkbox("empty-space skipping", &c.skipEmpty);

@@ -33,10 +33,47 @@ std::vector<Cone> computeDiffuseCones(ConeSet set) {
   if (set == ConeSet::NormalPlusSix) {
     cones.push_back({{0, 0, 1}, 0});
     for (int k = 0; k < 6; ++k) cones.push_back({polar(kPi / 3, float(k) * kPi / 3), 0});
-  } else {
+  } else if (set == ConeSet::Icosahedron) {
     cones.push_back({{0, 0, 1}, 0});
     const float theta = std::atan(2.0f);  // the icosahedron's vertices next to a pole
     for (int k = 0; k < 5; ++k) cones.push_back({polar(theta, float(k) * 2 * kPi / 5), 0});
+  } else {
+    // Nineteen cones of about equal solid angle (2 pi / 19 sr each, a cap of half-angle 18.6
+    // degrees): the normal, a ring of six centred at 35 degrees and one of twelve at 70, the
+    // outer ring turned by half its spacing.
+    cones.push_back({{0, 0, 1}, 0});
+    for (int k = 0; k < 6; ++k) cones.push_back({polar(35.0f * kPi / 180, float(k) * kPi / 3), 0});
+    for (int k = 0; k < 12; ++k) {
+      cones.push_back({polar(70.0f * kPi / 180, (float(k) + 0.5f) * kPi / 6), 0});
+    }
+    // Each cone's weight: the cosine-weighted solid angle of the directions nearer its axis
+    // than any other's, integrated on a grid over the hemisphere (polar angle by cos^2, so
+    // that each cell has the same cosine-weighted measure: d(cos^2 theta) = 2 cos sin dtheta).
+    constexpr int rings = 1000, sectors = 2400;  // 2400: a whole number of cells per 15 degrees
+    std::vector<double> w(cones.size(), 0.0);
+    for (int i = 0; i < rings; ++i) {
+      const double c2 = 1.0 - (double(i) + 0.5) / rings;  // cos^2 theta, uniform
+      const double cosT = std::sqrt(c2), sinT = std::sqrt(1.0 - c2);
+      for (int j = 0; j < sectors; ++j) {
+        const double phi = (double(j) + 0.5) / sectors * 2.0 * double(kPi);
+        const glm::dvec3 d(sinT * std::cos(phi), sinT * std::sin(phi), cosT);
+        std::size_t best = 0;
+        double bestDot = -2.0;
+        for (std::size_t c = 0; c < cones.size(); ++c) {
+          const double dot = glm::dot(d, glm::dvec3(cones[c].direction));
+          if (dot > bestDot) {
+            bestDot = dot;
+            best = c;
+          }
+        }
+        w[best] += 1.0;
+      }
+    }
+    // The hemisphere's cosine-weighted measure is pi; every cell carries pi / (rings sectors).
+    for (std::size_t c = 0; c < cones.size(); ++c) {
+      cones[c].weight = float(w[c] * double(kPi) / (double(rings) * double(sectors)));
+    }
+    return cones;
   }
   // The normal cone's share: the directions nearer the normal than any ring cone. For a ring
   // cone at polar angle c and azimuth difference p, that is tan(theta) < (1 - cos c) /
@@ -65,6 +102,10 @@ std::vector<Cone> computeDiffuseCones(ConeSet set) {
 std::vector<Cone> diffuseCones(ConeSet set) {
   static const std::vector<Cone> normalPlusSix = computeDiffuseCones(ConeSet::NormalPlusSix);
   static const std::vector<Cone> icosahedron = computeDiffuseCones(ConeSet::Icosahedron);
+  if (set == ConeSet::Nineteen) {
+    static const std::vector<Cone> nineteen = computeDiffuseCones(ConeSet::Nineteen);
+    return nineteen;
+  }
   return set == ConeSet::NormalPlusSix ? normalPlusSix : icosahedron;
 }
 
@@ -76,8 +117,9 @@ float glossyApertureRadians(float roughness) {
 ConeSet parseConeSet(const std::string& name) {
   if (name == "7") return ConeSet::NormalPlusSix;
   if (name == "6") return ConeSet::Icosahedron;
+  if (name == "19") return ConeSet::Nineteen;
   throw std::invalid_argument("cone set \"" + name +
-                              "\": expected 7 (normal plus six) or 6 (icosahedron)");
+                              "\": expected 7 (normal plus six), 6 (icosahedron) or 19");
 }
 
 ConeTracer::ConeTracer(const gl::ShaderLibrary& shaders)

@@ -22,6 +22,7 @@ namespace svo {
 enum class ConeSet {
   NormalPlusSix,  // one cone along the normal and six around it at 60 degrees (default)
   Icosahedron,    // six: the icosahedron's vertices in the hemisphere (seed thesis)
+  Nineteen,       // the normal, six at 35 degrees and twelve at 70 (for apertures near 37)
 };
 
 struct ConeSettings {
