@@ -225,6 +225,17 @@ int runConeCheck(const ConeCheckArgs& args);
 // Adds `svo cone-check` and its options to `cli` (src/app/ConeCheckCommand.cpp).
 CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args);
 
+struct StabilityArgs {
+  std::string scenesDir = "scenes/stability";
+  std::vector<std::string> stores{"octree", "dense"};
+  int stride = 4;
+  int coneRays = 256;
+  std::string json;
+};
+int runStability(const StabilityArgs& args);
+// Adds `svo stability` and its options to `cli` (src/app/StabilityCommand.cpp).
+CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args);
+
 struct StudyArgs {
   std::string scene;  // empty: the embedded default scene
   StudyGridArgs grid;

@@ -26,6 +26,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/ConeCheck.h"
 #include "app/Commands.h"
 #include "app/InputChecks.h"
 #include "app/SceneSetup.h"
@@ -68,27 +69,22 @@ struct PointResult {
   std::vector<double> truthL, truthHit, tracerL, tracerOpacity;  // per cone of the set
 };
 
-struct Sums {
-  int points = 0;
-  double hemisphere = 0.0, coneModel = 0.0, tracer = 0.0;
-  std::vector<double> truthL, truthHit, tracerL, tracerOpacity;
-  void add(const PointResult& r) {
-    if (truthL.empty()) {
-      truthL.assign(r.truthL.size(), 0.0);
-      truthHit = tracerL = tracerOpacity = truthL;
-    }
-    ++points;
-    hemisphere += r.hemisphere;
-    coneModel += r.coneModel;
-    tracer += r.tracer;
-    for (std::size_t c = 0; c < r.truthL.size(); ++c) {
-      truthL[c] += r.truthL[c];
-      truthHit[c] += r.truthHit[c];
-      tracerL[c] += r.tracerL[c];
-      tracerOpacity[c] += r.tracerOpacity[c];
-    }
+void addPoint(ConeCheckSums& s, const PointResult& r) {
+  if (s.truthL.empty()) {
+    s.truthL.assign(r.truthL.size(), 0.0);
+    s.truthHit = s.tracerL = s.tracerOpacity = s.truthL;
   }
-};
+  ++s.points;
+  s.hemisphere += r.hemisphere;
+  s.coneModel += r.coneModel;
+  s.tracer += r.tracer;
+  for (std::size_t c = 0; c < r.truthL.size(); ++c) {
+    s.truthL[c] += r.truthL[c];
+    s.truthHit[c] += r.truthHit[c];
+    s.tracerL[c] += r.tracerL[c];
+    s.tracerOpacity[c] += r.tracerOpacity[c];
+  }
+}
 
 // The tangent frame of lib/cone_gather.glsl (z = the normal), so that the cones here are the
 // renderer's cones.
@@ -98,7 +94,7 @@ void tangentFrame(const glm::dvec3& n, glm::dvec3& t, glm::dvec3& b) {
   b = glm::cross(n, t);
 }
 
-nlohmann::json sumsJson(const Sums& s, const std::vector<Cone>& cones) {
+nlohmann::json sumsJson(const ConeCheckSums& s, const std::vector<Cone>& cones) {
   const double n = std::max(s.points, 1);
   nlohmann::json perCone = nlohmann::json::array();
   for (std::size_t c = 0; c < cones.size() && c < s.truthL.size(); ++c) {
@@ -120,7 +116,7 @@ nlohmann::json sumsJson(const Sums& s, const std::vector<Cone>& cones) {
           {"cones", perCone}};
 }
 
-void printSums(const std::string& name, const Sums& s, bool perCone) {
+void printSums(const std::string& name, const ConeCheckSums& s, bool perCone) {
   const double n = std::max(s.points, 1);
   std::printf("%-16s %6d %10.4f %10.4f %10.4f   %6.3f %6.3f %6.3f\n", name.c_str(), s.points,
               s.hemisphere / n, s.coneModel / n, s.tracer / n,
@@ -176,11 +172,8 @@ CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args) {
   return cmd;
 }
 
-int runConeCheck(const ConeCheckArgs& args) {
-  if (!args.json.empty()) checkOutputs({{"the scene", args.scene}}, {{"--json", args.json}});
-  Scene scene = loadSceneOrDefault(args.scene);
+ConeCheckResult measureConeCheck(Scene scene, Camera camera, const ConeCheckArgs& args) {
   const SceneFit fit = fitScene(scene);
-  Camera camera = defaultCamera(scene, fit);
   if (const auto note = fixCameraUp(camera)) std::fprintf(stderr, "camera: %s\n", note->c_str());
   if (scene.lights.empty()) {
     const DefaultLight light = defaultLight(scene, fit);
@@ -309,25 +302,36 @@ int runConeCheck(const ConeCheckArgs& args) {
   for (unsigned k = 0; k < threads; ++k) pool.emplace_back(work);
   for (std::thread& th : pool) th.join();
 
-  std::map<int, Sums> byMesh;
-  Sums all;
+  ConeCheckResult out;
+  out.depth = depth;
+  out.cones = cones;
   for (std::size_t i = 0; i < points.size(); ++i) {
-    byMesh[points[i].mesh].add(results[i]);
-    all.add(results[i]);
+    const int mesh = points[i].mesh;
+    const std::string name = mesh >= 0 && std::size_t(mesh) < scene.meshes.size()
+                                 ? scene.meshes[std::size_t(mesh)].name
+                                 : std::string("?");
+    addPoint(out.byMesh[name], results[i]);
+    addPoint(out.all, results[i]);
   }
+  return out;
+}
+
+int runConeCheck(const ConeCheckArgs& args) {
+  if (!args.json.empty()) checkOutputs({{"the scene", args.scene}}, {{"--json", args.json}});
+  const Scene scene = loadSceneOrDefault(args.scene);
+  const ConeCheckResult result = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), args);
+  const int depth = result.depth;
+  const std::vector<Cone>& cones = result.cones;
   std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s cones %.0f deg:\n",
               depth, args.store.c_str(), args.coneSet.c_str(), double(args.apertureDegrees));
   std::printf("%-16s %6s %10s %10s %10s   %6s %6s %6s\n", "surface", "points", "hemisphere",
               "cone model", "tracer", "set", "voxels", "total");
   nlohmann::json surfacesJson = nlohmann::json::object();
-  for (const auto& [mesh, s] : byMesh) {
-    const std::string name = mesh >= 0 && std::size_t(mesh) < scene.meshes.size()
-                                 ? scene.meshes[std::size_t(mesh)].name
-                                 : std::string("?");
+  for (const auto& [name, s] : result.byMesh) {
     printSums(name, s, args.perCone);
     surfacesJson[name] = sumsJson(s, cones);
   }
-  printSums("all", all, args.perCone);
+  printSums("all", result.all, args.perCone);
   std::printf("(set = cone model / hemisphere: the cone set's error; voxels = tracer / cone "
               "model: the voxel store's)\n");
   if (!args.json.empty()) {
@@ -341,7 +345,7 @@ int runConeCheck(const ConeCheckArgs& args) {
                            {"stride", args.stride},
                            {"cone_rays", args.coneRays},
                            {"hemisphere_rays", args.hemisphereRays},
-                           {"all", sumsJson(all, cones)},
+                           {"all", sumsJson(result.all, cones)},
                            {"surfaces", surfacesJson}};
     writeFileAtomic(args.json, j.dump(2) + "\n");
   }

@@ -407,6 +407,9 @@ int main(int argc, char** argv) {
   app::ConeCheckArgs coneCheck;
   CLI::App* coneCheckCmd = app::addConeCheckCommand(cli, coneCheck);
 
+  app::StabilityArgs stability;
+  CLI::App* stabilityCmd = app::addStabilityCommand(cli, stability);
+
   bool infoDebug = false;
   CLI::App* info = cli.add_subcommand("info", "Print the OpenGL context svo gets on this machine");
   info->add_flag("--debug", infoDebug, "Debug GL context");
@@ -446,6 +449,7 @@ int main(int argc, char** argv) {
     if (*referenceCmd) return app::runReference(reference);
     if (*studyCmd) return app::runStudy(study);
     if (*coneCheckCmd) return app::runConeCheck(coneCheck);
+    if (*stabilityCmd) return app::runStability(stability);
     if (*info) return app::runInfo(infoDebug);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "svo: error: %s\n", e.what());

@@ -1,0 +1,149 @@
+// `svo stability`: the cases where voxel cone tracing is known to fail, measured against ray
+// casting (docs/stability.md). So far the light-leaking cases: scenes/stability/leak-wall-*.json,
+// two rooms split by a wall from a quarter of a voxel to four voxels thick, the light in the
+// left one. The right room's one-bounce light is 0 by construction; the cones' light there, as
+// a fraction of what they gather in the left room, is the leak. Both stores, one table.
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include "app/Commands.h"
+#include "app/ConeCheck.h"
+#include "app/InputChecks.h"
+#include "app/SceneSetup.h"
+#include "report/OutputFiles.h"
+#include "scene/SceneDefaults.h"
+#include "scene/SceneLoader.h"
+
+namespace svo::app {
+namespace fs = std::filesystem;
+
+namespace {
+
+struct LeakCase {
+  fs::path path;
+  double voxels = 0.0;  // the wall's thickness in voxels, from the file name
+};
+
+// leak-wall-0p25.json -> 0.25
+std::vector<LeakCase> leakCases(const fs::path& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw std::invalid_argument("--scenes-dir: " + dir.string() +
+                                " is not a folder (expected the stability scenes, "
+                                "scenes/stability in the source tree)");
+  }
+  std::vector<LeakCase> out;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    const std::string prefix = "leak-wall-", suffix = ".json";
+    if (name.size() <= prefix.size() + suffix.size() || name.rfind(prefix, 0) != 0 ||
+        name.substr(name.size() - suffix.size()) != suffix) {
+      continue;
+    }
+    std::string number = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
+    std::replace(number.begin(), number.end(), 'p', '.');
+    try {
+      out.push_back({e.path(), std::stod(number)});
+    } catch (const std::exception&) {
+      throw std::invalid_argument(e.path().string() +
+                                  ": expected leak-wall-<voxels>.json, e.g. leak-wall-0p5.json");
+    }
+  }
+  if (out.empty()) {
+    throw std::invalid_argument("--scenes-dir: " + dir.string() +
+                                " holds no leak-wall-*.json (tools/make-leak-scenes.py writes them)");
+  }
+  std::sort(out.begin(), out.end(),
+            [](const LeakCase& a, const LeakCase& b) { return a.voxels < b.voxels; });
+  return out;
+}
+
+// Mean over the points of the meshes whose names start with `prefix`.
+double roomMean(const ConeCheckResult& r, const std::string& prefix, bool tracer) {
+  double sum = 0.0;
+  int points = 0;
+  for (const auto& [name, s] : r.byMesh) {
+    if (name.rfind(prefix, 0) != 0) continue;
+    sum += tracer ? s.tracer : s.hemisphere;
+    points += s.points;
+  }
+  return points > 0 ? sum / points : 0.0;
+}
+
+}  // namespace
+
+CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
+  CLI::App* cmd = cli.add_subcommand(
+      "stability",
+      "Where voxel cone tracing fails, measured against ray casting: light leaking through "
+      "walls from a quarter of a voxel to four voxels thick, both stores (docs/stability.md)");
+  cmd->add_option("--scenes-dir", args.scenesDir, "Folder of the stability scenes")
+      ->capture_default_str();
+  cmd->add_option("--store", args.stores, "Voxel stores to measure (octree, dense)")
+      ->check(CLI::IsMember({"octree", "dense"}))
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--stride", args.stride, "Every STRIDE-th pixel of the 128x128 view is a point")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  cmd->add_option("--cone-rays", args.coneRays, "Rays per cone and point")
+      ->check(CLI::Range(16, 1 << 20))
+      ->capture_default_str();
+  cmd->add_option("--json", args.json, "Write the table as JSON");
+  return cmd;
+}
+
+int runStability(const StabilityArgs& args) {
+  if (!args.json.empty()) checkOutputs({}, {{"--json", args.json}});
+  const std::vector<LeakCase> cases = leakCases(args.scenesDir);
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf("light leaking: the right room's one-bounce E/pi as a fraction of the left room's\n");
+  std::printf("%-8s %-7s %12s %12s %10s %12s\n", "wall", "store", "left tracer", "right tracer",
+              "leak", "rays' leak");
+  int index = 0;
+  for (const LeakCase& c : cases) {
+    const Scene scene = loadScene(c.path);
+    for (const std::string& store : args.stores) {
+      ++index;
+      std::fprintf(stderr, "stability: [%d/%zu] %s, %s store\n", index,
+                   cases.size() * args.stores.size(), c.path.filename().string().c_str(),
+                   store.c_str());
+      ConeCheckArgs a;
+      a.stride = args.stride;
+      a.coneRays = args.coneRays;
+      a.hemisphereRays = args.coneRays;
+      a.store = store;
+      const ConeCheckResult r = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), a);
+      const double left = roomMean(r, "left_", true), right = roomMean(r, "right_", true);
+      const double leftRays = roomMean(r, "left_", false), rightRays = roomMean(r, "right_", false);
+      const double leak = left > 0.0 ? right / left : 0.0;
+      const double raysLeak = leftRays > 0.0 ? rightRays / leftRays : 0.0;
+      std::printf("%-8.2f %-7s %12.5f %12.5f %9.2f%% %11.2f%%\n", c.voxels, store.c_str(), left,
+                  right, 100.0 * leak, 100.0 * raysLeak);
+      rows.push_back({{"scene", c.path.filename().string()},
+                      {"wall_voxels", c.voxels},
+                      {"depth", r.depth},
+                      {"store", store},
+                      {"left_tracer", left},
+                      {"right_tracer", right},
+                      {"left_rays", leftRays},
+                      {"right_rays", rightRays},
+                      {"leak", leak},
+                      {"rays_leak", raysLeak}});
+    }
+  }
+  if (!args.json.empty()) {
+    writeFileAtomic(args.json, nlohmann::json{{"leak", rows}}.dump(2) + "\n");
+    std::printf("wrote %s\n", args.json.c_str());
+  }
+  return 0;
+}
+
+}  // namespace svo::app
