@@ -1,5 +1,7 @@
 #include "voxelize/VoxelizePass.h"
 
+#include <vector>
+
 #include <stdexcept>
 #include <string>
 
@@ -87,18 +89,46 @@ FragmentList VoxelizePass::run(const GpuGeometry& geometry, const Grid& grid, Vo
                              std::to_string(maxSsbo) +
                              "-byte shader storage limit; use a smaller depth");
   }
-  list.buffer = gl::Buffer("voxelize.fragments", std::size_t(bytes));
+  const bool forced = capacityForTest > 0 && capacityForTest < list.counted;
+  const std::uint32_t capacity = forced ? capacityForTest : list.counted;
+  const std::size_t fragmentBytes = sizeof(shared::VoxelFragment);
+  const std::size_t guardBytes = forced ? kGuardFragments * fragmentBytes : 0;
+  list.buffer = gl::Buffer("voxelize.fragments", std::size_t(capacity) * fragmentBytes + guardBytes);
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw std::runtime_error("voxelize: out of GPU memory allocating the fragment list of " +
                              std::to_string(bytes) + " bytes; use a smaller depth");
   }
+  const std::uint32_t pattern = 0xA5C3F00Du;
+  if (forced) {
+    glClearNamedBufferSubData(list.buffer.id(), GL_R32UI, GLintptr(capacity) * GLintptr(fragmentBytes),
+                              GLsizeiptr(guardBytes), GL_RED_INTEGER, GL_UNSIGNED_INT, &pattern);
+  }
   {
     auto scope = profiler.scope("voxelize.write");
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-    draw(geometry, grid, mode, list.counted, true);
+    draw(geometry, grid, mode, capacity, true);
     std::uint32_t written = 0;
     counter_.download(&written, sizeof written);
-    list.count = std::min(written, list.counted);
+    list.count = std::min(written, capacity);
+    if (forced) {
+      std::vector<std::uint32_t> guard(guardBytes / sizeof(std::uint32_t));
+      glGetNamedBufferSubData(list.buffer.id(), GLintptr(capacity) * GLintptr(fragmentBytes),
+                              GLsizeiptr(guardBytes), guard.data());
+      for (std::uint32_t word : guard) {
+        if (word != pattern) {
+          throw std::runtime_error("voxelize: the writing pass wrote past the fragment list's " +
+                                   std::to_string(capacity) + " fragments");
+        }
+      }
+    }
+    // More fragments than the list holds (the counting and writing passes disagree): the
+    // shader kept within the list, so what it holds is a part of the voxels, not all.
+    if (written > capacity) {
+      throw std::runtime_error("voxelize: the writing pass found " + std::to_string(written) +
+                               " fragments, more than the " + std::to_string(capacity) +
+                               " the list holds (the counting pass found " +
+                               std::to_string(list.counted) + ")");
+    }
     if (written != list.counted) {
       throw std::runtime_error("voxelize: the writing pass found " + std::to_string(written) +
                                " fragments but the counting pass " + std::to_string(list.counted));

@@ -40,6 +40,13 @@ class VoxelizePass {
   FragmentList run(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode,
                    Profiler& profiler);
 
+  // Tests only: when non-zero and below the counted fragments, the list is made this many
+  // fragments long, with a guard of kGuardFragments after it filled with a pattern, so that a
+  // test can force the writing pass past the list's end: run must then throw, naming both
+  // counts, with the guard intact (the shader's bound check held).
+  std::uint32_t capacityForTest = 0;
+  static constexpr std::uint32_t kGuardFragments = 64;
+
  private:
   void draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode, std::uint32_t capacity,
             bool write);
