@@ -20,6 +20,7 @@
 #include "render/Image.h"
 #include "render/Renderer.h"
 #include "render/ToneMap.h"
+#include "gl/Checks.h"
 #include "gl/GlError.h"
 #include "report/FrameSoak.h"
 #include "report/OutputFiles.h"
@@ -190,6 +191,9 @@ int runRender(const RenderArgs& args) {
   gi.build(scene, *geometry, depth, profiler, store);
   Renderer renderer(shaders, settings);
   FrameSoak soak;  // with --frames > 1: memory and wall time per frame, GL errors checked
+  // A soak is a request for checking: GL errors are looked for after every frame even in a
+  // release build, where gl::checkErrors is otherwise off (src/gl/Checks.h).
+  if (args.frames > 1) gl::setChecks(true);
   for (int frame = 0; frame < args.frames; ++frame) {
     const auto start = std::chrono::steady_clock::now();
     {

@@ -253,7 +253,8 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--w-ao", render.weightAo, "Blend factor of the ambient occlusion")->capture_default_str();
   renderCmd->add_option("--frames", render.frames,
                         "Frames to render; timings are the last frame's (the first one also "
-                        "allocates the shadow maps)")
+                        "allocates the shadow maps). Above 1: a soak, with GL errors checked "
+                        "after every frame and memory and frame time reported")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   renderCmd->add_option("-o,--output", render.output, "PNG of the final image (sRGB)")
