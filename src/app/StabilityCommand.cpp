@@ -1,8 +1,11 @@
 // `svo stability`: the cases where voxel cone tracing is known to fail, measured against ray
-// casting (docs/stability.md). So far the light-leaking cases: scenes/stability/leak-wall-*.json,
-// two rooms split by a wall from a quarter of a voxel to four voxels thick, the light in the
-// left one. The right room's one-bounce light is 0 by construction; the cones' light there, as
-// a fraction of what they gather in the left room, is the leak. Both stores, one table.
+// casting (docs/stability.md), both stores:
+//   - light leaking: scenes/stability/leak-wall-*.json, two rooms split by a wall from a
+//     quarter of a voxel to four voxels thick, the light in the left one. The right room's
+//     one-bounce light is 0 by construction; the cones' light there, as a fraction of what
+//     they gather in the left room, is the leak;
+//   - per-surface cases: scenes/stability/case-*.json (an open box lit from outside, a step
+//     with concave corners): each surface's one-bounce E/pi from the cones against the rays'.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -65,6 +68,17 @@ std::vector<LeakCase> leakCases(const fs::path& dir) {
   return out;
 }
 
+// case-*.json, sorted by name.
+std::vector<fs::path> surfaceCases(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("case-", 0) == 0 && e.path().extension() == ".json") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 // Mean over the points of the meshes whose names start with `prefix`.
 double roomMean(const ConeCheckResult& r, const std::string& prefix, bool tracer) {
   double sum = 0.0;
@@ -82,8 +96,9 @@ double roomMean(const ConeCheckResult& r, const std::string& prefix, bool tracer
 CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
   CLI::App* cmd = cli.add_subcommand(
       "stability",
-      "Where voxel cone tracing fails, measured against ray casting: light leaking through "
-      "walls from a quarter of a voxel to four voxels thick, both stores (docs/stability.md)");
+      "Where voxel cone tracing fails, measured against ray casting, both stores: light leaking "
+      "through walls from a quarter of a voxel to four voxels thick, an open box lit from "
+      "outside, concave corners (docs/stability.md)");
   cmd->add_option("--scenes-dir", args.scenesDir, "Folder of the stability scenes")
       ->capture_default_str();
   cmd->add_option("--store", args.stores, "Voxel stores to measure (octree, dense)")
@@ -139,8 +154,41 @@ int runStability(const StabilityArgs& args) {
                       {"rays_leak", raysLeak}});
     }
   }
+  // The per-surface cases.
+  const std::vector<fs::path> caseFiles = surfaceCases(args.scenesDir);
+  nlohmann::json caseRows = nlohmann::json::array();
+  for (const fs::path& file : caseFiles) {
+    const Scene scene = loadScene(file);
+    std::printf("\n%s: one-bounce E/pi per surface, rays and cones\n", file.filename().string().c_str());
+    std::printf("%-16s %-7s %10s %10s %8s\n", "surface", "store", "rays", "cones", "ratio");
+    for (const std::string& store : args.stores) {
+      std::fprintf(stderr, "stability: %s, %s store\n", file.filename().string().c_str(),
+                   store.c_str());
+      ConeCheckArgs a;
+      a.stride = args.stride;
+      a.coneRays = args.coneRays;
+      a.hemisphereRays = args.coneRays;
+      a.store = store;
+      const ConeCheckResult r = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), a);
+      nlohmann::json surfaces = nlohmann::json::object();
+      for (const auto& [name, sums] : r.byMesh) {
+        const double rays = sums.mean(sums.hemisphere), cones = sums.mean(sums.tracer);
+        std::printf("%-16s %-7s %10.5f %10.5f %8.3f\n", name.c_str(), store.c_str(), rays, cones,
+                    rays > 0.0 ? cones / rays : 0.0);
+        surfaces[name] = {{"points", sums.points},
+                          {"rays", rays},
+                          {"cone_model", sums.mean(sums.coneModel)},
+                          {"cones", cones},
+                          {"ratio", rays > 0.0 ? cones / rays : 0.0}};
+      }
+      caseRows.push_back({{"scene", file.filename().string()},
+                          {"store", store},
+                          {"depth", r.depth},
+                          {"surfaces", surfaces}});
+    }
+  }
   if (!args.json.empty()) {
-    writeFileAtomic(args.json, nlohmann::json{{"leak", rows}}.dump(2) + "\n");
+    writeFileAtomic(args.json, nlohmann::json{{"leak", rows}, {"cases", caseRows}}.dump(2) + "\n");
     std::printf("wrote %s\n", args.json.c_str());
   }
   return 0;

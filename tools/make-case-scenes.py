@@ -1,0 +1,59 @@
+#!/usr/bin/env python3
+"""Writes the per-surface cases of `svo stability` into scenes/stability (docs/stability.md):
+
+  case-open-box.json   a closed room with one open side facing a point light outside: the
+                       room is lit only through the opening (light entering, and not leaking
+                       through the other walls);
+  case-corner-step.json  a floor with a step and a wall meeting it in a concave corner, lit
+                       from above: self-occlusion and glowing edges along the corner.
+
+Both at depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-case-scenes.py [DIR]
+"""
+import json, os, sys
+
+out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), '..', 'scenes', 'stability')
+lo, hi, depth = -0.01, 1.01, 6
+white = {"white": {"albedo": [0.75, 0.75, 0.75], "roughness": 1.0}}
+voxels = {"bounds": {"min": [lo, lo, lo], "max": [hi, hi, hi]}, "depth": depth}
+
+def quad(name, corners):
+    return {"name": name, "material": "white", "quads": [corners]}
+
+# A room 0.1..0.6 on each axis with its +x side open; the light outside at x = 0.9.
+a, b = 0.1, 0.6
+open_box = {
+    "description": "Stability case: a room open on its +x side, a point light outside facing the opening; the room is lit only through it. Written by tools/make-case-scenes.py.",
+    "materials": white,
+    "meshes": [
+        quad("room_floor", [[a, a, a], [b, a, a], [b, a, b], [a, a, b]]),
+        quad("room_ceiling", [[a, b, a], [a, b, b], [b, b, b], [b, b, a]]),
+        quad("room_back", [[a, a, b], [b, a, b], [b, b, b], [a, b, b]]),
+        quad("room_front", [[a, a, a], [a, b, a], [b, b, a], [b, a, a]]),
+        quad("room_far_wall", [[a, a, a], [a, a, b], [a, b, b], [a, b, a]]),
+        quad("ground", [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 0.0, 1.0], [0.0, 0.0, 1.0]]),
+    ],
+    "lights": [{"type": "point", "position": [0.95, 0.45, 0.35], "color": [1, 1, 1], "intensity": 0.1}],
+    "camera": {"position": [0.98, 0.35, 0.35], "target": [0.1, 0.35, 0.35], "up": [0, 1, 0], "fov_y_degrees": 60},
+    "voxels": voxels,
+}
+
+# A floor, a step 0.1 high over half of it, and a back wall: two concave corners.
+step = {
+    "description": "Stability case: a floor with a step 0.1 m high over its back half and a wall behind, lit from above; the cones near the concave corners read their own surfaces. Written by tools/make-case-scenes.py.",
+    "materials": white,
+    "meshes": [
+        quad("floor", [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 0.0, 0.5], [0.0, 0.0, 0.5]]),
+        quad("step_riser", [[0.0, 0.0, 0.5], [1.0, 0.0, 0.5], [1.0, 0.1, 0.5], [0.0, 0.1, 0.5]]),
+        quad("step_top", [[0.0, 0.1, 0.5], [1.0, 0.1, 0.5], [1.0, 0.1, 1.0], [0.0, 0.1, 1.0]]),
+        quad("back_wall", [[0.0, 0.1, 1.0], [1.0, 0.1, 1.0], [1.0, 1.0, 1.0], [0.0, 1.0, 1.0]]),
+    ],
+    "lights": [{"type": "point", "position": [0.5, 0.9, 0.3], "color": [1, 1, 1], "intensity": 0.2}],
+    "camera": {"position": [0.5, 0.5, -0.6], "target": [0.5, 0.15, 0.6], "up": [0, 1, 0], "fov_y_degrees": 50},
+    "voxels": voxels,
+}
+
+for name, scene in (("case-open-box.json", open_box), ("case-corner-step.json", step)):
+    with open(os.path.join(out_dir, name), "w") as f:
+        json.dump(scene, f, indent=1)
+        f.write("\n")
+    print(name)
