@@ -451,10 +451,10 @@ svo_cli_test("cone-check refuses its scene as the JSON output" "cpu;cli;accuracy
 svo_cli_test("stability measures light leaking" "gl;cli;stability" ok "wrote .*stability[.]json" --
   $<TARGET_FILE:svo> stability --scenes-dir ${PROJECT_SOURCE_DIR}/scenes/stability --store octree
   --stride 16 --cone-rays 32 --json ${SVO_CLI_OUT}/stability.json)
-add_test(NAME "cli: stability: the rays see no leak, the cones less through thicker walls"
-  COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['leak']; assert len(r) == 5, len(r); assert all(x['right_rays'] == 0.0 and x['left_rays'] > 0 and x['left_tracer'] > 0 for x in r), r; assert [x['wall_voxels'] for x in r] == [0.25, 0.5, 1, 2, 4]; assert r[-1]['leak'] < r[0]['leak'], r; print(' '.join('%g: %.1f%%' % (x['wall_voxels'], 100 * x['leak']) for x in r))"
+add_test(NAME "cli: stability: the rays see no leak, the cones less through thicker walls; the cases per surface"
+  COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['leak']; assert len(r) == 5, len(r); assert all(x['right_rays'] == 0.0 and x['left_rays'] > 0 and x['left_tracer'] > 0 for x in r), r; assert [x['wall_voxels'] for x in r] == [0.25, 0.5, 1, 2, 4]; assert r[-1]['leak'] < r[0]['leak'], r; c=json.load(open(sys.argv[1]))['cases']; assert sorted(x['scene'] for x in c) == ['case-corner-step.json', 'case-open-box.json'], c; assert all(len(x['surfaces']) >= 4 and all(v['points'] > 0 and v['rays'] > 0 and v['cones'] > 0 for v in x['surfaces'].values()) for x in c), c; print(' '.join('%g: %.1f%%' % (x['wall_voxels'], 100 * x['leak']) for x in r))"
   ${SVO_CLI_OUT}/stability.json)
-set_tests_properties("cli: stability: the rays see no leak, the cones less through thicker walls"
+set_tests_properties("cli: stability: the rays see no leak, the cones less through thicker walls; the cases per surface"
   PROPERTIES LABELS "cpu;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
 svo_cli_test("stability rejects a missing scenes folder" "cpu;cli;stability" fail
   "--scenes-dir: .*no-such-folder is not a folder" --
