@@ -202,6 +202,15 @@ svo_cli_test("render with every cone effect off" "gl;cli;render" ok
   "indirect off, glossy off, AO off" --
   $<TARGET_FILE:svo> render --width 32 --height 32 -d 4 --shadow-res 64 --no-indirect --no-glossy
   --no-ao -o ${SVO_CLI_OUT}/render-direct.png)
+# --no-indirect means what it means in the demo: the indirect light is off, the diffuse cones
+# still run for AO (samples > 0); and the blend factors have the demo's ranges.
+svo_cli_test("render --no-indirect keeps AO, as the demo" "gl;cli;render" ok
+  "indirect off, glossy off, AO on, shadows maps; [1-9][0-9]* samples" --
+  $<TARGET_FILE:svo> render --width 32 --height 32 -d 4 --shadow-res 64 --no-indirect --no-glossy
+  -o ${SVO_CLI_OUT}/render-ao-only.png)
+svo_cli_test("render rejects a blend factor out of the demo's range" "cpu;cli;render" fail
+  "--w-ao: Value 2 not in range 0 to 1" --
+  $<TARGET_FILE:svo> render --w-ao 2 -o ${SVO_CLI_OUT}/render-bad-weight.png)
 svo_cli_test("render rejects an unknown cone set" "cpu;cli;render" fail "--cones: 5 not in" --
   $<TARGET_FILE:svo> render --cones 5)
 svo_cli_test("render rejects a cone aperture out of range" "cpu;cli;render" fail

@@ -155,7 +155,7 @@ int runRender(const RenderArgs& args) {
   settings.composite.exposureEv = args.exposureEv;
   settings.composite.toneMap = args.toneMap;
   settings.composite.direct = args.weightDirect;
-  settings.composite.indirectDiffuse = args.weightIndirect;
+  settings.composite.indirectDiffuse = args.indirect ? args.weightIndirect : 0.0f;
   settings.composite.glossy = args.weightGlossy;
   settings.composite.ao = args.ao ? args.weightAo : 0.0f;
   IndirectSettings cones;
@@ -166,7 +166,7 @@ int runRender(const RenderArgs& args) {
   cones.cones.aoFalloff = args.aoFalloff;
   cones.cones.densePlain = args.densePlain;
   const StoreKind store = parseStoreKind(args.store);
-  cones.diffuse = args.indirect;
+  cones.diffuse = args.indirect || args.ao;  // the diffuse cones give AO too (as the demo)
   cones.glossy = args.glossy;
   cones.softShadows = args.softShadows;
   cones.shadowApertureDegrees = args.shadowApertureDegrees;

@@ -234,7 +234,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.1f, 2.0f))
       ->capture_default_str();
   renderCmd->add_flag("!--no-skip", render.skipEmpty, "Switch empty-space skipping off");
-  renderCmd->add_flag("!--no-indirect", render.indirect, "No indirect diffuse cones (and no AO)");
+  renderCmd->add_flag("!--no-indirect", render.indirect,
+                      "No indirect diffuse light (the diffuse cones still give AO unless --no-ao, "
+                      "as in the demo)");
   renderCmd->add_flag("!--no-glossy", render.glossy, "No glossy cone");
   renderCmd->add_flag("!--no-ao", render.ao, "No ambient occlusion in the composite");
   renderCmd->add_option("--ao-falloff", render.aoFalloff, "AO distance falloff k: weight 1/(1+k d), d in grid units")
@@ -247,10 +249,19 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--indirect-scale", render.indirectScale, "Trace cones at the image size / this")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
-  renderCmd->add_option("--w-direct", render.weightDirect, "Blend factor of the direct light")->capture_default_str();
-  renderCmd->add_option("--w-indirect", render.weightIndirect, "Blend factor of the indirect diffuse light")->capture_default_str();
-  renderCmd->add_option("--w-glossy", render.weightGlossy, "Blend factor of the glossy light")->capture_default_str();
-  renderCmd->add_option("--w-ao", render.weightAo, "Blend factor of the ambient occlusion")->capture_default_str();
+  // The blend factors' ranges are the demo's (its panel's sliders).
+  renderCmd->add_option("--w-direct", render.weightDirect, "Blend factor of the direct light")
+      ->check(CLI::Range(0.0f, 100.0f))
+      ->capture_default_str();
+  renderCmd->add_option("--w-indirect", render.weightIndirect, "Blend factor of the indirect diffuse light")
+      ->check(CLI::Range(0.0f, 100.0f))
+      ->capture_default_str();
+  renderCmd->add_option("--w-glossy", render.weightGlossy, "Blend factor of the glossy light")
+      ->check(CLI::Range(0.0f, 100.0f))
+      ->capture_default_str();
+  renderCmd->add_option("--w-ao", render.weightAo, "Blend factor of the ambient occlusion")
+      ->check(CLI::Range(0.0f, 1.0f))
+      ->capture_default_str();
   renderCmd->add_option("--frames", render.frames,
                         "Frames to render; timings are the last frame's (the first one also "
                         "allocates the shadow maps). Above 1: a soak, with GL errors checked "
