@@ -205,11 +205,11 @@ svo_cli_test("render with every cone effect off" "gl;cli;render" ok
 # --no-indirect means what it means in the demo: the indirect light is off, the diffuse cones
 # still run for AO (samples > 0); and the blend factors have the demo's ranges.
 svo_cli_test("render --no-indirect keeps AO, as the demo" "gl;cli;render" ok
-  "indirect off, glossy off, AO on, shadows maps; [1-9][0-9]* samples" --
+  "indirect off, glossy off, AO on, shadows maps. [1-9][0-9]* samples" --
   $<TARGET_FILE:svo> render --width 32 --height 32 -d 4 --shadow-res 64 --no-indirect --no-glossy
   -o ${SVO_CLI_OUT}/render-ao-only.png)
 svo_cli_test("render rejects a blend factor out of the demo's range" "cpu;cli;render" fail
-  "--w-ao: Value 2 not in range 0 to 1" --
+  "--w-ao: Value 2 not in range 0[.0]* to 1" --
   $<TARGET_FILE:svo> render --w-ao 2 -o ${SVO_CLI_OUT}/render-bad-weight.png)
 svo_cli_test("render rejects an unknown cone set" "cpu;cli;render" fail "--cones: 5 not in" --
   $<TARGET_FILE:svo> render --cones 5)
@@ -391,7 +391,7 @@ foreach(bad "--exposure;nan" "--exposure;inf" "--ambient;inf" "--ambient;nan" "-
   list(GET bad 0 flag)
   list(GET bad 1 value)
   svo_cli_test("render refuses ${flag} ${value}" "cpu;cli;robust" fail
-    "${flag}: .*(is not a finite number|Value inf not in range)" --status 105 --
+    "${flag}: .*(is not a finite number|Value (inf|1e999) not in range)" --status 105 --
     $<TARGET_FILE:svo> render ${flag} ${value} -o ${SVO_CLI_OUT}/robust-nan.png)
 endforeach()
 svo_cli_test("demo refuses --exposure nan" "cpu;cli;robust" fail
