@@ -16,7 +16,8 @@
 #include "lib/border_share.glsl"
 #include "shared/slab.h"
 
-layout(local_size_x = 64) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(binding = 0) uniform sampler3D albedoStaged;
 layout(binding = 1) uniform sampler3D normalStaged;

@@ -7,7 +7,7 @@
 #include "shared/brick.h"
 #include "shared/octree.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 1) restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 6) restrict buffer BrickCounter { uint brickCounter; uint brickOverflow; };

@@ -6,7 +6,7 @@
 #include "lib/brick_leaf.glsl"
 #include "shared/voxel_fragment.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };

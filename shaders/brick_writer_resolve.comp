@@ -4,7 +4,8 @@
 #include "lib/work_nodes.glsl"
 #include "lib/brick_leaf.glsl"
 
-layout(local_size_x = 64) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
 layout(rgba8, binding = 0) writeonly restrict uniform image3D albedoOut;

@@ -9,7 +9,7 @@
 #include "shared/dispatch.h"
 #include "shared/octree.h"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 2) restrict buffer Counters { uint coneSamples; uint coneSkips; };

@@ -5,7 +5,7 @@
 #include "lib/dense_slots.glsl"
 #include "lib/brick_leaf.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
 layout(r32ui, binding = 0) readonly restrict uniform uimage3D denseIndex;

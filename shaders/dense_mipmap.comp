@@ -9,7 +9,8 @@
 // across rows; the dense grid has only the children (docs/dense.md).
 #include "lib/dense_images.glsl"
 
-layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_VOLUME_TILE, local_size_y = SVO_VOLUME_TILE, local_size_z = SVO_VOLUME_TILE) in;
 
 layout(binding = 0) uniform sampler3D inXp;
 layout(binding = 1) uniform sampler3D inXn;

@@ -5,7 +5,8 @@
 // The near step reads and writes the same level; it changes bit 1 only, and reads bit 0 only.
 #include "shared/dense.h"
 
-layout(local_size_x = 4, local_size_y = 4, local_size_z = 4) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_VOLUME_TILE, local_size_y = SVO_VOLUME_TILE, local_size_z = SVO_VOLUME_TILE) in;
 
 layout(binding = 0) uniform usampler3D occupancyIn;
 layout(r8ui, binding = 0) writeonly restrict uniform uimage3D occupancyOut;

@@ -8,7 +8,7 @@
 #include "lib/dense_slots.glsl"
 #include "lib/dense_images.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 16) readonly restrict buffer Injection { uint injection[]; };
 layout(binding = 0) uniform sampler3D albedoIn;

@@ -5,7 +5,7 @@
 #include "lib/dense_slots.glsl"
 #include "lib/brick_leaf.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(rgba8, binding = 1) writeonly restrict uniform image3D albedoOut;
 layout(rgba8, binding = 2) writeonly restrict uniform image3D normalOut;

@@ -4,7 +4,7 @@
 #include "shared/dispatch.h"
 #include "lib/dense_slots.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(r32ui, binding = 0) writeonly restrict uniform uimage3D denseIndex;
 layout(rgba8, binding = 1) writeonly restrict uniform image3D albedoOut;

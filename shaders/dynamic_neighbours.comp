@@ -9,7 +9,7 @@
 #include "shared/dispatch.h"
 #include "shared/octree.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 5) restrict buffer NeighbourPool { uint neighbours[]; };

@@ -11,7 +11,7 @@
 #include "shared/brick.h"
 #include "shared/radiance.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std140, binding = 0) uniform LightBlock { LightParams light; };
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };

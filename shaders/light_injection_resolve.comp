@@ -16,7 +16,7 @@
 #include "shared/radiance.h"
 #include "shared/voxel_fragment.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std140, binding = 0) uniform LightBlock { LightParams light; };
 layout(std430, binding = 16) restrict buffer Injection { uint injection[]; };

@@ -13,7 +13,8 @@
 #include "lib/brick_lattice.glsl"
 #include "shared/slab.h"
 
-layout(local_size_x = 64) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(binding = 0) uniform sampler3D albedoPool;
 layout(binding = 1) uniform sampler3D normalPool;

@@ -4,7 +4,7 @@
 #include "shared/dispatch.h"
 #include "lib/octree_build_common.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 void main() {
   uint i = svoThreadIndex();

@@ -4,7 +4,7 @@
 #include "shared/dispatch.h"
 #include "shared/voxel_fragment.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
 layout(std430, binding = 3) restrict buffer OccupancyBits { uint bits[]; };

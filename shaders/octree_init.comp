@@ -2,7 +2,7 @@
 #include "shared/dispatch.h"
 #include "lib/octree_build_common.glsl"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 void main() {
   uint count = (state.levelEnd[level] - state.levelStart[level]) * 8u;

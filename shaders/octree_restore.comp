@@ -4,7 +4,7 @@
 #include "shared/dispatch.h"
 #include "shared/octree.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 1) writeonly restrict buffer NodePool { OctreeNode nodes[]; };
 layout(std430, binding = 10) readonly restrict buffer TouchedNodes { uint touched[]; };

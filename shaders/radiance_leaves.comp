@@ -23,7 +23,8 @@
 #include "shared/radiance.h"
 #include "shared/slab.h"
 
-layout(local_size_x = 64) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 16) readonly restrict buffer Injection { uint injection[]; };
 #include "lib/radiance_images.glsl"

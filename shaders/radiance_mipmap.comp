@@ -15,7 +15,8 @@
 #include "lib/radiance_images.glsl"
 #include "shared/slab.h"
 
-layout(local_size_x = 64) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 // Six samplers by name, not an array: indexing a sampler array in a loop is not reliable.
 layout(binding = 0) uniform sampler3D inXp;

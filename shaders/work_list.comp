@@ -17,7 +17,7 @@
 #include "lib/octree_neighbours.glsl"
 #include "shared/work_list.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
 layout(std430, binding = 12) restrict buffer TargetList {

@@ -3,6 +3,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <regex>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,6 +13,7 @@
 
 #include "GlTestContext.h"
 #include "gl/ShaderLoader.h"
+#include "shared/dispatch.h"
 
 using namespace svo;
 namespace fs = std::filesystem;
@@ -179,4 +182,32 @@ TEST_CASE("every pass shader in shaders/ compiles", "[gl][shaders]") {
     CHECK(built.count(rel) == 1);
   }
   CHECK(stages >= 40);
+}
+
+// The C++/GLSL contract on group sizes: every compute shader's local size is one of the names
+// in shared/dispatch.h (or 1, for a single thread), the same names the host dispatches with,
+// so that a group size is changed in one place.
+TEST_CASE("compute shaders take their group sizes from shared/dispatch.h", "[cpu][shaders]") {
+  namespace fs = std::filesystem;
+  const std::regex literal(R"(local_size_[xyz]\s*=\s*([0-9]+))");
+  int computeShaders = 0;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(fs::path(SVO_SHADER_DIR))) {
+    if (e.path().extension() != ".comp") continue;
+    ++computeShaders;
+    std::ifstream in(e.path());
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), literal);
+         it != std::sregex_iterator(); ++it) {
+      INFO(e.path().string() << ": " << it->str());
+      CHECK((*it)[1].str() == "1");
+    }
+    if (text.find("local_size_x = SVO_") != std::string::npos) {
+      INFO(e.path().string());
+      CHECK(text.find("#include \"shared/dispatch.h\"") != std::string::npos);
+    }
+  }
+  CHECK(computeShaders >= 30);
+  CHECK(SVO_GROUP_SIZE == 64u);
+  CHECK(shared::svoTiles(17u, SVO_IMAGE_TILE) == 3u);
+  CHECK(shared::svoTiles(16u, SVO_VOLUME_TILE) == 4u);
 }

@@ -7,7 +7,8 @@
 #include "shared/octree.h"
 #include "render/tonemap.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
 layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
 layout(binding = 0) uniform sampler3D brickAlbedo;  // albedo * opacity, opacity

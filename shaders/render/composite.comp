@@ -5,7 +5,8 @@
 // The indirect inputs may have any size; they are sampled bilinearly at the pixel centres.
 #include "render/tonemap.glsl"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
 layout(binding = 0) uniform sampler2D directTexture;
 layout(binding = 1) uniform sampler2D emissionTexture;

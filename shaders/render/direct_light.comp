@@ -8,7 +8,8 @@
 #include "render/brdf.glsl"
 #include "shared/light_params.h"
 
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
 layout(std140, binding = 0) uniform LightBlock { LightParams light; };
 layout(binding = 0) uniform sampler2D gPosition;

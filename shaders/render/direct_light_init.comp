@@ -1,7 +1,8 @@
 // Direct lighting, first step: the ambient (constant sky) term, or zero. A surface reflects
 // (1 - F0) albedo L_sky (a Lambertian surface under a uniform sky of radiance L_sky); the
 // background shows L_sky itself.
-layout(local_size_x = 8, local_size_y = 8) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
 layout(binding = 0) uniform sampler2D gPosition;
 layout(binding = 2) uniform sampler2D gAlbedo;

@@ -1,7 +1,7 @@
 // Test kernel: every thread of a large one-dimensional dispatch marks its own slot.
 #include "shared/dispatch.h"
 
-layout(local_size_x = 64) in;
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(std430, binding = 0) writeonly buffer Marks { uint marks[]; };
 

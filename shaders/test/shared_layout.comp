@@ -3,7 +3,8 @@
 #include "shared/tri_box_overlap.h"
 #include "shared/voxel_fragment.h"
 
-layout(local_size_x = 64) in;
+#include "shared/dispatch.h"
+layout(local_size_x = SVO_GROUP_SIZE) in;
 
 struct TriBoxCase {
   vec4 a;  // xyz vertex, w: mode

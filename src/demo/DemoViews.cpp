@@ -98,7 +98,7 @@ void DemoViews::voxels(const DemoControls& c, const Renderer& renderer,
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
   glBindTextureUnit(0, octree.bricks.textures.albedo.id());
   glBindImageTexture(0, voxelImage_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
-  glDispatchCompute(std::uint32_t(w + 7) / 8, std::uint32_t(h + 7) / 8, 1);
+  glDispatchCompute(shared::svoTiles(std::uint32_t(w), SVO_IMAGE_TILE), shared::svoTiles(std::uint32_t(h), SVO_IMAGE_TILE), 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   gl::checkErrors("view.voxels");
 }

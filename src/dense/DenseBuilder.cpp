@@ -33,7 +33,7 @@ void clearLevel(const gl::Texture& t, int level, bool integer) {
 }
 
 void dispatch3d(int n) {
-  const auto g = GLuint((n + 3) / 4);
+  const GLuint g = shared::svoTiles(GLuint(n), SVO_VOLUME_TILE);
   glDispatchCompute(g, g, g);
 }
 

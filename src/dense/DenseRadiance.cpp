@@ -109,7 +109,7 @@ void DenseRadiance::run(DenseStore& s, Profiler& profiler) const {
     for (GLuint d = 0; d < 6; ++d) {
       glBindImageTexture(d, s.radiance[d].id(), level, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
     }
-    const auto g = GLuint((n + 3) / 4);
+    const GLuint g = shared::svoTiles(GLuint(n), SVO_VOLUME_TILE);
     glDispatchCompute(g, g, g);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   }

@@ -1,6 +1,7 @@
 #include "gi/ConeTracePass.h"
 
 #include <algorithm>
+#include "shared/dispatch.h"
 #include <cmath>
 
 #include "gl/GlError.h"
@@ -97,7 +98,7 @@ IndirectInputs ConeTracePass::trace(const gl::Program& program, const GBuffer& g
     counters_.clearToZero();
   }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counters_.id());
-  glDispatchCompute(GLuint((w + 7) / 8), GLuint((h + 7) / 8), 1);
+  glDispatchCompute(shared::svoTiles(GLuint(w), SVO_IMAGE_TILE), shared::svoTiles(GLuint(h), SVO_IMAGE_TILE), 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                   GL_BUFFER_UPDATE_BARRIER_BIT);
   gl::checkErrors("cones");

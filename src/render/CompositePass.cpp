@@ -1,6 +1,7 @@
 #include "render/CompositePass.h"
 
 #include <cmath>
+#include "shared/dispatch.h"
 
 #include "gl/GlError.h"
 
@@ -45,7 +46,7 @@ void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
   glProgramUniform4f(program_.id(), 0, s.direct, s.indirectDiffuse, s.glossy, s.ao);
   glProgramUniform1f(program_.id(), 1, std::exp2(s.exposureEv));
   glProgramUniform1i(program_.id(), 2, int(s.toneMap));
-  glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
+  glDispatchCompute(shared::svoTiles(GLuint(width), SVO_IMAGE_TILE), shared::svoTiles(GLuint(height), SVO_IMAGE_TILE), 1);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                   GL_TEXTURE_UPDATE_BARRIER_BIT);
   for (GLuint unit = 3; unit <= 5; ++unit) glBindSampler(unit, 0);

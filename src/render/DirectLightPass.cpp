@@ -1,12 +1,13 @@
 #include "render/DirectLightPass.h"
 
 #include "gl/GlError.h"
+#include "shared/dispatch.h"
 
 namespace svo {
 namespace {
 
 void dispatchPixels(int width, int height) {
-  glDispatchCompute(GLuint((width + 7) / 8), GLuint((height + 7) / 8), 1);
+  glDispatchCompute(shared::svoTiles(GLuint(width), SVO_IMAGE_TILE), shared::svoTiles(GLuint(height), SVO_IMAGE_TILE), 1);
 }
 
 }  // namespace
