@@ -5,7 +5,9 @@
                        room is lit only through the opening (light entering, and not leaking
                        through the other walls);
   case-corner-step.json  a floor with a step and a wall meeting it in a concave corner, lit
-                       from above: self-occlusion and glowing edges along the corner.
+                       from above: self-occlusion and glowing edges along the corner;
+  case-furnace.json    energy: a closed box whose walls emit radiance 1 and reflect nothing,
+                       the camera inside; every surface's one-bounce E/pi is exactly 1.
 
 Both at depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-case-scenes.py [DIR]
 """
@@ -52,7 +54,28 @@ step = {
     "voxels": voxels,
 }
 
-for name, scene in (("case-open-box.json", open_box), ("case-corner-step.json", step)):
+# The furnace: the closed box of tests/data/cone-check/emissive-box.json on this grid.
+glow = {"glow": {"albedo": [0.0, 0.0, 0.0], "emission": [1.0, 1.0, 1.0], "roughness": 1.0}}
+def gquad(name, corners):
+    return {"name": name, "material": "glow", "quads": [corners]}
+p, q = 0.0, 1.0
+furnace = {
+    "description": "Stability case (energy): a closed box whose six faces emit radiance 1 and reflect nothing, seen from inside; every direction from every point sees radiance 1, so each surface's one-bounce E/pi is exactly 1. Written by tools/make-case-scenes.py.",
+    "materials": glow,
+    "meshes": [
+        gquad("floor", [[p, p, p], [q, p, p], [q, p, q], [p, p, q]]),
+        gquad("ceiling", [[p, q, p], [p, q, q], [q, q, q], [q, q, p]]),
+        gquad("wall_x0", [[p, p, p], [p, p, q], [p, q, q], [p, q, p]]),
+        gquad("wall_x1", [[q, p, p], [q, q, p], [q, q, q], [q, p, q]]),
+        gquad("wall_z0", [[p, p, p], [p, q, p], [q, q, p], [q, p, p]]),
+        gquad("wall_z1", [[p, p, q], [q, p, q], [q, q, q], [p, q, q]]),
+    ],
+    "lights": [{"type": "point", "position": [0.5, 0.5, 0.5], "color": [1, 1, 1], "intensity": 0.01}],
+    "camera": {"position": [0.5, 0.5, 0.05], "target": [0.5, 0.45, 1.0], "up": [0, 1, 0], "fov_y_degrees": 80},
+    "voxels": voxels,
+}
+
+for name, scene in (("case-open-box.json", open_box), ("case-corner-step.json", step), ("case-furnace.json", furnace)):
     with open(os.path.join(out_dir, name), "w") as f:
         json.dump(scene, f, indent=1)
         f.write("\n")
