@@ -91,6 +91,16 @@ double roomMean(const ConeCheckResult& r, const std::string& prefix, bool tracer
   return points > 0 ? sum / points : 0.0;
 }
 
+// One measurement of `scene` in `store` from its camera, with the stability run's settings.
+ConeCheckResult measure(const Scene& scene, const std::string& store, const StabilityArgs& args) {
+  ConeCheckArgs a;
+  a.stride = args.stride;
+  a.coneRays = args.coneRays;
+  a.hemisphereRays = args.coneRays;
+  a.store = store;
+  return measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), a);
+}
+
 }  // namespace
 
 CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
@@ -118,6 +128,8 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
 int runStability(const StabilityArgs& args) {
   if (!args.json.empty()) checkOutputs({}, {{"--json", args.json}});
   const std::vector<LeakCase> cases = leakCases(args.scenesDir);
+  const std::vector<fs::path> caseFiles = surfaceCases(args.scenesDir);
+  const std::size_t runs = (cases.size() + caseFiles.size()) * args.stores.size();
   nlohmann::json rows = nlohmann::json::array();
   std::printf("light leaking: the right room's one-bounce E/pi as a fraction of the left room's\n");
   std::printf("%-8s %-7s %12s %12s %10s %12s\n", "wall", "store", "left tracer", "right tracer",
@@ -127,15 +139,9 @@ int runStability(const StabilityArgs& args) {
     const Scene scene = loadScene(c.path);
     for (const std::string& store : args.stores) {
       ++index;
-      std::fprintf(stderr, "stability: [%d/%zu] %s, %s store\n", index,
-                   cases.size() * args.stores.size(), c.path.filename().string().c_str(),
-                   store.c_str());
-      ConeCheckArgs a;
-      a.stride = args.stride;
-      a.coneRays = args.coneRays;
-      a.hemisphereRays = args.coneRays;
-      a.store = store;
-      const ConeCheckResult r = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), a);
+      std::fprintf(stderr, "stability: [%d/%zu] %s, %s store\n", index, runs,
+                   c.path.filename().string().c_str(), store.c_str());
+      const ConeCheckResult r = measure(scene, store, args);
       const double left = roomMean(r, "left_", true), right = roomMean(r, "right_", true);
       const double leftRays = roomMean(r, "left_", false), rightRays = roomMean(r, "right_", false);
       const double leak = left > 0.0 ? right / left : 0.0;
@@ -155,21 +161,16 @@ int runStability(const StabilityArgs& args) {
     }
   }
   // The per-surface cases.
-  const std::vector<fs::path> caseFiles = surfaceCases(args.scenesDir);
   nlohmann::json caseRows = nlohmann::json::array();
   for (const fs::path& file : caseFiles) {
     const Scene scene = loadScene(file);
     std::printf("\n%s: one-bounce E/pi per surface, rays and cones\n", file.filename().string().c_str());
     std::printf("%-16s %-7s %10s %10s %8s\n", "surface", "store", "rays", "cones", "ratio");
     for (const std::string& store : args.stores) {
-      std::fprintf(stderr, "stability: %s, %s store\n", file.filename().string().c_str(),
-                   store.c_str());
-      ConeCheckArgs a;
-      a.stride = args.stride;
-      a.coneRays = args.coneRays;
-      a.hemisphereRays = args.coneRays;
-      a.store = store;
-      const ConeCheckResult r = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), a);
+      ++index;
+      std::fprintf(stderr, "stability: [%d/%zu] %s, %s store\n", index, runs,
+                   file.filename().string().c_str(), store.c_str());
+      const ConeCheckResult r = measure(scene, store, args);
       nlohmann::json surfaces = nlohmann::json::object();
       for (const auto& [name, sums] : r.byMesh) {
         const double rays = sums.mean(sums.hemisphere), cones = sums.mean(sums.tracer);
