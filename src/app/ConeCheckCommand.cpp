@@ -224,7 +224,10 @@ ConeCheckResult measureConeCheck(Scene scene, Camera camera, const ConeCheckArgs
                         t < meshOf.size() ? meshOf[t] : -1});
     }
   }
-  if (points.empty()) throw std::runtime_error("cone-check: the camera sees no surface");
+  if (points.empty()) {
+    throw std::runtime_error("cone-check: " + scene.source +
+                             ": the camera sees no surface (every primary ray misses)");
+  }
   std::fprintf(stderr, "cone-check: %zu points, %zu cones, %d + %zu x %d rays each\n",
                points.size(), cones.size(), args.hemisphereRays, cones.size(), args.coneRays);
 
