@@ -37,57 +37,13 @@ find_package(OpenVDB REQUIRED)
 
 # Shaders are read at run time, when a program is built, from $SVO_SHADER_DIR or else this
 # source tree's shaders/ (compiled in below): the binary needs the tree, and a changed shader
-# takes effect on the next run, not while one runs. Only the default scene is embedded.
+# takes effect on the next run, not while one runs. Only the default scene is embedded. The
+# shared scenes (../shared/scenes) are found at run time (src/app/SharedScenes.h), not compiled in.
 set(SVO_SHADER_DIR "${CMAKE_CURRENT_SOURCE_DIR}/shaders")
-set(SVO_SHARED_SCENES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/scenes")
 
-# The embedded default scene (scenes/cornell-box.json) is compiled into the library.
+# The embedded default scene (scenes/cornell-box.json) is compiled into svo_scene.
 svo_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/scenes/cornell-box.json
   ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp svo_default_scene_json)
-
-file(GLOB SVO_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/gl/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/scene/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/voxelize/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/octree/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/render/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/gi/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/dense/*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/src/report/*.cpp)
-
-add_library(svo_core STATIC ${SVO_CORE_SOURCES}
-  ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp)
-target_include_directories(svo_core PUBLIC
-  ${CMAKE_CURRENT_SOURCE_DIR}/src
-  ${CMAKE_CURRENT_SOURCE_DIR}/shaders)
-target_include_directories(svo_core SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_compile_definitions(svo_core PUBLIC
-  SVO_SHADER_DIR="${SVO_SHADER_DIR}"
-  SVO_SHARED_SCENES_DIR="${SVO_SHARED_SCENES_DIR}"
-  GLM_FORCE_XYZW_ONLY)
-target_link_libraries(svo_core
-  PUBLIC glad_gl glm::glm Threads::Threads
-  PRIVATE glfw ${EGL_LIBRARY} nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader
-          TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer ${STB_LIBRARY})
-svo_set_warnings(svo_core)
-# The CPU reference voxelizer and the GPU pass compile the same arithmetic
-# (shaders/shared/*.h) and must round it identically: no fused multiply-add on the C++ side
-# (GCC contracts a * b + c even in -std=c++20 once FMA is enabled, e.g. by -march=native).
-target_compile_options(svo_core PUBLIC $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)
-
-# OpenVDB export and compare: its own library, so that svo_core does not depend on OpenVDB.
-file(GLOB SVO_VDB_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/vdb/*.cpp)
-add_library(svo_vdb STATIC ${SVO_VDB_SOURCES})
-target_link_libraries(svo_vdb PUBLIC svo_core PRIVATE OpenVDB::openvdb)
-svo_set_warnings(svo_vdb)
-
-# Ground truth: the reference path tracer on Embree (svo reference) and the error metrics
-# against it. Its own library, so that only it depends on Embree and nothing of the cone
-# tracer can leak into it.
-file(GLOB SVO_REFERENCE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/reference/*.cpp)
-add_library(svo_reference STATIC ${SVO_REFERENCE_SOURCES})
-target_link_libraries(svo_reference PUBLIC svo_core PRIVATE embree nlohmann_json::nlohmann_json)
-svo_set_warnings(svo_reference)
 
 # Dear ImGui from Debian's libimgui-dev (1.86): the core from libimgui.a, the GLFW and OpenGL 3
 # backends compiled here from the sources the package ships, loading GL through glad.
@@ -105,20 +61,64 @@ target_compile_options(imgui_backends PRIVATE
   $<$<COMPILE_LANGUAGE:CXX>:-include glad/gl.h>)
 target_link_libraries(imgui_backends PUBLIC ${IMGUI_LIBRARY} ${STB_LIBRARY} glad_gl glfw)
 
-# The interactive demo (svo demo): camera, controls, views, panel and window loop.
-file(GLOB SVO_DEMO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/demo/*.cpp)
-add_library(svo_demo STATIC ${SVO_DEMO_SOURCES})
-target_link_libraries(svo_demo PUBLIC svo_core PRIVATE imgui_backends glfw nlohmann_json::nlohmann_json)
-svo_set_warnings(svo_demo)
+# The modules, lowest first (cmake/Modules.cmake; the picture is in docs/architecture.md).
+# A module may include its own headers and those of the modules it depends on, directly or
+# through them; the build refuses anything else.
+include(cmake/Modules.cmake)
+svo_module(gl OWNS "the GL context (EGL or GLFW), object handles, error checks, the shader loader, dispatch sizes and the pass profiler"
+  LINKS glfw ${EGL_LIBRARY})
+target_link_libraries(svo_gl PUBLIC glad_gl Threads::Threads)
+target_compile_definitions(svo_gl PRIVATE SVO_SHADER_DIR="${SVO_SHADER_DIR}")
+svo_module(scene OWNS "the CPU scene: OBJ/MTL, glTF 2.0 and JSON scene loaders, textures, validation and the embedded default scene"
+  LINKS nlohmann_json::nlohmann_json tinyobjloader::tinyobjloader TinyGLTF::TinyGLTF
+        meshoptimizer::meshoptimizer ${STB_LIBRARY}
+  SOURCES ${CMAKE_CURRENT_BINARY_DIR}/generated/default_scene.cpp)
+target_include_directories(svo_scene SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+svo_module(report OWNS "output files written whole or not at all, images, memory tables, charts and soak statistics"
+  LINKS nlohmann_json::nlohmann_json ${STB_LIBRARY})
+target_include_directories(svo_report SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+svo_module(geometry OWNS "the scene's meshes, materials and textures in GL buffers (GpuGeometry)"
+  DEPENDS gl scene)
+svo_module(voxelize OWNS "the voxel grid, GPU voxelization into the fragment list and the CPU reference voxelizer"
+  DEPENDS geometry gl scene)
+svo_module(render OWNS "the G-buffer, shadow maps, direct light, compositing and the renderer's images"
+  DEPENDS geometry gl report scene)
+target_include_directories(svo_render SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+svo_module(dense OWNS "the dense mipmapped 3D-texture store, the baseline (build, dynamic update, read-back)"
+  DEPENDS gl report voxelize)
+svo_module(octree OWNS "the sparse voxel octree: node and brick pools, build, leaf values, borders, mipmap, neighbours, dynamic update, plan and CPU reference"
+  DEPENDS geometry gl report voxelize)
+svo_module(gi OWNS "light injection, the radiance of either store, the cone tracer and the global-illumination frame"
+  DEPENDS dense geometry gl octree render report scene voxelize)
+# OpenVDB export and compare: only this module depends on OpenVDB.
+svo_module(vdb OWNS "OpenVDB export of the octree and the dense store, comparison and the bound check"
+  DEPENDS dense gi octree report scene voxelize
+  LINKS OpenVDB::openvdb)
+# Ground truth: the reference path tracer on Embree (svo reference) and the error metrics
+# against it. Only it depends on Embree, and nothing of the cone tracer can leak into it.
+svo_module(reference OWNS "the reference path tracer on Embree and the error metrics against it"
+  DEPENDS render report scene voxelize
+  LINKS embree nlohmann_json::nlohmann_json)
+svo_module(demo OWNS "the interactive demo: camera, controls, camera paths, views, panel and window loop"
+  DEPENDS geometry gi gl octree render report scene voxelize
+  LINKS imgui_backends glfw nlohmann_json::nlohmann_json)
+# The commands of the svo program (everything in src/app/ but main.cpp), shared with the
+# tools/ executables.
+svo_module(app OWNS "the svo program's commands, their options and their checks"
+  DEPENDS demo dense geometry gi gl octree reference render report scene vdb voxelize
+  LINKS CLI11::CLI11 nlohmann_json::nlohmann_json ${STB_LIBRARY})
+target_include_directories(svo_app SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_compile_definitions(svo_app PRIVATE SVO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
+target_link_libraries(svo_app PUBLIC CLI11::CLI11)
+target_compile_definitions(svo_app PUBLIC SVO_VERSION="${PROJECT_VERSION}")
+svo_write_module_table(${CMAKE_CURRENT_BINARY_DIR}/modules.txt)
 
-file(GLOB SVO_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/*.cpp)
-add_executable(svo ${SVO_APP_SOURCES})
-target_link_libraries(svo PRIVATE svo_core svo_demo svo_vdb svo_reference CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_compile_definitions(svo PRIVATE SVO_VERSION="${PROJECT_VERSION}"
-  SVO_TOOLS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tools")
-target_include_directories(svo SYSTEM PRIVATE ${STB_INCLUDE_DIR})
-target_link_libraries(svo PRIVATE ${STB_LIBRARY})
+add_executable(svo src/app/main.cpp)
+target_link_libraries(svo PRIVATE svo_app)
 svo_set_warnings(svo)
+
+# The OpenVDB tool (tools/vdb): export, compare and bound check as a program of its own.
+add_subdirectory(tools/vdb)
 
 if(SVO_FUZZ)
   add_subdirectory(fuzz)

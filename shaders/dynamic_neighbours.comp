@@ -8,6 +8,7 @@
 // next update: one thread per listed pointer.
 #include "shared/dispatch.h"
 #include "shared/octree.h"
+#include "shared/work_list.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
@@ -22,7 +23,7 @@ layout(std430, binding = 15) restrict buffer Changed {
   uint changed[];  // neighbour-pool word indices of static nodes
 };
 
-uniform uint mode;
+uniform uint mode;  // SVO_DYNAMIC_NEIGHBOURS_* (shared/work_list.h)
 uniform uint level;            // the children's level (>= 2)
 uniform uint threads;          // candidates (mode 0, 1) or changed pointers (mode 2)
 uniform uint firstNode;        // mode 0: first candidate node
@@ -64,12 +65,12 @@ void writeChildren(uint parent, uint childTile) {
 void main() {
   uint i = svoThreadIndex();
   if (i >= threads) return;
-  if (mode == 2u) {
+  if (mode == SVO_DYNAMIC_NEIGHBOURS_RESET) {
     neighbours[changed[i]] = SVO_NO_NEIGHBOUR;
     return;
   }
-  uint parent = mode == 0u ? firstNode + i : touched[i];
-  if (mode == 1u && (parent / 8u < parentTileStart || parent / 8u >= parentTileEnd)) return;
+  uint parent = mode == SVO_DYNAMIC_NEIGHBOURS_NEW_TILES ? firstNode + i : touched[i];
+  if (mode == SVO_DYNAMIC_NEIGHBOURS_TOUCHED && (parent / 8u < parentTileStart || parent / 8u >= parentTileEnd)) return;
   uint word = nodes[parent].child;
   if ((word & SVO_NODE_SUBDIVIDE) == 0u) return;
   uint tile = word & SVO_NODE_CHILD_MASK;

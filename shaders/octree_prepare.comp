@@ -9,11 +9,11 @@
 
 layout(local_size_x = 1) in;
 
-uniform uint mode;
+uniform uint mode;  // SVO_PREPARE_* (shared/octree_build.h)
 
 void main() {
   uint threads;
-  if (mode == 0u) {
+  if (mode == SVO_PREPARE_BEFORE_ALLOCATE) {
     state.levelStart[level + 1u] = min(state.tileCounter, state.tileCapacity);
     threads = min(state.flaggedCount, state.flaggedCapacity);
   } else {

@@ -1,18 +1,18 @@
 // Building the dynamic update's work lists (DynamicValues): the nodes of one level whose
-// values the update recomputes. Each mode appends nodes to the target list (binding 12),
-// once each: a bit per node (binding 14) says whether it is in the list already. One thread
-// per source entry, except where noted.
-//   mode 0 (kept):    the static nodes (below the watermark) of the source list, that is,
-//                     last frame's list: what last frame's dynamic content changed must be
-//                     recomputed now that it is gone;
-//   mode 1 (leaves):  the leaf of each voxel fragment (one thread per fragment);
-//   mode 2 (readers): for each source node (the level below's changed list), every node of
-//                     this level whose mipmap reads it: its parent and the parent's neighbours
-//                     on its side of each axis (the 2x2x2 nodes whose lattice, extended by one
-//                     point into the neighbours' children, reaches the source node);
-//   mode 3 (ring):    each source node and its 26 neighbours that have bricks;
-//   mode 4 (clear):   clears the bits of the target list's own entries (one thread each);
-//   mode 5 (prepare): one thread writes the target list's indirect dispatch arguments.
+// values the update recomputes. Each mode (SVO_WORK_LIST_*, shared/work_list.h) appends
+// nodes to the target list (binding 12), once each: a bit per node (binding 14) says whether
+// it is in the list already. One thread per source entry, except where noted.
+//   KEPT:    the static nodes (below the watermark) of the source list, that is,
+//            last frame's list: what last frame's dynamic content changed must be
+//            recomputed now that it is gone;
+//   LEAVES:  the leaf of each voxel fragment (one thread per fragment);
+//   READERS: for each source node (the level below's changed list), every node of
+//            this level whose mipmap reads it: its parent and the parent's neighbours
+//            on its side of each axis (the 2x2x2 nodes whose lattice, extended by one
+//            point into the neighbours' children, reaches the source node);
+//   RING:    each source node and its 26 neighbours that have bricks;
+//   CLEAR:   clears the bits of the target list's own entries (one thread each);
+//   PREPARE: one thread writes the target list's indirect dispatch arguments.
 #include "shared/dispatch.h"
 #include "lib/octree_neighbours.glsl"
 #include "shared/work_list.h"
@@ -30,10 +30,10 @@ layout(std430, binding = 13) readonly restrict buffer SourceList {
 };
 layout(std430, binding = 14) restrict buffer Marks { uint marks[]; };
 
-uniform uint mode;
+uniform uint mode;            // SVO_WORK_LIST_* (shared/work_list.h)
 uniform uint level;            // the level of the target list's nodes
 uniform uint staticNodeCount;  // nodes below the static watermark
-uniform uint fragmentCount;    // mode 1
+uniform uint fragmentCount;    // SVO_WORK_LIST_LEAVES
 
 void add(uint node) {
   if (node == SVO_NO_NEIGHBOUR || !hasBrick(node)) return;
@@ -49,17 +49,17 @@ void add(uint node) {
 
 void main() {
   uint i = svoThreadIndex();
-  if (mode == 5u) {
+  if (mode == SVO_WORK_LIST_PREPARE) {
     if (i == 0u) target.dispatchArgs = uvec4(svoDispatchGroups(min(target.count, target.capacity)), 0u);
     return;
   }
-  if (mode == 4u) {
+  if (mode == SVO_WORK_LIST_CLEAR) {
     if (i >= min(target.count, target.capacity)) return;
     uint node = targetNodes[i];
     atomicAnd(marks[node >> 5u], ~(1u << (node & 31u)));
     return;
   }
-  if (mode == 1u) {
+  if (mode == SVO_WORK_LIST_LEAVES) {
     if (i >= fragmentCount) return;
     uint node = findNode(depth, ivec3(svoUnpackPosition(fragments[i].position)));
     if (node != SVO_NO_NEIGHBOUR && (nodes[node].child & SVO_NODE_LEAF) != 0u) add(node);
@@ -67,9 +67,9 @@ void main() {
   }
   if (i >= min(source.count, source.capacity)) return;
   uint node = sourceNodes[i];
-  if (mode == 0u) {
+  if (mode == SVO_WORK_LIST_KEPT) {
     if (node < staticNodeCount) add(node);
-  } else if (mode == 2u) {
+  } else if (mode == SVO_WORK_LIST_READERS) {
     if (!hasBrick(node)) return;
     ivec3 child = ivec3(svoUnpackPosition(positions[node]));
     ivec3 parent = child >> 1;
@@ -78,7 +78,7 @@ void main() {
       ivec3 bits = ivec3(n & 1, (n >> 1) & 1, (n >> 2) & 1);
       add(findNode(level, parent + bits * side));
     }
-  } else if (mode == 3u) {
+  } else if (mode == SVO_WORK_LIST_RING) {
     if (!hasBrick(node)) return;
     uint around[27];
     gatherNeighbourhood(node, level, around);

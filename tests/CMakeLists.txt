@@ -3,30 +3,38 @@ include(Catch)
 
 file(GLOB SVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(svo_tests ${SVO_TEST_SOURCES})
-target_link_libraries(svo_tests PRIVATE svo_core svo_demo svo_vdb svo_reference Catch2::Catch2 nlohmann_json::nlohmann_json
-  ${STB_LIBRARY} OpenVDB::openvdb)
+# The tests reach into every module (not into app, whose commands they run through the svo
+# binary): svo_demo, svo_vdb and svo_reference bring every module below them.
+target_link_libraries(svo_tests PRIVATE svo_demo svo_vdb svo_reference Catch2::Catch2
+  nlohmann_json::nlohmann_json ${STB_LIBRARY} OpenVDB::openvdb)
 target_include_directories(svo_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(svo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(svo_tests PRIVATE
   SVO_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   SVO_TEST_CACHE_DIR="${CMAKE_CURRENT_BINARY_DIR}/reference-cache"
   SVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SVO_SHADER_DIR="${SVO_SHADER_DIR}"
+  SVO_SHARED_SCENES_DIR="${PROJECT_SOURCE_DIR}/../shared/scenes"
   SVO_BINARY="$<TARGET_FILE:svo>")
 add_dependencies(svo_tests svo)
 svo_set_warnings(svo_tests)
+
+# Every test finds the shared scenes through SVO_SCENES_DIR, as a user does (the binary carries
+# no path of this tree; src/app/SharedScenes.h).
+set(SVO_SHARED_SCENES_ENV ${PROJECT_SOURCE_DIR}/../shared/scenes)
 
 # One ctest entry per Catch2 test case, labelled by the tag that says what it needs:
 # [cpu] needs no GL, [gl] needs an OpenGL 4.5 context (llvmpipe is enough). The [vdb] cases
 # also get the label vdb (ctest -L vdb runs every OpenVDB test, the CLI ones included): the
 # discovery takes one label only, so a file run after it adds the second.
 catch_discover_tests(svo_tests TEST_SPEC "[cpu]~[vdb]" TEST_PREFIX "cpu: "
-  PROPERTIES LABELS cpu TIMEOUT 600)
+  PROPERTIES LABELS cpu TIMEOUT 600 ENVIRONMENT "SVO_SCENES_DIR=${SVO_SHARED_SCENES_ENV}")
 catch_discover_tests(svo_tests TEST_SPEC "[cpu][vdb]" TEST_PREFIX "cpu: "
-  TEST_LIST svo_cpu_vdb_tests PROPERTIES LABELS cpu TIMEOUT 600)
+  TEST_LIST svo_cpu_vdb_tests PROPERTIES LABELS cpu TIMEOUT 600 ENVIRONMENT "SVO_SCENES_DIR=${SVO_SHARED_SCENES_ENV}")
 catch_discover_tests(svo_tests TEST_SPEC "[gl]~[vdb]" TEST_PREFIX "gl: "
-  PROPERTIES LABELS gl TIMEOUT 900)
+  PROPERTIES LABELS gl TIMEOUT 900 ENVIRONMENT "SVO_SCENES_DIR=${SVO_SHARED_SCENES_ENV}")
 catch_discover_tests(svo_tests TEST_SPEC "[gl][vdb]" TEST_PREFIX "gl: "
-  TEST_LIST svo_gl_vdb_tests PROPERTIES LABELS gl TIMEOUT 900)
+  TEST_LIST svo_gl_vdb_tests PROPERTIES LABELS gl TIMEOUT 900 ENVIRONMENT "SVO_SCENES_DIR=${SVO_SHARED_SCENES_ENV}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/svo_vdb_labels.cmake
   "if(svo_cpu_vdb_tests)\n  set_tests_properties(\${svo_cpu_vdb_tests} PROPERTIES LABELS \"cpu;vdb\")\nendif()\n"
   "if(svo_gl_vdb_tests)\n  set_tests_properties(\${svo_gl_vdb_tests} PROPERTIES LABELS \"gl;vdb\")\nendif()\n")
@@ -497,10 +505,10 @@ svo_cli_test("cone-check refuses its scene as the JSON output" "cpu;cli;accuracy
 svo_cli_test("stability measures light leaking" "gl;cli;stability" ok "wrote .*stability[.]json" --
   $<TARGET_FILE:svo> stability --scenes-dir ${PROJECT_SOURCE_DIR}/scenes/stability --store octree
   --stride 16 --cone-rays 32 --json ${SVO_CLI_OUT}/stability.json)
-add_test(NAME "cli: stability: the rays see no leak, the cones less through thicker walls; the cases per surface"
+add_test(NAME "cli: stability: the rays see no leak, the cones less through thicker walls, and the cases per surface"
   COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['leak']; assert len(r) == 5, len(r); assert all(x['right_rays'] == 0.0 and x['left_rays'] > 0 and x['left_tracer'] > 0 for x in r), r; assert [x['wall_voxels'] for x in r] == [0.25, 0.5, 1, 2, 4]; assert r[-1]['leak'] < r[0]['leak'], r; c=json.load(open(sys.argv[1]))['cases']; assert sorted(x['scene'] for x in c) == ['case-corner-step.json', 'case-furnace.json', 'case-open-box.json'], c; assert all(abs(v['rays'] - 1) < 1e-9 for x in c if x['scene'] == 'case-furnace.json' for v in x['surfaces'].values()), c; assert all(len(x['surfaces']) >= 3 and all(v['points'] > 0 and v['rays'] > 0 and v['cones'] > 0 for v in x['surfaces'].values()) for x in c), c; print(' '.join('%g: %.1f%%' % (x['wall_voxels'], 100 * x['leak']) for x in r))"
   ${SVO_CLI_OUT}/stability.json)
-set_tests_properties("cli: stability: the rays see no leak, the cones less through thicker walls; the cases per surface"
+set_tests_properties("cli: stability: the rays see no leak, the cones less through thicker walls, and the cases per surface"
   PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
 svo_cli_test("stability rejects a missing scenes folder" "cpu;cli;stability" fail
   "--scenes-dir: .*no-such-folder is not a folder" --
@@ -516,3 +524,61 @@ add_test(NAME "cli: gpu-bench.sh runs every benchmark at tiny sizes on an existi
                  --build-dir $<TARGET_FILE_DIR:svo> --out ${SVO_CLI_OUT}/gpu-bench)
 set_tests_properties("cli: gpu-bench.sh runs every benchmark at tiny sizes on an existing build"
                      PROPERTIES LABELS "gl;cli;bench" TIMEOUT 900)
+
+# The svo program finds the shared scenes at run time: it carries no path of this tree's
+# scenes, and it says where it looked when they are missing.
+add_test(NAME "cli: the program carries no path of the shared scenes"
+  COMMAND bash -c "! grep -aqF \"$1\" \"$2\"" _ "${SVO_SHARED_SCENES_ENV}" $<TARGET_FILE:svo>)
+set_tests_properties("cli: the program carries no path of the shared scenes" PROPERTIES
+  LABELS "cpu;cli" TIMEOUT 60)
+svo_cli_test("memory says where it looked for the shared scenes" "gl;cli" ok
+  "stanford-bunny[.]obj not found .set SVO_SCENES_DIR" --
+  env SVO_SCENES_DIR=${SVO_CLI_OUT}/no-scenes $<TARGET_FILE:svo> memory --depths 4
+  --out-dir ${SVO_CLI_OUT}/memory-no-scenes)
+
+# svo-vdb, the OpenVDB tool (tools/vdb): the same commands as svo's export-vdb and compare-vdb.
+svo_cli_test("svo-vdb lists its commands" "cpu;cli;vdb" ok "export-vdb.*compare-vdb" --
+  bash -c "\"$1\" --help | tr '\\n' ' '" _ $<TARGET_FILE:svo-vdb>)
+svo_cli_test("svo-vdb exports the reference octree with its bound check" "cpu;cli;vdb" ok
+  "wrote .*svo-vdb[.]vdb" --
+  $<TARGET_FILE:svo-vdb> export-vdb --source reference -d 4 --check-bounds
+  -o ${SVO_CLI_OUT}/svo-vdb.vdb)
+svo_cli_test("svo-vdb compares a file with itself" "cpu;cli;vdb" ok "IoU" --
+  $<TARGET_FILE:svo-vdb> compare-vdb ${SVO_CLI_OUT}/svo-vdb.vdb ${SVO_CLI_OUT}/svo-vdb.vdb
+  --max-iou-loss 0 --max-error 0)
+set_tests_properties("cli: svo-vdb compares a file with itself" PROPERTIES
+  DEPENDS "cli: svo-vdb exports the reference octree with its bound check")
+svo_cli_test("svo-vdb refuses a missing file by name" "cpu;cli;vdb" fail "nope[.]vdb: no such VDB file" --
+  $<TARGET_FILE:svo-vdb> compare-vdb ${SVO_CLI_OUT}/nope.vdb ${SVO_CLI_OUT}/nope.vdb)
+
+# The build enforces the modules' layering (cmake/Modules.cmake): a file on svo_octree that
+# includes a gi header does not compile, one that includes an octree and a voxelize header does.
+add_library(svo_layering_denied OBJECT EXCLUDE_FROM_ALL layering/octree_includes_gi.cpp)
+target_link_libraries(svo_layering_denied PRIVATE svo_octree)
+add_library(svo_layering_allowed OBJECT EXCLUDE_FROM_ALL layering/octree_includes_voxelize.cpp)
+target_link_libraries(svo_layering_allowed PRIVATE svo_octree)
+add_test(NAME "build: a module may include the modules below it"
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target svo_layering_allowed)
+add_test(NAME "build: a module cannot include a module above it"
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target svo_layering_denied)
+set_tests_properties("build: a module cannot include a module above it" PROPERTIES
+  PASS_REGULAR_EXPRESSION "gi/GlobalIllumination[.]h: No such file or directory")
+set_tests_properties("build: a module may include the modules below it"
+  "build: a module cannot include a module above it" PROPERTIES
+  LABELS "cpu;build" TIMEOUT 300 RESOURCE_LOCK svo_build_dir)
+# docs/architecture.md's module table says what cmake declares (modules.txt, written by
+# svo_write_module_table): every module, its dependencies and what it owns.
+add_test(NAME "build: the architecture doc lists the modules as the build declares them"
+  COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_modules_doc.py ${PROJECT_BINARY_DIR}/modules.txt
+          ${PROJECT_SOURCE_DIR}/docs/architecture.md)
+set_tests_properties("build: the architecture doc lists the modules as the build declares them"
+  PROPERTIES LABELS "cpu;build" TIMEOUT 60)
+
+# Every test above, and the CLI ones, find the shared scenes the same way.
+get_property(svo_all_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS svo_all_tests)
+  get_test_property("${t}" ENVIRONMENT env)
+  if(NOT env)
+    set_tests_properties("${t}" PROPERTIES ENVIRONMENT "SVO_SCENES_DIR=${SVO_SHARED_SCENES_ENV}")
+  endif()
+endforeach()

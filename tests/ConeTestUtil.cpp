@@ -7,7 +7,7 @@
 
 #include "GlTestContext.h"
 #include "dense/DenseBuilder.h"
-#include "dense/DenseRadiance.h"
+#include "gi/DenseRadiance.h"
 #include "dense/DenseReadback.h"
 #include "gi/LightInjection.h"
 #include "octree/NodePool.h"

@@ -4,10 +4,10 @@
 
 #include "GlTestContext.h"
 #include "dense/DenseBuilder.h"
-#include "dense/DenseRadiance.h"
+#include "gi/DenseRadiance.h"
 #include "render/ShadowMaps.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo::test {
 

@@ -2,9 +2,9 @@
 
 #include <memory>
 
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo::test {
 

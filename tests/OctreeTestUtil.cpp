@@ -12,7 +12,7 @@
 #include "octree/Mipmapper.h"
 #include "octree/OctreeNeighbours.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo::test {
 

@@ -1,9 +1,9 @@
 #include "RenderTestUtil.h"
 
 #include "GlTestContext.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo::test {
 

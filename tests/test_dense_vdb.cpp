@@ -9,7 +9,7 @@
 #include "ConeTestUtil.h"
 #include "GlTestContext.h"
 #include "TempDir.h"
-#include "dense/DenseRadiance.h"
+#include "gi/DenseRadiance.h"
 #include "render/Renderer.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"

@@ -8,7 +8,7 @@
 #include "GlTestContext.h"
 #include "gl/GlError.h"
 #include "gl/Handles.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 using namespace svo;
 

@@ -15,7 +15,7 @@
 #include "octree/ReferenceOctree.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 using namespace svo;
 using svo::test::buildOnGpu;

@@ -17,7 +17,7 @@
 #include "octree/OctreePlan.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 #include "voxelize/Grid.h"
 
 namespace svo {

@@ -10,7 +10,7 @@
 #include "gi/GlobalIllumination.h"
 #include "gl/Checks.h"
 #include "gl/GlError.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
 

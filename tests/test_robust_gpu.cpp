@@ -8,7 +8,7 @@
 #include "gl/GlError.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 #include "voxelize/Grid.h"
 #include "voxelize/VoxelizePass.h"
 

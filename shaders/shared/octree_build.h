@@ -7,6 +7,10 @@
 
 #define SVO_OCTREE_MAX_LEVELS 16
 
+// The modes of shaders/octree_prepare.comp (uniform `mode`):
+#define SVO_PREPARE_BEFORE_ALLOCATE 0u  // open the next level's tiles, a thread per flagged node
+#define SVO_PREPARE_AFTER_ALLOCATE 1u   // close them, a thread per node of the new tiles
+
 SVO_NAMESPACE_BEGIN
 
 struct OctreeBuildState {

@@ -9,10 +9,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
+#include "app/SharedScenes.h"
 #include "app/SceneSetup.h"
 #include "gl/Context.h"
 #include "report/OutputFiles.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/TriangleSoup.h"
 #include "voxelize/VoxelizePass.h"
 
@@ -21,13 +22,14 @@ int runBenchVoxelize(const BenchVoxelizeArgs& args) {
   std::vector<std::string> scenes = args.scenes;
   if (scenes.empty()) {
     scenes.push_back("");  // the embedded Cornell box
-    const std::filesystem::path bunny =
-        std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj";
-    if (std::filesystem::exists(bunny)) {
+    const std::filesystem::path bunny = sharedBunny();
+    if (!bunny.empty()) {
       scenes.push_back(bunny.string());
     } else {
-      std::fprintf(stderr, "bench: %s not found, measuring the default scene only\n",
-                   bunny.string().c_str());
+      std::fprintf(stderr,
+                   "bench: %s not found (set SVO_SCENES_DIR to the shared scenes folder), "
+                   "measuring the default scene only\n",
+                   (sharedScenesDir() / "bunny" / "stanford-bunny.obj").string().c_str());
     }
   }
   gl::ContextOptions options;

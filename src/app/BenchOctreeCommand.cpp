@@ -10,9 +10,10 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
+#include "app/SharedScenes.h"
 #include "app/SceneSetup.h"
 #include "dense/DenseDynamic.h"
-#include "dense/DenseRadiance.h"
+#include "gi/DenseRadiance.h"
 #include "gl/Context.h"
 #include "octree/DynamicOctree.h"
 #include "octree/OctreePipeline.h"
@@ -113,9 +114,8 @@ int runBenchOctree(const BenchOctreeArgs& args) {
   if (args.dynamicFrames > 0) {
     std::vector<std::pair<std::string, Scene>> variants;
     variants.emplace_back("cornell-box", loadSceneOrDefault(""));
-    const std::filesystem::path bunnyPath =
-        std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj";
-    if (std::filesystem::exists(bunnyPath)) {
+    const std::filesystem::path bunnyPath = sharedBunny();
+    if (!bunnyPath.empty()) {
       variants.emplace_back("cornell-box + static bunny",
                             withObject(loadSceneOrDefault(""), loadScene(bunnyPath)));
     }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
+#include "app/SharedScenes.h"
 #include "app/DepthPlan.h"
 #include "app/SceneSetup.h"
 #include "gl/Context.h"
@@ -26,9 +27,15 @@ namespace svo::app {
 
 std::vector<std::string> defaultScenes() {
   std::vector<std::string> scenes{""};  // the embedded Cornell box
-  const std::filesystem::path bunny =
-      std::filesystem::path(SVO_SHARED_SCENES_DIR) / "bunny" / "stanford-bunny.obj";
-  if (std::filesystem::exists(bunny)) scenes.push_back(bunny.string());
+  const std::filesystem::path bunny = sharedBunny();
+  if (!bunny.empty()) {
+    scenes.push_back(bunny.string());
+  } else {
+    std::fprintf(stderr,
+                 "memory: %s not found (set SVO_SCENES_DIR to the shared scenes folder), "
+                 "reporting the default scene only\n",
+                 (sharedScenesDir() / "bunny" / "stanford-bunny.obj").string().c_str());
+  }
   return scenes;
 }
 

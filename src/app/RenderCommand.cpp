@@ -24,10 +24,10 @@
 #include "gl/GlError.h"
 #include "report/FrameSoak.h"
 #include "report/OutputFiles.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/SceneDefaults.h"
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo::app {
 namespace fs = std::filesystem;

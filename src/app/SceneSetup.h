@@ -9,10 +9,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 #include "scene/TriangleSoup.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 #include "scene/Scene.h"
 

@@ -2,12 +2,14 @@
 #include <cstdio>
 #include <exception>
 #include <map>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 
 #include "app/Commands.h"
 #include "app/DepthPlan.h"
 #include "app/InputChecks.h"
+#include "app/VdbCli.h"
 #include "voxelize/Grid.h"
 
 int main(int argc, char** argv) {
@@ -100,79 +102,12 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
 
-  app::ExportVdbArgs exportVdb;
-  CLI::App* exportVdbCmd = cli.add_subcommand(
-      "export-vdb",
-      "Write a scene's octree (occupancy, brick centre samples) as OpenVDB: the GPU build or the "
-      "CPU reference");
-  exportVdbCmd
-      ->add_option("scene", exportVdb.scene, "Scene file; default: the embedded Cornell box")
-      ->check(CLI::ExistingFile);
-  exportVdbCmd->add_option("-d,--depth", exportVdb.depth, "Octree depth D (default: the scene's)")
-      ->check(CLI::Range(kMinDepth, kMaxDepth));
-  exportVdbCmd->add_option("--level", exportVdb.level, "Octree level 1..D, or 0 for every level")
-      ->check(CLI::Range(0, kMaxDepth))
-      ->capture_default_str();
-  const std::map<std::string, app::VdbSource> sources{{"gpu", app::VdbSource::Gpu},
-                                                      {"reference", app::VdbSource::Reference}};
-  exportVdbCmd
-      ->add_option("--source", exportVdb.source,
-                   "gpu (the octree the GPU passes build, read back from the node and brick "
-                   "pools) or reference (the CPU reference octree); default gpu")
-      ->transform(CLI::CheckedTransformer(sources, CLI::ignore_case));
-  exportVdbCmd
-      ->add_option("--store", exportVdb.store,
-                   "octree, or dense: the dense store's grids per mip level, in the "
-                   "octree's layout and transforms (docs/dense.md)")
-      ->check(CLI::IsMember({"octree", "dense"}))
-      ->capture_default_str();
-  exportVdbCmd->add_option("--octree-out", exportVdb.octreeOutput,
-                           "With --store dense: also write the GPU octree of the same run here "
-                           "(for compare-vdb)");
-  exportVdbCmd->add_option("-o,--output", exportVdb.output, "The .vdb file")->capture_default_str();
-  exportVdbCmd->add_option("--reference-out", exportVdb.referenceOutput,
-                           "With --source gpu: also write the CPU reference octree to this .vdb");
-  exportVdbCmd->add_flag("!--no-radiance", exportVdb.radiance,
-                         "GPU source: do not inject the scene's light nor write radiance grids");
-  exportVdbCmd->add_flag("--check-bounds", exportVdb.checkBounds,
-                         "Check the leaves against OpenVDB's meshToUnsignedDistanceField: "
-                         "exit 2 on a violation");
-  exportVdbCmd->add_flag("!--no-attributes", exportVdb.attributes,
-                         "Occupancy grids only: no brick values (and no CPU reference bricks)");
-  exportVdbCmd->add_option("--scale", exportVdb.scale,
-                           "Scale the whole scene: S or SX,SY,SZ (about the world origin)");
-  exportVdbCmd->add_option("--rotate", exportVdb.rotate,
-                           "Then rotate it: DEG,AX,AY,AZ (degrees about the axis through the "
-                           "world origin)");
-  exportVdbCmd->add_option("--translate", exportVdb.translate, "Then translate it: X,Y,Z");
-  exportVdbCmd->add_flag("--debug", exportVdb.debug, "Debug GL context (GPU source)");
-  exportVdb.provenance = std::string("svo ") + SVO_VERSION;
-  for (int i = 0; i < argc; ++i) exportVdb.provenance += std::string(" ") + argv[i];
-
-  app::CompareVdbArgs compareVdb;
-  CLI::App* compareVdbCmd = cli.add_subcommand(
-      "compare-vdb", "Compare two .vdb files level by level: counts, IoU, error per channel");
-  compareVdbCmd->add_option("a", compareVdb.a, "First .vdb file")->required();
-  compareVdbCmd->add_option("b", compareVdb.b, "Second .vdb file")->required();
-  compareVdbCmd->add_option("--json", compareVdb.json, "Write the comparison as JSON here");
-  compareVdbCmd
-      ->add_option("--max-iou-loss", compareVdb.maxIouLoss,
-                   "Exit 3 when 1 - IoU of a level exceeds this")
-      ->check(CLI::NonNegativeNumber);
-  compareVdbCmd
-      ->add_option("--max-error", compareVdb.maxError,
-                   "Exit 3 when the largest error of a channel exceeds this")
-      ->check(CLI::NonNegativeNumber);
-  compareVdbCmd
-      ->add_option("--max-stored-error", compareVdb.maxStoredError,
-                   "Exit 3 when the largest error of a channel premultiplied by "
-                   "opacity (as the brick pool stores it) exceeds this")
-      ->check(CLI::NonNegativeNumber);
+  app::VdbCommands vdb;
+  app::addVdbCommands(cli, vdb, "svo", argc, argv);
 
   app::RenderArgs render;
-  const std::map<std::string, ToneMap> toneMaps{{"aces", ToneMap::AcesFitted},
-                                                {"reinhard", ToneMap::Reinhard},
-                                                {"clamp", ToneMap::Clamp}};
+  const std::map<std::string, ToneMap> toneMaps{
+      {"aces", ToneMap::AcesFitted}, {"reinhard", ToneMap::Reinhard}, {"clamp", ToneMap::Clamp}};
   CLI::App* renderCmd = cli.add_subcommand(
       "render",
       "Render one frame headless with global illumination: octree, light injection, radiance "
@@ -208,8 +143,9 @@ int main(int argc, char** argv) {
   renderCmd->add_flag("!--no-shadows", render.shadows, "Switch the shadow maps off");
   renderCmd->add_flag("!--no-default-light", render.defaultLight,
                       "Render a scene without lights as it is (else a point light is added)");
-  renderCmd->add_option("--shadow-res", render.shadowResolution,
-                        "Shadow map texels per side (per cube face)")
+  renderCmd
+      ->add_option("--shadow-res", render.shadowResolution,
+                   "Shadow map texels per side (per cube face)")
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
   renderCmd->add_option("--pcf", render.pcfRadius, "PCF radius r: (2r+1)^2 taps")
@@ -225,7 +161,10 @@ int main(int argc, char** argv) {
                       "Dense store: the seed's plain trilinear lookup (empty cells read their "
                       "neighbours) instead of empty cells reading 0 as in the octree");
   app::addDepthOptions(*renderCmd, render.depth, "Octree depth");
-  renderCmd->add_option("--cones", render.coneSet, "Diffuse cone set: 7 (normal plus six), 6 (icosahedron) or 19 (for apertures near 37)")
+  renderCmd
+      ->add_option(
+          "--cones", render.coneSet,
+          "Diffuse cone set: 7 (normal plus six), 6 (icosahedron) or 19 (for apertures near 37)")
       ->check(CLI::IsMember({"6", "7", "19"}))
       ->capture_default_str();
   renderCmd->add_option("--aperture", render.apertureDegrees, "Diffuse cones' full angle, degrees")
@@ -240,21 +179,29 @@ int main(int argc, char** argv) {
                       "as in the demo)");
   renderCmd->add_flag("!--no-glossy", render.glossy, "No glossy cone");
   renderCmd->add_flag("!--no-ao", render.ao, "No ambient occlusion in the composite");
-  renderCmd->add_option("--ao-falloff", render.aoFalloff, "AO distance falloff k: weight 1/(1+k d), d in grid units")
+  renderCmd
+      ->add_option("--ao-falloff", render.aoFalloff,
+                   "AO distance falloff k: weight 1/(1+k d), d in grid units")
       ->check(CLI::Range(0.0f, 100.0f))
       ->capture_default_str();
-  renderCmd->add_flag("--soft-shadows", render.softShadows, "Shadow cones instead of the shadow maps");
-  renderCmd->add_option("--shadow-aperture", render.shadowApertureDegrees, "Shadow cones' full angle, degrees")
+  renderCmd->add_flag("--soft-shadows", render.softShadows,
+                      "Shadow cones instead of the shadow maps");
+  renderCmd
+      ->add_option("--shadow-aperture", render.shadowApertureDegrees,
+                   "Shadow cones' full angle, degrees")
       ->check(CLI::Range(0.5f, 60.0f))
       ->capture_default_str();
-  renderCmd->add_option("--indirect-scale", render.indirectScale, "Trace cones at the image size / this")
+  renderCmd
+      ->add_option("--indirect-scale", render.indirectScale, "Trace cones at the image size / this")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
   // The blend factors' ranges are the demo's (its panel's sliders).
   renderCmd->add_option("--w-direct", render.weightDirect, "Blend factor of the direct light")
       ->check(CLI::Range(0.0f, 100.0f))
       ->capture_default_str();
-  renderCmd->add_option("--w-indirect", render.weightIndirect, "Blend factor of the indirect diffuse light")
+  renderCmd
+      ->add_option("--w-indirect", render.weightIndirect,
+                   "Blend factor of the indirect diffuse light")
       ->check(CLI::Range(0.0f, 100.0f))
       ->capture_default_str();
   renderCmd->add_option("--w-glossy", render.weightGlossy, "Blend factor of the glossy light")
@@ -263,10 +210,11 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--w-ao", render.weightAo, "Blend factor of the ambient occlusion")
       ->check(CLI::Range(0.0f, 1.0f))
       ->capture_default_str();
-  renderCmd->add_option("--frames", render.frames,
-                        "Frames to render; timings are the last frame's (the first one also "
-                        "allocates the shadow maps). Above 1: a soak, with GL errors checked "
-                        "after every frame and memory and frame time reported")
+  renderCmd
+      ->add_option("--frames", render.frames,
+                   "Frames to render; timings are the last frame's (the first one also "
+                   "allocates the shadow maps). Above 1: a soak, with GL errors checked "
+                   "after every frame and memory and frame time reported")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
   renderCmd->add_option("-o,--output", render.output, "PNG of the final image (sRGB)")
@@ -281,7 +229,8 @@ int main(int argc, char** argv) {
   app::BenchConesArgs benchCones;
   CLI::App* benchConesCmd = cli.add_subcommand(
       "bench-cones", "Per-pass times and cone samples per second; empty-space skipping on and off");
-  benchConesCmd->add_option("scene", benchCones.scene, "Scene file; default: the embedded Cornell box")
+  benchConesCmd
+      ->add_option("scene", benchCones.scene, "Scene file; default: the embedded Cornell box")
       ->check(CLI::ExistingFile);
   benchConesCmd->add_flag("!--no-default-light", benchCones.defaultLight,
                           "Measure a scene without lights as it is (else a point light is added)");
@@ -300,11 +249,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(16, 4096))
       ->delimiter(',')
       ->capture_default_str();
-  benchConesCmd->add_option("--repeat", benchCones.repeat, "Timed cone passes per case (median kept)")
+  benchConesCmd
+      ->add_option("--repeat", benchCones.repeat, "Timed cone passes per case (median kept)")
       ->check(CLI::Range(1, 50))
       ->capture_default_str();
-  benchConesCmd->add_option("--glossy-roughness", benchCones.glossyRoughness,
-                            "Roughness of the glossy cone in the skipping comparison")
+  benchConesCmd
+      ->add_option("--glossy-roughness", benchCones.glossyRoughness,
+                   "Roughness of the glossy cone in the skipping comparison")
       ->check(CLI::Range(0.0f, 1.0f))
       ->capture_default_str();
   benchConesCmd->add_option("--json", benchCones.json, "Write the results as JSON here");
@@ -350,7 +301,8 @@ int main(int argc, char** argv) {
   demoCmd->add_option("--shadow-aperture", demo.shadowApertureDegrees, "Shadow cones' full angle")
       ->check(CLI::Range(0.5f, 60.0f))
       ->capture_default_str();
-  demoCmd->add_option("--indirect-scale", demo.indirectScale, "Trace cones at the frame size / this")
+  demoCmd
+      ->add_option("--indirect-scale", demo.indirectScale, "Trace cones at the frame size / this")
       ->check(CLI::Range(1, 8))
       ->capture_default_str();
   demoCmd->add_option("--w-direct", demo.weightDirect, "Blend factor of the direct light")
@@ -390,13 +342,15 @@ int main(int argc, char** argv) {
                       "PNG of the window after the last frame (also written by F12)");
   demoCmd->add_flag("--animate,!--no-animate", demo.animate,
                     "Move the dynamic object (default on)");
-  demoCmd->add_option("--time-step", demo.timeStep,
-                      "Seconds of animation and camera path per frame (0: real time)")
+  demoCmd
+      ->add_option("--time-step", demo.timeStep,
+                   "Seconds of animation and camera path per frame (0: real time)")
       ->check(CLI::Range(0.0f, 10.0f))
       ->capture_default_str();
-  demoCmd->add_option("--view", demo.view,
-                      "Start view: final, direct, indirect, glossy, ao, normal, albedo, voxels, "
-                      "boxes or slice")
+  demoCmd
+      ->add_option("--view", demo.view,
+                   "Start view: final, direct, indirect, glossy, ao, normal, albedo, voxels, "
+                   "boxes or slice")
       ->capture_default_str();
   demoCmd->add_option("--level", demo.level, "Octree level of the voxel and box views (0: D-1)")
       ->check(CLI::Range(0, kMaxDepth));
@@ -408,7 +362,8 @@ int main(int argc, char** argv) {
   demoCmd->add_option("--bench-frames", demo.benchFrames, "Timed frames per benchmark case")
       ->check(CLI::Range(1, 1000))
       ->capture_default_str();
-  demoCmd->add_option("--bench-json", demo.benchJson, "--bench: also write the results as JSON here");
+  demoCmd->add_option("--bench-json", demo.benchJson,
+                      "--bench: also write the results as JSON here");
   demoCmd->add_flag("--debug", demo.debug, "Debug GL context; KHR_debug messages to stderr");
 
   app::ReferenceArgs reference;
@@ -435,23 +390,14 @@ int main(int argc, char** argv) {
       app::checkOutputs({{"the scene", vox.scene}}, {{"-o", vox.image}, {"--json", vox.json}});
     }
     if (*renderCmd) {
-      app::checkOutputs({{"the scene", render.scene}}, {{"-o", render.output},
-                         {"--pfm", render.pfm}, {"--json", render.json}});
-    }
-    if (*exportVdbCmd) {
-      app::checkOutputs({{"the scene", exportVdb.scene}},
-                        {{"-o", exportVdb.output}, {"--reference-out", exportVdb.referenceOutput}});
-    }
-    if (*compareVdbCmd) {
-      app::checkOutputs({{"input a", compareVdb.a}, {"input b", compareVdb.b}},
-                        {{"--json", compareVdb.json}});
+      app::checkOutputs({{"the scene", render.scene}},
+                        {{"-o", render.output}, {"--pfm", render.pfm}, {"--json", render.json}});
     }
     if (*voxelize) return app::runVoxelize(vox);
     if (*benchCmd) return app::runBenchVoxelize(bench);
     if (*memoryCmd) return app::runMemory(memory);
     if (*benchOctreeCmd) return app::runBenchOctree(benchOctree);
-    if (*exportVdbCmd) return app::runExportVdb(exportVdb);
-    if (*compareVdbCmd) return app::runCompareVdb(compareVdb);
+    if (const std::optional<int> rc = app::runVdbCommands(vdb)) return *rc;
     if (*renderCmd) return app::runRender(render);
     if (*benchConesCmd) return app::runBenchCones(benchCones);
     if (*demoCmd) {

@@ -15,8 +15,8 @@
 #include "gl/ShaderLoader.h"
 #include "render/Renderer.h"
 #include "report/MemoryReport.h"
-#include "report/Profiler.h"
-#include "voxelize/GpuGeometry.h"
+#include "gl/Profiler.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo::demo {
 

@@ -14,7 +14,7 @@
 
 #include "gi/ConeTracePass.h"
 #include "render/RenderSettings.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/Scene.h"
 
 namespace svo::demo {

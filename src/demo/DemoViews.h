@@ -13,7 +13,7 @@
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
 #include "render/Renderer.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo::demo {
 

@@ -10,7 +10,7 @@
 
 #include "dense/DenseStore.h"
 #include "gl/ShaderLoader.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo {

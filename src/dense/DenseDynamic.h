@@ -12,7 +12,7 @@
 
 #include "dense/DenseBuilder.h"
 #include "dense/DenseStore.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo {

@@ -65,12 +65,6 @@ std::vector<PoolFigure> denseFormulaFigures(int depth, std::uint64_t slotCapacit
 // them (size and component bits, glGetTextureLevelParameteriv), each buffer's size.
 std::vector<PoolFigure> denseMeasuredFigures(const DenseStore& store);
 
-// Bytes of one texture, all its levels, as the driver reports them.
-std::uint64_t measuredTextureBytes(const gl::Texture& texture);
-
-// Total allocated bytes of a figure list.
-std::uint64_t totalAllocated(const std::vector<PoolFigure>& figures);
-
 // The formula's total for a store of `depth` that fits `slots` voxels: what build() checks
 // against its limit before allocating.
 std::uint64_t denseStoreBytes(int depth, std::uint64_t slots, bool accumulators);

@@ -15,7 +15,7 @@
 #include "octree/Octree.h"
 #include "render/GBufferPass.h"
 #include "render/RenderSettings.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/Scene.h"
 
 namespace svo {

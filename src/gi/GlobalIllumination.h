@@ -14,7 +14,7 @@
 
 #include "dense/DenseBuilder.h"
 #include "dense/DenseDynamic.h"
-#include "dense/DenseRadiance.h"
+#include "gi/DenseRadiance.h"
 #include "dense/DenseStore.h"
 #include "gi/ConeTracePass.h"
 #include "gi/StoreKind.h"
@@ -25,9 +25,9 @@
 #include "octree/OctreeBuilder.h"
 #include "octree/OctreePipeline.h"
 #include "render/Renderer.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/Scene.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo {

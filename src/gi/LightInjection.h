@@ -14,7 +14,7 @@
 #include "gl/ShaderLoader.h"
 #include "octree/Octree.h"
 #include "render/ShadowMaps.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo {
 

@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "dense/DenseStore.h"
+#include "gl/TextureMemory.h"
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
 #include "shared/radiance.h"

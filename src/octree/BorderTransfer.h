@@ -9,7 +9,7 @@
 
 #include "gl/ShaderLoader.h"
 #include "octree/Octree.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo {
 

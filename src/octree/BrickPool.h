@@ -9,7 +9,7 @@
 
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo {
 

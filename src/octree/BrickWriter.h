@@ -10,7 +10,7 @@
 
 #include "gl/ShaderLoader.h"
 #include "octree/Octree.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo {

@@ -16,7 +16,7 @@
 #include "octree/DynamicValues.h"
 #include "octree/Octree.h"
 #include "octree/OctreeBuilder.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo {
 

@@ -12,13 +12,14 @@
 namespace svo {
 namespace {
 
+// work_list.comp's modes, named in shared/work_list.h for both sides.
 enum ListMode : std::uint32_t {
-  kKept = 0,
-  kLeaves = 1,
-  kReaders = 2,
-  kRing = 3,
-  kClear = 4,
-  kPrepare = 5,
+  kKept = SVO_WORK_LIST_KEPT,
+  kLeaves = SVO_WORK_LIST_LEAVES,
+  kReaders = SVO_WORK_LIST_READERS,
+  kRing = SVO_WORK_LIST_RING,
+  kClear = SVO_WORK_LIST_CLEAR,
+  kPrepare = SVO_WORK_LIST_PREPARE,
 };
 
 constexpr GLbitfield kListBarrier = GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT;
@@ -73,7 +74,7 @@ void DynamicValues::beginUpdate(Octree& octree, Profiler& profiler) {
   }
   if (header[0] > 0) {
     neighbours_.use();
-    glUniform1ui(neighbours_.uniform("mode"), 2u);
+    glUniform1ui(neighbours_.uniform("mode"), SVO_DYNAMIC_NEIGHBOURS_RESET);
     glUniform1ui(neighbours_.uniform("threads"), header[0]);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 15, changed_.id());
@@ -142,14 +143,14 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
       glUniform1ui(neighbours_.uniform("level"), GLuint(l));
       const Octree::TileRange& range = newTiles[std::size_t(l - 1)];
       if (range.count > 0) {
-        glUniform1ui(neighbours_.uniform("mode"), 0u);
+        glUniform1ui(neighbours_.uniform("mode"), SVO_DYNAMIC_NEIGHBOURS_NEW_TILES);
         glUniform1ui(neighbours_.uniform("firstNode"), range.start * 8);
         glUniform1ui(neighbours_.uniform("threads"), range.count * 8);
         gl::dispatchThreads(std::uint64_t(range.count) * 8);
       }
       if (touchedCount > 0) {
         const Octree::TileRange& parents = octree.levelRanges[std::size_t(l - 1)].front();
-        glUniform1ui(neighbours_.uniform("mode"), 1u);
+        glUniform1ui(neighbours_.uniform("mode"), SVO_DYNAMIC_NEIGHBOURS_TOUCHED);
         glUniform1ui(neighbours_.uniform("threads"), touchedCount);
         glUniform1ui(neighbours_.uniform("parentTileStart"), parents.start);
         glUniform1ui(neighbours_.uniform("parentTileEnd"), parents.start + parents.count);

@@ -29,7 +29,7 @@
 #include "octree/BrickWriter.h"
 #include "octree/Mipmapper.h"
 #include "octree/Octree.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo {

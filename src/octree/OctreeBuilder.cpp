@@ -86,14 +86,14 @@ void OctreeBuilder::runLevels(const FragmentList& list, int D, std::uint32_t sta
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     if (l == D) break;
     uniforms(prepare_, l);
-    glUniform1ui(prepare_.uniform("mode"), 0u);
+    glUniform1ui(prepare_.uniform("mode"), SVO_PREPARE_BEFORE_ALLOCATE);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
     uniforms(allocate_, l);
     glDispatchComputeIndirect(0);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     uniforms(prepare_, l);
-    glUniform1ui(prepare_.uniform("mode"), 1u);
+    glUniform1ui(prepare_.uniform("mode"), SVO_PREPARE_AFTER_ALLOCATE);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_COMMAND_BARRIER_BIT);
     uniforms(init_, l + 1);

@@ -12,7 +12,7 @@
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
 #include "octree/Octree.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo {

@@ -1,6 +1,6 @@
 #include "octree/OctreePipeline.h"
 
-#include "dense/DenseStore.h"
+#include "gl/TextureMemory.h"
 
 namespace svo {
 

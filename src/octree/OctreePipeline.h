@@ -12,8 +12,8 @@
 #include "octree/OctreeBuilder.h"
 #include "octree/OctreeNeighbours.h"
 #include "report/MemoryReport.h"
-#include "report/Profiler.h"
-#include "voxelize/GpuGeometry.h"
+#include "gl/Profiler.h"
+#include "geometry/GpuGeometry.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo {

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "dense/DenseStore.h"
 #include "octree/BrickPool.h"
 #include "shared/brick.h"
 #include "shared/octree.h"

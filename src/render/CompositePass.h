@@ -7,7 +7,7 @@
 #include "gl/ShaderLoader.h"
 #include "render/GBufferPass.h"
 #include "render/RenderSettings.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo {
 

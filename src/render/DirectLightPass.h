@@ -9,7 +9,7 @@
 #include "render/GBufferPass.h"
 #include "render/RenderSettings.h"
 #include "render/ShadowMaps.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo {
 

@@ -8,9 +8,9 @@
 
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/Scene.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo {
 

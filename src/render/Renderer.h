@@ -18,9 +18,9 @@
 #include "render/GBufferPass.h"
 #include "render/RenderSettings.h"
 #include "render/ShadowMaps.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/Scene.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo {
 

@@ -17,10 +17,10 @@
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
 #include "render/RenderSettings.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 #include "scene/Scene.h"
 #include "shared/light_params.h"
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 namespace svo {
 

@@ -9,6 +9,12 @@
 #include "report/Chart.h"
 
 namespace svo {
+
+std::uint64_t totalAllocated(const std::vector<PoolFigure>& figures) {
+  std::uint64_t sum = 0;
+  for (const PoolFigure& p : figures) sum += p.allocatedBytes;
+  return sum;
+}
 namespace {
 
 constexpr double kMiB = 1024.0 * 1024.0;

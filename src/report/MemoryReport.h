@@ -16,6 +16,9 @@ struct PoolFigure {
   std::uint64_t usedBytes = 0;       // the part holding live fragments / nodes / bricks
 };
 
+// Total allocated bytes of a figure list.
+std::uint64_t totalAllocated(const std::vector<PoolFigure>& figures);
+
 struct MemoryRow {
   std::string scene;
   int depth = 0;  // resolution R = 2^depth leaf voxels per axis (docs/resolution.md)

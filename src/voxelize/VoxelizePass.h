@@ -9,8 +9,8 @@
 
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
-#include "report/Profiler.h"
-#include "voxelize/GpuGeometry.h"
+#include "gl/Profiler.h"
+#include "geometry/GpuGeometry.h"
 #include "voxelize/Grid.h"
 #include "voxelize/ReferenceVoxelizer.h"
 #include "shared/voxel_fragment.h"

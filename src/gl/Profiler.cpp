@@ -1,4 +1,4 @@
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 #include <cstdio>
 

@@ -1,4 +1,4 @@
-#include "voxelize/GpuGeometry.h"
+#include "geometry/GpuGeometry.h"
 
 #include <algorithm>
 #include <cmath>

@@ -15,7 +15,7 @@
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
 #include "render/ShadowMaps.h"
-#include "report/Profiler.h"
+#include "gl/Profiler.h"
 
 namespace svo {
 

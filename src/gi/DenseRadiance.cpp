@@ -1,4 +1,4 @@
-#include "dense/DenseRadiance.h"
+#include "gi/DenseRadiance.h"
 
 #include <string>
 
