@@ -3,9 +3,8 @@ include(Catch)
 
 file(GLOB SVO_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(svo_tests ${SVO_TEST_SOURCES})
-# The tests reach into every module (not into app, whose commands they run through the svo
-# binary): svo_demo, svo_vdb and svo_reference bring every module below them.
-target_link_libraries(svo_tests PRIVATE svo_demo svo_vdb svo_reference Catch2::Catch2
+# The tests reach into every module: svo_app brings every module below it.
+target_link_libraries(svo_tests PRIVATE svo_app svo_demo svo_vdb svo_reference Catch2::Catch2
   nlohmann_json::nlohmann_json ${STB_LIBRARY} OpenVDB::openvdb)
 target_include_directories(svo_tests SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_include_directories(svo_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -504,11 +503,17 @@ svo_cli_test("cone-check refuses its scene as the JSON output" "cpu;cli;accuracy
 # leak less than one of a quarter. In the furnace case every surface's rays see exactly 1.
 svo_cli_test("stability measures light leaking" "gl;cli;stability" ok "wrote .*stability[.]json" --
   $<TARGET_FILE:svo> stability --scenes-dir ${PROJECT_SOURCE_DIR}/scenes/stability --store octree
-  --stride 16 --cone-rays 32 --json ${SVO_CLI_OUT}/stability.json)
+  --stride 16 --cone-rays 32 --motion-steps 4 --json ${SVO_CLI_OUT}/stability.json)
 add_test(NAME "cli: stability: the rays see no leak, the cones less through thicker walls, and the cases per surface"
   COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['leak']; assert len(r) == 5, len(r); assert all(x['right_rays'] == 0.0 and x['left_rays'] > 0 and x['left_tracer'] > 0 for x in r), r; assert [x['wall_voxels'] for x in r] == [0.25, 0.5, 1, 2, 4]; assert r[-1]['leak'] < r[0]['leak'], r; c=json.load(open(sys.argv[1]))['cases']; assert sorted(x['scene'] for x in c) == ['case-corner-step.json', 'case-furnace.json', 'case-open-box.json'], c; assert all(abs(v['rays'] - 1) < 1e-9 for x in c if x['scene'] == 'case-furnace.json' for v in x['surfaces'].values()), c; assert all(len(x['surfaces']) >= 3 and all(v['points'] > 0 and v['rays'] > 0 and v['cones'] > 0 for v in x['surfaces'].values()) for x in c), c; print(' '.join('%g: %.1f%%' % (x['wall_voxels'], 100 * x['leak']) for x in r))"
   ${SVO_CLI_OUT}/stability.json)
 set_tests_properties("cli: stability: the rays see no leak, the cones less through thicker walls, and the cases per surface"
+  PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
+# The motion case: four positions of the cube, each measured, the panel's points fixed.
+add_test(NAME "cli: stability: the motion case measures every surface at every step"
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability_motion_check.py
+          ${SVO_CLI_OUT}/stability.json 4)
+set_tests_properties("cli: stability: the motion case measures every surface at every step"
   PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
 svo_cli_test("stability rejects a missing scenes folder" "cpu;cli;stability" fail
   "--scenes-dir: .*no-such-folder is not a folder" --

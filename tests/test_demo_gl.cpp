@@ -26,7 +26,7 @@ DemoControls smallControls() {
   DemoControls c;
   c.depth = 5;
   c.voxelLevel = 4;
-  c.shadowResolution = 64;
+  c.frame.shadowResolution = 64;
   return c;
 }
 
@@ -147,15 +147,15 @@ TEST_CASE("demo session: panel settings reach the renderer, a new size remakes t
   DemoSession session(test::shaderLibrary(), prepareDemoScene(loadDefaultScene()), c, {32, 32},
                       profiler);
   const Camera camera = sceneCamera(session.scene().scene);
-  c.exposureEv = 2.0f;
-  c.weightGlossy = 0.5f;
-  c.pcfRadius = 0;
+  c.frame.exposureEv = 2.0f;
+  c.frame.weightGlossy = 0.5f;
+  c.frame.pcfRadius = 0;
   session.render(c, camera, 0.0f, {32, 32}, profiler);
   CHECK(session.renderer().settings().composite.exposureEv == 2.0f);
   CHECK(session.renderer().settings().composite.glossy == 0.5f);
   CHECK(session.renderer().settings().shadows.pcfRadius == 0);
   const ImageRgb8 bright = readTextureRgb8(session.renderer().display().id());
-  c.exposureEv = -2.0f;
+  c.frame.exposureEv = -2.0f;
   session.render(c, camera, 0.0f, {32, 32}, profiler);
   const ImageRgb8 dark = readTextureRgb8(session.renderer().display().id());
   double sumBright = 0.0, sumDark = 0.0;

@@ -44,16 +44,16 @@ TEST_CASE("demo controls: every panel parameter reaches the renderer and cone se
   CHECK(i0.glossy);
 
   SECTION("empty-space skipping") {
-    c.skipEmpty = false;
+    c.frame.skipEmpty = false;
     CHECK_FALSE(indirectSettings(c).cones.skipEmpty);
     CHECK(compare(DemoControls{}, c).settings);
   }
   SECTION("aperture, step, cone set, AO falloff, indirect scale") {
-    c.apertureDegrees = 30.0f;
-    c.stepFactor = 1.25f;
-    c.coneSet = ConeSet::Icosahedron;
-    c.aoFalloff = 5.0f;
-    c.indirectScale = 2;
+    c.frame.apertureDegrees = 30.0f;
+    c.frame.stepFactor = 1.25f;
+    c.frame.coneSet = ConeSet::Icosahedron;
+    c.frame.aoFalloff = 5.0f;
+    c.frame.indirectScale = 2;
     const IndirectSettings i = indirectSettings(c);
     CHECK(i.cones.apertureDegrees == 30.0f);
     CHECK(i.cones.stepFactor == 1.25f);
@@ -64,24 +64,24 @@ TEST_CASE("demo controls: every panel parameter reaches the renderer and cone se
     CHECK_FALSE(compare(DemoControls{}, c).rebuildOctree);
   }
   SECTION("exposure and tone map") {
-    c.exposureEv = 1.5f;
-    c.toneMap = ToneMap::Reinhard;
+    c.frame.exposureEv = 1.5f;
+    c.frame.toneMap = ToneMap::Reinhard;
     const RenderSettings r = renderSettings(c, 1, 1);
     CHECK(r.composite.exposureEv == 1.5f);
     CHECK(r.composite.toneMap == ToneMap::Reinhard);
     CHECK(compare(DemoControls{}, c).settings);
   }
   SECTION("effect switches zero their blend factors; the weights pass through") {
-    c.weightDirect = 0.5f;
-    c.weightIndirect = 2.0f;
-    c.weightGlossy = 0.25f;
-    c.weightAo = 0.75f;
+    c.frame.weightDirect = 0.5f;
+    c.frame.weightIndirect = 2.0f;
+    c.frame.weightGlossy = 0.25f;
+    c.frame.weightAo = 0.75f;
     RenderSettings r = renderSettings(c, 1, 1);
     CHECK(r.composite.direct == 0.5f);
     CHECK(r.composite.indirectDiffuse == 2.0f);
     CHECK(r.composite.glossy == 0.25f);
     CHECK(r.composite.ao == 0.75f);
-    c.direct = c.indirect = c.glossy = c.ao = false;
+    c.frame.direct = c.frame.indirect = c.frame.glossy = c.frame.ao = false;
     r = renderSettings(c, 1, 1);
     CHECK(r.composite.direct == 0.0f);
     CHECK(r.composite.indirectDiffuse == 0.0f);
@@ -92,17 +92,17 @@ TEST_CASE("demo controls: every panel parameter reaches the renderer and cone se
     CHECK_FALSE(i.glossy);
   }
   SECTION("AO alone still traces the diffuse cones") {
-    c.indirect = false;
+    c.frame.indirect = false;
     CHECK(indirectSettings(c).diffuse);
     CHECK(renderSettings(c, 1, 1).composite.indirectDiffuse == 0.0f);
   }
   SECTION("soft shadows, shadow maps, ambient") {
-    c.softShadows = true;
-    c.shadowApertureDegrees = 12.0f;
-    c.shadows = false;
-    c.shadowResolution = 128;
-    c.pcfRadius = 3;
-    c.ambient = false;
+    c.frame.softShadows = true;
+    c.frame.shadowApertureDegrees = 12.0f;
+    c.frame.shadows = false;
+    c.frame.shadowResolution = 128;
+    c.frame.pcfRadius = 3;
+    c.frame.ambient = false;
     const IndirectSettings i = indirectSettings(c);
     CHECK(i.softShadows);
     CHECK(i.shadowApertureDegrees == 12.0f);

@@ -19,19 +19,8 @@
 
 namespace svo::app {
 int runBenchVoxelize(const BenchVoxelizeArgs& args) {
-  std::vector<std::string> scenes = args.scenes;
-  if (scenes.empty()) {
-    scenes.push_back("");  // the embedded Cornell box
-    const std::filesystem::path bunny = sharedBunny();
-    if (!bunny.empty()) {
-      scenes.push_back(bunny.string());
-    } else {
-      std::fprintf(stderr,
-                   "bench: %s not found (set SVO_SCENES_DIR to the shared scenes folder), "
-                   "measuring the default scene only\n",
-                   (sharedScenesDir() / "bunny" / "stanford-bunny.obj").string().c_str());
-    }
-  }
+  const std::vector<std::string> scenes =
+      args.scenes.empty() ? defaultScenes("bench-voxelize") : args.scenes;
   gl::ContextOptions options;
   gl::HeadlessContext context(options);
   gl::ShaderLibrary shaders;

@@ -57,7 +57,7 @@ Scene withObject(Scene base, const Scene& object) {
 }  // namespace
 
 int runBenchOctree(const BenchOctreeArgs& args) {
-  std::vector<std::string> scenes = args.scenes.empty() ? defaultScenes() : args.scenes;
+  std::vector<std::string> scenes = args.scenes.empty() ? defaultScenes("bench-octree") : args.scenes;
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;
   OctreePipeline pipeline(shaders);

@@ -7,6 +7,8 @@
 
 #include "app/DepthPlan.h"
 #include "app/StudyGrid.h"
+#include "demo/DemoState.h"
+#include "gi/FrameOptions.h"
 #include "render/RenderSettings.h"
 #include "voxelize/ReferenceVoxelizer.h"
 
@@ -93,30 +95,12 @@ struct RenderArgs {
   float fovDegrees = 0.0f;            // vertical; 0: the scene camera's
   int width = 512;
   int height = 512;
-  float exposureEv = 0.0f;
-  ToneMap toneMap = ToneMap::AcesFitted;
-  bool ambient = true;
-  float ambientRadiance = 0.03f;  // W/(m^2 sr), grey
-  bool shadows = true;
-  int shadowResolution = 512;
-  int pcfRadius = 1;
   bool defaultLight = true;  // a scene without lights gets SceneDefaults' point light
   // Voxel cone tracing (docs/cone-tracing.md).
   std::string store = "octree";   // "octree" or "dense" (docs/dense.md)
   bool densePlain = false;        // dense store: the seed's plain textureLod lookup
   DepthRequest depth;             // -d and --budget-mib (app/DepthPlan.h)
-  std::string coneSet = "7";      // "7" (normal plus six) or "6" (icosahedron)
-  float apertureDegrees = 60.0f;  // diffuse cones' full angle
-  float stepFactor = 0.5f;        // step / cone diameter
-  bool skipEmpty = true;          // empty-space skipping
-  bool indirect = true;           // indirect diffuse light (and AO) by cones
-  bool glossy = true;             // the glossy cone
-  bool ao = true;                 // ambient occlusion in the composite
-  float aoFalloff = 2.0f;         // per grid unit
-  bool softShadows = false;       // shadow cones instead of the shadow maps
-  float shadowApertureDegrees = 6.0f;
-  int indirectScale = 1;          // the cone targets are the image / this per axis
-  float weightDirect = 1.0f, weightIndirect = 1.0f, weightGlossy = 1.0f, weightAo = 1.0f;
+  FrameOptions frame;             // effects, cones, shadows, image: the shared table
   int frames = 1;                         // frames rendered; outputs and timings of the last
   std::string output = "out/render.png";  // empty: no PNG
   std::string pfm;                        // empty: no PFM of the final linear image
@@ -145,26 +129,7 @@ struct DemoArgs {
   // As in RenderArgs.
   std::string store = "octree";  // "octree" or "dense"; the panel switches it
   DepthRequest depth;  // -d and --budget-mib (app/DepthPlan.h); checked at start
-  std::string coneSet = "7";
-  float apertureDegrees = 60.0f;
-  float stepFactor = 0.5f;
-  bool skipEmpty = true;
-  bool direct = true;
-  bool indirect = true;
-  bool glossy = true;
-  bool ao = true;
-  float aoFalloff = 2.0f;
-  bool softShadows = false;
-  float shadowApertureDegrees = 6.0f;
-  int indirectScale = 1;
-  float weightDirect = 1.0f, weightIndirect = 1.0f, weightGlossy = 1.0f, weightAo = 1.0f;
-  float exposureEv = 0.0f;
-  ToneMap toneMap = ToneMap::AcesFitted;
-  bool ambient = true;
-  float ambientRadiance = 0.03f;
-  bool shadows = true;
-  int shadowResolution = 256;
-  int pcfRadius = 1;
+  FrameOptions frame = demo::demoFrameDefaults();
   // The demo's own.
   int renderScale = 1;
   int frames = 0;           // 0: until the window is closed
@@ -232,6 +197,7 @@ struct StabilityArgs {
   std::vector<std::string> stores{"octree", "dense"};
   int stride = 4;
   int coneRays = 256;
+  int motionSteps = 16;  // the motion case: steps of 1/8 voxel (16: two voxels)
   std::string json;
 };
 int runStability(const StabilityArgs& args);
@@ -259,8 +225,6 @@ int runStudy(const StudyArgs& args);
 // Adds `svo study` and its options to `cli` (src/app/StudyCommand.cpp).
 CLI::App* addStudyCommand(CLI::App& cli, StudyArgs& args);
 
-// The embedded default scene ("") and the shared bunny, where it exists.
-std::vector<std::string> defaultScenes();
 
 int runInfo(bool debug);
 

@@ -26,6 +26,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/FrameFlags.h"
 #include "app/ConeCheck.h"
 #include "app/Commands.h"
 #include "app/InputChecks.h"
@@ -157,11 +158,11 @@ CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args) {
   cmd->add_option("--hemisphere-rays", args.hemisphereRays, "Cosine-weighted rays per point")
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
-  cmd->add_option("--cones", args.coneSet, "Diffuse cone set: 7 (normal plus six), 6 or 19")
-      ->check(CLI::IsMember({"6", "7", "19"}))
+  cmd->add_option("--cones", args.coneSet, frameHelp("--cones"))
+      ->check(frameChoices("--cones"))
       ->capture_default_str();
-  cmd->add_option("--aperture", args.apertureDegrees, "Diffuse cones' full angle, degrees")
-      ->check(CLI::Range(5.0f, 120.0f))
+  cmd->add_option("--aperture", args.apertureDegrees, frameHelp("--aperture"))
+      ->check(frameRange("--aperture"))
       ->capture_default_str();
   cmd->add_option("--store", args.store, "Voxel store: octree or dense")
       ->check(CLI::IsMember({"octree", "dense"}))

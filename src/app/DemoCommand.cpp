@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "app/Commands.h"
+#include "app/SharedScenes.h"
 #include "demo/DemoApp.h"
 #include "gl/Checks.h"
 #include "demo/DemoState.h"
@@ -31,31 +32,9 @@ demo::View parseView(const std::string& name) {
 
 int runDemo(const DemoArgs& args) {
   demo::DemoControls c;
-  c.coneSet = parseConeSet(args.coneSet);
+  c.frame = args.frame;
   c.store = parseStoreKind(args.store) == StoreKind::Dense ? demo::VoxelStore::DenseGrid
                                                            : demo::VoxelStore::SparseOctree;
-  c.apertureDegrees = args.apertureDegrees;
-  c.stepFactor = args.stepFactor;
-  c.skipEmpty = args.skipEmpty;
-  c.direct = args.direct;
-  c.indirect = args.indirect;
-  c.glossy = args.glossy;
-  c.ao = args.ao;
-  c.aoFalloff = args.aoFalloff;
-  c.softShadows = args.softShadows;
-  c.shadowApertureDegrees = args.shadowApertureDegrees;
-  c.indirectScale = args.indirectScale;
-  c.weightDirect = args.weightDirect;
-  c.weightIndirect = args.weightIndirect;
-  c.weightGlossy = args.weightGlossy;
-  c.weightAo = args.weightAo;
-  c.exposureEv = args.exposureEv;
-  c.toneMap = args.toneMap;
-  c.ambient = args.ambient;
-  c.ambientRadiance = args.ambientRadiance;
-  c.shadows = args.shadows;
-  c.shadowResolution = args.shadowResolution;
-  c.pcfRadius = args.pcfRadius;
   c.renderScale = args.renderScale;
   c.animate = args.animate;
   c.view = parseView(args.view);
@@ -71,7 +50,7 @@ int runDemo(const DemoArgs& args) {
   };
   if (args.bench) {
     demo::BenchOptions b;
-    b.scenes = args.scene.empty() ? defaultScenes() : std::vector<std::string>{args.scene};
+    b.scenes = args.scene.empty() ? defaultScenes("demo --bench") : std::vector<std::string>{args.scene};
     b.width = args.width;
     b.height = args.height;
     b.frames = args.benchFrames;

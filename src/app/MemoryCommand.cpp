@@ -25,20 +25,6 @@
 
 namespace svo::app {
 
-std::vector<std::string> defaultScenes() {
-  std::vector<std::string> scenes{""};  // the embedded Cornell box
-  const std::filesystem::path bunny = sharedBunny();
-  if (!bunny.empty()) {
-    scenes.push_back(bunny.string());
-  } else {
-    std::fprintf(stderr,
-                 "memory: %s not found (set SVO_SCENES_DIR to the shared scenes folder), "
-                 "reporting the default scene only\n",
-                 (sharedScenesDir() / "bunny" / "stanford-bunny.obj").string().c_str());
-  }
-  return scenes;
-}
-
 namespace {
 
 // Whether both lists hold the same pools (by name) with the same allocated and used bytes.
@@ -79,7 +65,7 @@ std::string poolDifferences(const std::vector<PoolFigure>& planned,
 }  // namespace
 
 int runMemory(const MemoryArgs& args) {
-  std::vector<std::string> scenes = defaultScenes();
+  std::vector<std::string> scenes = defaultScenes("memory");
   scenes.insert(scenes.end(), args.scenes.begin(), args.scenes.end());
   gl::HeadlessContext context;
   gl::ShaderLibrary shaders;

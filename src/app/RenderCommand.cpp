@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
+#include "app/FrameFlags.h"
 #include "app/SceneSetup.h"
 #include "gl/Context.h"
 #include "gi/GlobalIllumination.h"
@@ -144,34 +145,12 @@ int runRender(const RenderArgs& args) {
                  scene.source.c_str());
   }
 
-  RenderSettings settings;
-  settings.width = args.width;
-  settings.height = args.height;
-  settings.ambient = args.ambient;
-  settings.ambientRadiance = glm::vec3(args.ambientRadiance);
-  settings.shadows.enabled = args.shadows;
-  settings.shadows.resolution = args.shadowResolution;
-  settings.shadows.pcfRadius = args.pcfRadius;
-  settings.composite.exposureEv = args.exposureEv;
-  settings.composite.toneMap = args.toneMap;
-  settings.composite.direct = args.weightDirect;
-  settings.composite.indirectDiffuse = args.indirect ? args.weightIndirect : 0.0f;
-  settings.composite.glossy = args.weightGlossy;
-  settings.composite.ao = args.ao ? args.weightAo : 0.0f;
-  IndirectSettings cones;
-  cones.cones.set = parseConeSet(args.coneSet);
-  cones.cones.apertureDegrees = args.apertureDegrees;
-  cones.cones.stepFactor = args.stepFactor;
-  cones.cones.skipEmpty = args.skipEmpty;
-  cones.cones.aoFalloff = args.aoFalloff;
+  const FrameOptions& wanted = args.frame;
+  const RenderSettings settings = renderSettingsOf(wanted, args.width, args.height);
+  IndirectSettings cones = indirectSettingsOf(wanted);
   cones.cones.densePlain = args.densePlain;
   const StoreKind store = parseStoreKind(args.store);
-  cones.diffuse = args.indirect || args.ao;  // the diffuse cones give AO too (as the demo)
-  cones.glossy = args.glossy;
-  cones.softShadows = args.softShadows;
-  cones.shadowApertureDegrees = args.shadowApertureDegrees;
-  cones.scale = args.indirectScale;
-  if (!args.shadows && !scene.lights.empty()) {
+  if (!wanted.shadows && !scene.lights.empty()) {
     std::fprintf(stderr,
                  "warning: --no-shadows: without light views no light is injected into "
                  "the octree; indirect light comes from emission only\n");
@@ -234,8 +213,8 @@ int runRender(const RenderArgs& args) {
       albedo = readTexture(renderer.gbuffer().albedo.id());
     }
   }
-  const float ev = args.exposureEv;
-  const ToneMap op = args.toneMap;
+  const float ev = wanted.exposureEv;
+  const ToneMap op = wanted.toneMap;
   std::vector<PendingPng> pngs;
   if (!args.output.empty()) pngs.push_back({args.output, display});
   if (!args.partsDir.empty()) {
@@ -281,8 +260,8 @@ int runRender(const RenderArgs& args) {
   mean /= double(std::max<std::size_t>(1, linear.rgba.size() / 4));
 
   std::printf("image            %dx%d, exposure %+.2f EV, tone map %s, ambient %s, shadows %s\n",
-              args.width, args.height, double(ev), toneMapName(op), args.ambient ? "on" : "off",
-              args.shadows ? "on" : "off");
+              args.width, args.height, double(ev), toneMapName(op), wanted.ambient ? "on" : "off",
+              wanted.shadows ? "on" : "off");
   std::printf("lights           %zu\n", renderer.lightViews().size());
   for (const LightView& v : renderer.lightViews()) {
     std::printf("  %-11s      %d^2 x %d face%s, %.2f MiB\n", lightTypeName(v.light.type),
@@ -302,9 +281,12 @@ int runRender(const RenderArgs& args) {
   std::printf(
       "cones            %s set, %.0f deg, step %.2f, skipping %s, indirect %s, glossy %s, "
       "AO %s, shadows %s; %llu samples, %llu empty nodes skipped, %.3g samples/s\n",
-      args.coneSet == "7" ? "normal + 6" : args.coneSet == "19" ? "19" : "icosahedron 6", double(args.apertureDegrees),
-      double(args.stepFactor), args.skipEmpty ? "on" : "off", args.indirect ? "on" : "off",
-      args.glossy ? "on" : "off", args.ao ? "on" : "off", args.softShadows ? "cones" : "maps",
+      wanted.coneSet == ConeSet::NormalPlusSix ? "normal + 6"
+      : wanted.coneSet == ConeSet::Nineteen    ? "19"
+                                              : "icosahedron 6",
+      double(wanted.apertureDegrees), double(wanted.stepFactor), wanted.skipEmpty ? "on" : "off",
+      wanted.indirect ? "on" : "off", wanted.glossy ? "on" : "off", wanted.ao ? "on" : "off",
+      wanted.softShadows ? "cones" : "maps",
       static_cast<unsigned long long>(coneStats.coneSamples),
       static_cast<unsigned long long>(coneStats.skips), samplesPerSecond);
   std::printf("mean radiance    %.4g %.4g %.4g W/(m^2 sr)\n", mean.x, mean.y, mean.z);
@@ -322,13 +304,6 @@ int runRender(const RenderArgs& args) {
                           {"renderer", context.info().renderer},
                           {"width", args.width},
                           {"height", args.height},
-                          {"exposure_ev", ev},
-                          {"tone_map", toneMapName(op)},
-                          {"ambient", args.ambient},
-                          {"ambient_radiance", args.ambientRadiance},
-                          {"shadows", args.shadows},
-                          {"shadow_resolution", args.shadowResolution},
-                          {"pcf_radius", args.pcfRadius},
                           {"frames", args.frames},
                           {"camera",
                            {{"position", {camera.position.x, camera.position.y, camera.position.z}},
@@ -346,16 +321,7 @@ int runRender(const RenderArgs& args) {
                             {"tiles", voxels.octree.tilesUsed},
                             {"bricks", voxels.octree.bricks.used}}},
                           {"cones",
-                           {{"set", args.coneSet},
-                            {"aperture_degrees", args.apertureDegrees},
-                            {"step", args.stepFactor},
-                            {"skip_empty", args.skipEmpty},
-                            {"indirect", args.indirect},
-                            {"glossy", args.glossy},
-                            {"ao", args.ao},
-                            {"soft_shadows", args.softShadows},
-                            {"indirect_scale", args.indirectScale},
-                            {"samples", coneStats.coneSamples},
+                           {{"samples", coneStats.coneSamples},
                             {"skips", coneStats.skips},
                             {"samples_per_second", samplesPerSecond}}},
                           {"mean_linear_rgb", {mean.x, mean.y, mean.z}},
@@ -369,6 +335,12 @@ int runRender(const RenderArgs& args) {
                             {"cone_targets", conePass.bytes()},
                             {"total", gpuBytes}}},
                           {"clock", context.info().timerQueries ? "GPU timer" : "CPU+glFinish"}};
+  // The frame options, from the shared table: "cones" (beside the cone statistics),
+  // "effects" and "image".
+  const nlohmann::json frameJson = frameOptionsJson(wanted);
+  for (const auto& [group, values] : frameJson.items()) {
+    for (const auto& [key, value] : values.items()) stats[group][key] = value;
+  }
   for (const LightView& v : renderer.lightViews()) {
     stats["lights"].push_back({{"type", lightTypeName(v.light.type)},
                                {"resolution", v.resolution},

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <vector>
 
 namespace svo::app {
 
@@ -13,5 +15,10 @@ std::filesystem::path sharedScenesDir();
 
 // The Stanford bunny under sharedScenesDir(), or an empty path when the file is not there.
 std::filesystem::path sharedBunny();
+
+// The scenes the benchmarks and the memory report take by default (memory, bench-voxelize,
+// bench-octree, demo --bench): the embedded Cornell box ("") and the bunny where it is; when
+// it is not, `command` says so on stderr, naming where it looked.
+std::vector<std::string> defaultScenes(const char* command);
 
 }  // namespace svo::app

@@ -5,15 +5,21 @@
 //     one-bounce light is 0 by construction; the cones' light there, as a fraction of what
 //     they gather in the left room, is the leak;
 //   - per-surface cases: scenes/stability/case-*.json (an open box lit from outside, a step
-//     with concave corners): each surface's one-bounce E/pi from the cones against the rays'.
+//     with concave corners): each surface's one-bounce E/pi from the cones against the rays';
+//   - motion: scenes/stability/motion-*.json, whose meshes named mover* move along +x by 1/8
+//     voxel per step; each other surface's one-bounce E/pi at every step, rays and cones, and
+//     how much each changes from step to step (flicker).
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include "app/Commands.h"
@@ -79,6 +85,56 @@ std::vector<fs::path> surfaceCases(const fs::path& dir) {
   return out;
 }
 
+// motion-*.json, sorted by name.
+std::vector<fs::path> motionCases(const fs::path& dir) {
+  std::vector<fs::path> out;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind("motion-", 0) == 0 && e.path().extension() == ".json") out.push_back(e.path());
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool isMover(const std::string& mesh) { return mesh.rfind("mover", 0) == 0; }
+
+// The motion case's step: 1/8 of a leaf voxel of the scene's own grid (its voxel bounds, made
+// cubic, over 2^depth). Throws naming the file when the scene has no bounds or no mover.
+float motionStep(const Scene& scene, const fs::path& file) {
+  if (!scene.voxels.bounds) {
+    throw std::invalid_argument(file.string() + ": a motion case needs voxels.bounds (its step is "
+                                "1/8 of a voxel of that grid)");
+  }
+  if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
+                   [](const Mesh& m) { return isMover(m.name); })) {
+    throw std::invalid_argument(file.string() + ": a motion case needs meshes named mover*");
+  }
+  const glm::vec3 size = scene.voxels.bounds->max - scene.voxels.bounds->min;
+  const float extent = std::max(size.x, std::max(size.y, size.z));
+  return extent / float(1 << scene.voxels.depth) / 8.0f;
+}
+
+// Step-to-step change of a series, as a fraction of its mean: mean |v[k+1] - v[k]| / mean v,
+// and the largest single change / mean v.
+struct Flicker {
+  double mean = 0.0, meanStep = 0.0, maxStep = 0.0;
+};
+Flicker flicker(const std::vector<double>& v) {
+  Flicker f;
+  if (v.empty()) return f;
+  for (double x : v) f.mean += x;
+  f.mean /= double(v.size());
+  if (v.size() < 2 || f.mean <= 0.0) return f;
+  for (std::size_t k = 1; k < v.size(); ++k) {
+    const double d = std::abs(v[k] - v[k - 1]);
+    f.meanStep += d;
+    f.maxStep = std::max(f.maxStep, d);
+  }
+  f.meanStep /= double(v.size() - 1) * f.mean;
+  f.maxStep /= f.mean;
+  return f;
+}
+
 // Mean over the points of the meshes whose names start with `prefix`.
 double roomMean(const ConeCheckResult& r, const std::string& prefix, bool tracer) {
   double sum = 0.0;
@@ -121,6 +177,10 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
   cmd->add_option("--cone-rays", args.coneRays, "Rays per cone and point")
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
+  cmd->add_option("--motion-steps", args.motionSteps,
+                  "Motion case: positions of the moving object, 1/8 voxel apart")
+      ->check(CLI::Range(2, 256))
+      ->capture_default_str();
   cmd->add_option("--json", args.json, "Write the table as JSON");
   return cmd;
 }
@@ -129,7 +189,10 @@ int runStability(const StabilityArgs& args) {
   if (!args.json.empty()) checkOutputs({}, {{"--json", args.json}});
   const std::vector<LeakCase> cases = leakCases(args.scenesDir);
   const std::vector<fs::path> caseFiles = surfaceCases(args.scenesDir);
-  const std::size_t runs = (cases.size() + caseFiles.size()) * args.stores.size();
+  const std::vector<fs::path> motionFiles = motionCases(args.scenesDir);
+  const std::size_t runs =
+      (cases.size() + caseFiles.size() + motionFiles.size() * std::size_t(args.motionSteps)) *
+      args.stores.size();
   nlohmann::json rows = nlohmann::json::array();
   std::printf("light leaking: the right room's one-bounce E/pi as a fraction of the left room's\n");
   std::printf("%-8s %-7s %12s %12s %10s %12s\n", "wall", "store", "left tracer", "right tracer",
@@ -188,8 +251,69 @@ int runStability(const StabilityArgs& args) {
                           {"surfaces", surfaces}});
     }
   }
+  // The motion cases: the movers stepped along +x, every other surface measured at each step.
+  nlohmann::json motionRows = nlohmann::json::array();
+  for (const fs::path& file : motionFiles) {
+    const Scene scene = loadScene(file);
+    const float step = motionStep(scene, file);
+    std::printf("\n%s: one-bounce E/pi per surface while mover* moves %d steps of 1/8 voxel "
+                "(%.3g mm);\nstep change = mean |E(k+1) - E(k)| / mean E, max = the largest\n",
+                file.filename().string().c_str(), args.motionSteps, double(step) * 1000.0);
+    std::printf("%-10s %-7s %7s %10s %10s %10s %10s %9s %9s\n", "surface", "store", "points",
+                "rays", "cones", "rays step", "cones step", "rays max", "cones max");
+    for (const std::string& store : args.stores) {
+      std::map<std::string, std::vector<double>> rays, cones;
+      std::map<std::string, std::vector<int>> points;
+      int depth = 0;
+      for (int k = 0; k < args.motionSteps; ++k) {
+        ++index;
+        std::fprintf(stderr, "stability: [%d/%zu] %s, %s store, step %d\n", index, runs,
+                     file.filename().string().c_str(), store.c_str(), k);
+        Scene moved = scene;
+        const glm::mat4 shift =
+            glm::translate(glm::mat4(1.0f), glm::vec3(float(k) * step, 0.0f, 0.0f));
+        for (Mesh& m : moved.meshes) {
+          if (isMover(m.name)) m.transform = shift * m.transform;
+        }
+        const ConeCheckResult r = measure(moved, store, args);
+        depth = r.depth;
+        for (const auto& [name, sums] : r.byMesh) {
+          if (isMover(name)) continue;
+          rays[name].push_back(sums.mean(sums.hemisphere));
+          cones[name].push_back(sums.mean(sums.tracer));
+          points[name].push_back(sums.points);
+        }
+      }
+      nlohmann::json surfaces = nlohmann::json::object();
+      for (const auto& [name, series] : rays) {
+        const Flicker fr = flicker(series), fc = flicker(cones[name]);
+        const auto [lo, hi] = std::minmax_element(points[name].begin(), points[name].end());
+        std::printf("%-10s %-7s %3d-%-3d %10.5f %10.5f %9.2f%% %9.2f%% %8.2f%% %8.2f%%\n",
+                    name.c_str(), store.c_str(), *lo, *hi, fr.mean, fc.mean, 100.0 * fr.meanStep,
+                    100.0 * fc.meanStep, 100.0 * fr.maxStep, 100.0 * fc.maxStep);
+        surfaces[name] = {{"points", points[name]},
+                          {"rays", series},
+                          {"cones", cones[name]},
+                          {"rays_mean", fr.mean},
+                          {"cones_mean", fc.mean},
+                          {"rays_step_change", fr.meanStep},
+                          {"cones_step_change", fc.meanStep},
+                          {"rays_max_change", fr.maxStep},
+                          {"cones_max_change", fc.maxStep}};
+      }
+      motionRows.push_back({{"scene", file.filename().string()},
+                            {"store", store},
+                            {"depth", depth},
+                            {"steps", args.motionSteps},
+                            {"step_metres", step},
+                            {"surfaces", surfaces}});
+    }
+  }
   if (!args.json.empty()) {
-    writeFileAtomic(args.json, nlohmann::json{{"leak", rows}, {"cases", caseRows}}.dump(2) + "\n");
+    writeFileAtomic(args.json,
+                    nlohmann::json{{"leak", rows}, {"cases", caseRows}, {"motion", motionRows}}
+                            .dump(2) +
+                        "\n");
     std::printf("wrote %s\n", args.json.c_str());
   }
   return 0;

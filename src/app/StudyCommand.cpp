@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/FrameFlags.h"
 #include "app/Commands.h"
 #include "app/DepthPlan.h"
 #include "app/SceneSetup.h"
@@ -112,15 +113,16 @@ CLI::App* addStudyCommand(CLI::App& cli, StudyArgs& args) {
                   "the driver says, else " +
                       std::to_string(kDefaultBudgetMiB) + ")")
       ->check(CLI::Range(1, 1 << 22));
-  cmd->add_option("--cones", args.grid.coneSets, "Diffuse cone sets (7, 6)")
+  cmd->add_option("--cones", args.grid.coneSets, "Diffuse cone sets, as render's --cones (7, 6, 19)")
+      ->check(frameChoices("--cones"))
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--apertures", args.grid.apertures, "Diffuse cone apertures, degrees")
-      ->check(CLI::Range(5.0f, 120.0f))
+  cmd->add_option("--apertures", args.grid.apertures, "Diffuse cone apertures, degrees (render's --aperture range)")
+      ->check(frameRange("--aperture"))
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--steps", args.grid.steps, "Step factors (step / cone diameter)")
-      ->check(CLI::Range(0.05f, 4.0f))
+  cmd->add_option("--steps", args.grid.steps, "Step factors, step / cone diameter (render's --step range)")
+      ->check(frameRange("--step"))
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_flag("!--no-skip-off", args.grid.skipOff,
@@ -130,8 +132,8 @@ CLI::App* addStudyCommand(CLI::App& cli, StudyArgs& args) {
                   "every depth; full: every combination")
       ->check(CLI::IsMember({"axes", "full"}))
       ->capture_default_str();
-  cmd->add_option("--ao-falloff", args.grid.aoFalloff, "AO distance falloff, as render's")
-      ->check(CLI::Range(0.0f, 100.0f))
+  cmd->add_option("--ao-falloff", args.grid.aoFalloff, frameHelp("--ao-falloff"))
+      ->check(frameRange("--ao-falloff"))
       ->capture_default_str();
   cmd->add_option("--width", args.width, "Image width")
       ->check(CLI::Range(16, 2048))

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "gi/ConeTracer.h"
+#include "gi/FrameOptions.h"
 
 namespace svo::app {
 
@@ -38,13 +39,14 @@ nlohmann::json StudyConfig::parameters() const {
 }
 
 IndirectSettings StudyConfig::indirect() const {
-  IndirectSettings s;
-  s.cones.set = parseConeSet(coneSet);
-  s.cones.apertureDegrees = aperture;
-  s.cones.stepFactor = step;
-  s.cones.skipEmpty = skip;
-  s.cones.aoFalloff = aoFalloff;
-  return s;
+  // Through the frame options, as render and demo map them (gi/FrameOptions.h).
+  FrameOptions f;
+  f.coneSet = parseConeSet(coneSet);
+  f.apertureDegrees = aperture;
+  f.stepFactor = step;
+  f.skipEmpty = skip;
+  f.aoFalloff = aoFalloff;
+  return indirectSettingsOf(f);
 }
 
 std::vector<StudyConfig> studyConfigs(const StudyGridArgs& args) {

@@ -8,6 +8,7 @@
 
 #include "app/Commands.h"
 #include "app/DepthPlan.h"
+#include "app/FrameFlags.h"
 #include "app/InputChecks.h"
 #include "app/VdbCli.h"
 #include "voxelize/Grid.h"
@@ -106,8 +107,6 @@ int main(int argc, char** argv) {
   app::addVdbCommands(cli, vdb, "svo", argc, argv);
 
   app::RenderArgs render;
-  const std::map<std::string, ToneMap> toneMaps{
-      {"aces", ToneMap::AcesFitted}, {"reinhard", ToneMap::Reinhard}, {"clamp", ToneMap::Clamp}};
   CLI::App* renderCmd = cli.add_subcommand(
       "render",
       "Render one frame headless with global illumination: octree, light injection, radiance "
@@ -131,26 +130,8 @@ int main(int argc, char** argv) {
   renderCmd->add_option("--height", render.height, "Image height")
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
-  renderCmd->add_option("--exposure", render.exposureEv, "Exposure in stops: radiance x 2^EV")
-      ->check(CLI::Range(-20.0f, 20.0f))
-      ->capture_default_str();
-  renderCmd->add_option("--tonemap", render.toneMap, "aces (Narkowicz fit), reinhard or clamp")
-      ->transform(CLI::CheckedTransformer(toneMaps, CLI::ignore_case));
-  renderCmd->add_flag("!--no-ambient", render.ambient, "Switch the constant sky term off");
-  renderCmd->add_option("--ambient", render.ambientRadiance, "Sky radiance, W/(m^2 sr)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  renderCmd->add_flag("!--no-shadows", render.shadows, "Switch the shadow maps off");
   renderCmd->add_flag("!--no-default-light", render.defaultLight,
                       "Render a scene without lights as it is (else a point light is added)");
-  renderCmd
-      ->add_option("--shadow-res", render.shadowResolution,
-                   "Shadow map texels per side (per cube face)")
-      ->check(CLI::Range(16, 8192))
-      ->capture_default_str();
-  renderCmd->add_option("--pcf", render.pcfRadius, "PCF radius r: (2r+1)^2 taps")
-      ->check(CLI::Range(0, 8))
-      ->capture_default_str();
   renderCmd
       ->add_option("--store", render.store,
                    "Voxel store the cones sample: octree (sparse voxel octree) or dense "
@@ -161,55 +142,8 @@ int main(int argc, char** argv) {
                       "Dense store: the seed's plain trilinear lookup (empty cells read their "
                       "neighbours) instead of empty cells reading 0 as in the octree");
   app::addDepthOptions(*renderCmd, render.depth, "Octree depth");
-  renderCmd
-      ->add_option(
-          "--cones", render.coneSet,
-          "Diffuse cone set: 7 (normal plus six), 6 (icosahedron) or 19 (for apertures near 37)")
-      ->check(CLI::IsMember({"6", "7", "19"}))
-      ->capture_default_str();
-  renderCmd->add_option("--aperture", render.apertureDegrees, "Diffuse cones' full angle, degrees")
-      ->check(CLI::Range(5.0f, 120.0f))
-      ->capture_default_str();
-  renderCmd->add_option("--step", render.stepFactor, "Cone step length / cone diameter")
-      ->check(CLI::Range(0.1f, 2.0f))
-      ->capture_default_str();
-  renderCmd->add_flag("!--no-skip", render.skipEmpty, "Switch empty-space skipping off");
-  renderCmd->add_flag("!--no-indirect", render.indirect,
-                      "No indirect diffuse light (the diffuse cones still give AO unless --no-ao, "
-                      "as in the demo)");
-  renderCmd->add_flag("!--no-glossy", render.glossy, "No glossy cone");
-  renderCmd->add_flag("!--no-ao", render.ao, "No ambient occlusion in the composite");
-  renderCmd
-      ->add_option("--ao-falloff", render.aoFalloff,
-                   "AO distance falloff k: weight 1/(1+k d), d in grid units")
-      ->check(CLI::Range(0.0f, 100.0f))
-      ->capture_default_str();
-  renderCmd->add_flag("--soft-shadows", render.softShadows,
-                      "Shadow cones instead of the shadow maps");
-  renderCmd
-      ->add_option("--shadow-aperture", render.shadowApertureDegrees,
-                   "Shadow cones' full angle, degrees")
-      ->check(CLI::Range(0.5f, 60.0f))
-      ->capture_default_str();
-  renderCmd
-      ->add_option("--indirect-scale", render.indirectScale, "Trace cones at the image size / this")
-      ->check(CLI::Range(1, 8))
-      ->capture_default_str();
-  // The blend factors' ranges are the demo's (its panel's sliders).
-  renderCmd->add_option("--w-direct", render.weightDirect, "Blend factor of the direct light")
-      ->check(CLI::Range(0.0f, 100.0f))
-      ->capture_default_str();
-  renderCmd
-      ->add_option("--w-indirect", render.weightIndirect,
-                   "Blend factor of the indirect diffuse light")
-      ->check(CLI::Range(0.0f, 100.0f))
-      ->capture_default_str();
-  renderCmd->add_option("--w-glossy", render.weightGlossy, "Blend factor of the glossy light")
-      ->check(CLI::Range(0.0f, 100.0f))
-      ->capture_default_str();
-  renderCmd->add_option("--w-ao", render.weightAo, "Blend factor of the ambient occlusion")
-      ->check(CLI::Range(0.0f, 1.0f))
-      ->capture_default_str();
+  // Effects, cones, shadows and image: the table render, demo and study share.
+  app::addFrameOptions(*renderCmd, render.frame);
   renderCmd
       ->add_option("--frames", render.frames,
                    "Frames to render; timings are the last frame's (the first one also "
@@ -280,55 +214,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"octree", "dense"}))
       ->capture_default_str();
   app::addDepthOptions(*demoCmd, demo.depth, "Octree depth at start");
-  demoCmd->add_option("--cones", demo.coneSet, "Diffuse cone set: 7 (normal plus six), 6 or 19")
-      ->check(CLI::IsMember({"6", "7", "19"}))
-      ->capture_default_str();
-  demoCmd->add_option("--aperture", demo.apertureDegrees, "Diffuse cones' full angle, degrees")
-      ->check(CLI::Range(5.0f, 120.0f))
-      ->capture_default_str();
-  demoCmd->add_option("--step", demo.stepFactor, "Cone step length / cone diameter")
-      ->check(CLI::Range(0.1f, 2.0f))
-      ->capture_default_str();
-  demoCmd->add_flag("!--no-skip", demo.skipEmpty, "Switch empty-space skipping off");
-  demoCmd->add_flag("!--no-direct", demo.direct, "No direct light in the composite");
-  demoCmd->add_flag("!--no-indirect", demo.indirect, "No indirect diffuse light");
-  demoCmd->add_flag("!--no-glossy", demo.glossy, "No glossy cone");
-  demoCmd->add_flag("!--no-ao", demo.ao, "No ambient occlusion");
-  demoCmd->add_option("--ao-falloff", demo.aoFalloff, "AO distance falloff k")
-      ->check(CLI::Range(0.0f, 100.0f))
-      ->capture_default_str();
-  demoCmd->add_flag("--soft-shadows", demo.softShadows, "Shadow cones instead of the shadow maps");
-  demoCmd->add_option("--shadow-aperture", demo.shadowApertureDegrees, "Shadow cones' full angle")
-      ->check(CLI::Range(0.5f, 60.0f))
-      ->capture_default_str();
-  demoCmd
-      ->add_option("--indirect-scale", demo.indirectScale, "Trace cones at the frame size / this")
-      ->check(CLI::Range(1, 8))
-      ->capture_default_str();
-  demoCmd->add_option("--w-direct", demo.weightDirect, "Blend factor of the direct light")
-      ->check(CLI::Range(0.0f, 100.0f));
-  demoCmd->add_option("--w-indirect", demo.weightIndirect, "Blend factor of the indirect light")
-      ->check(CLI::Range(0.0f, 100.0f));
-  demoCmd->add_option("--w-glossy", demo.weightGlossy, "Blend factor of the glossy light")
-      ->check(CLI::Range(0.0f, 100.0f));
-  demoCmd->add_option("--w-ao", demo.weightAo, "Blend factor of the ambient occlusion")
-      ->check(CLI::Range(0.0f, 1.0f));
-  demoCmd->add_option("--exposure", demo.exposureEv, "Exposure in stops")
-      ->check(CLI::Range(-20.0f, 20.0f))
-      ->capture_default_str();
-  demoCmd->add_option("--tonemap", demo.toneMap, "aces, reinhard or clamp")
-      ->transform(CLI::CheckedTransformer(toneMaps, CLI::ignore_case));
-  demoCmd->add_flag("!--no-ambient", demo.ambient, "Switch the constant sky term off");
-  demoCmd->add_option("--ambient", demo.ambientRadiance, "Sky radiance, W/(m^2 sr)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  demoCmd->add_flag("!--no-shadows", demo.shadows, "Switch the shadow maps off");
-  demoCmd->add_option("--shadow-res", demo.shadowResolution, "Shadow map texels per side")
-      ->check(CLI::Range(16, 8192))
-      ->capture_default_str();
-  demoCmd->add_option("--pcf", demo.pcfRadius, "PCF radius r: (2r+1)^2 taps")
-      ->check(CLI::Range(0, 8))
-      ->capture_default_str();
+  app::addFrameOptions(*demoCmd, demo.frame);
   demoCmd->add_option("--render-scale", demo.renderScale, "Render at the window size / this")
       ->check(CLI::Range(1, 4))
       ->capture_default_str();

@@ -47,37 +47,16 @@ const char* brickTextureName(BrickTexture t) {
   return "?";
 }
 
-IndirectSettings indirectSettings(const DemoControls& c) {
-  IndirectSettings s;
-  s.cones.set = c.coneSet;
-  s.cones.apertureDegrees = c.apertureDegrees;
-  s.cones.stepFactor = c.stepFactor;
-  s.cones.skipEmpty = c.skipEmpty;
-  s.cones.aoFalloff = c.aoFalloff;
-  s.diffuse = c.indirect || c.ao;  // the diffuse cones give AO too
-  s.glossy = c.glossy;
-  s.softShadows = c.softShadows;
-  s.shadowApertureDegrees = c.shadowApertureDegrees;
-  s.scale = std::max(1, c.indirectScale);
-  return s;
+FrameOptions demoFrameDefaults() {
+  FrameOptions f;
+  f.shadowResolution = 256;
+  return f;
 }
 
+IndirectSettings indirectSettings(const DemoControls& c) { return indirectSettingsOf(c.frame); }
+
 RenderSettings renderSettings(const DemoControls& c, int width, int height) {
-  RenderSettings s;
-  s.width = width;
-  s.height = height;
-  s.ambient = c.ambient;
-  s.ambientRadiance = glm::vec3(c.ambientRadiance);
-  s.shadows.enabled = c.shadows;
-  s.shadows.resolution = c.shadowResolution;
-  s.shadows.pcfRadius = c.pcfRadius;
-  s.composite.direct = c.direct ? c.weightDirect : 0.0f;
-  s.composite.indirectDiffuse = c.indirect ? c.weightIndirect : 0.0f;
-  s.composite.glossy = c.glossy ? c.weightGlossy : 0.0f;
-  s.composite.ao = c.ao ? c.weightAo : 0.0f;
-  s.composite.exposureEv = c.exposureEv;
-  s.composite.toneMap = c.toneMap;
-  return s;
+  return renderSettingsOf(c.frame, width, height);
 }
 
 glm::ivec2 frameSize(const DemoControls& c, int fbWidth, int fbHeight) {
@@ -111,22 +90,8 @@ ControlChanges compare(const DemoControls& a, const DemoControls& b) {
   ControlChanges c;
   c.rebuildOctree = a.depth != b.depth || a.store != b.store;
   c.light = !sameLight(a.light, b.light);
-  const RenderSettings ra = renderSettings(a, 1, 1), rb = renderSettings(b, 1, 1);
-  const IndirectSettings ia = indirectSettings(a), ib = indirectSettings(b);
-  c.settings =
-      ra.ambient != rb.ambient || ra.ambientRadiance != rb.ambientRadiance ||
-      ra.shadows.enabled != rb.shadows.enabled || ra.shadows.resolution != rb.shadows.resolution ||
-      ra.shadows.pcfRadius != rb.shadows.pcfRadius || ra.composite.direct != rb.composite.direct ||
-      ra.composite.indirectDiffuse != rb.composite.indirectDiffuse ||
-      ra.composite.glossy != rb.composite.glossy || ra.composite.ao != rb.composite.ao ||
-      ra.composite.exposureEv != rb.composite.exposureEv ||
-      ra.composite.toneMap != rb.composite.toneMap || ia.cones.set != ib.cones.set ||
-      ia.cones.apertureDegrees != ib.cones.apertureDegrees ||
-      ia.cones.stepFactor != ib.cones.stepFactor || ia.cones.skipEmpty != ib.cones.skipEmpty ||
-      ia.cones.aoFalloff != ib.cones.aoFalloff || ia.diffuse != ib.diffuse ||
-      ia.glossy != ib.glossy || ia.softShadows != ib.softShadows ||
-      ia.shadowApertureDegrees != ib.shadowApertureDegrees || ia.scale != ib.scale ||
-      a.renderScale != b.renderScale;
+  // Every frame option (the shared table's fields) and the frame size.
+  c.settings = a.frame != b.frame || a.renderScale != b.renderScale;
   return c;
 }
 

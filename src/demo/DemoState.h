@@ -13,6 +13,7 @@
 #include <glm/glm.hpp>
 
 #include "gi/ConeTracePass.h"
+#include "gi/FrameOptions.h"
 #include "render/RenderSettings.h"
 #include "gl/Profiler.h"
 #include "scene/Scene.h"
@@ -51,33 +52,16 @@ struct LightControls {
   float intensity = 1.0f;
 };
 
+// The demo's defaults: the frame options' own, with smaller shadow maps (256 texels).
+FrameOptions demoFrameDefaults();
+
 struct DemoControls {
   // Octree and store.
   int depth = 6;  // a change rebuilds the octree
   VoxelStore store = VoxelStore::SparseOctree;
-  // Cones.
-  ConeSet coneSet = ConeSet::NormalPlusSix;
-  float apertureDegrees = 60.0f;
-  float stepFactor = 0.5f;
-  bool skipEmpty = true;
-  float aoFalloff = 2.0f;
-  int indirectScale = 1;
-  // Effects and their blend factors.
-  bool direct = true;
-  bool indirect = true;
-  bool glossy = true;
-  bool ao = true;
-  bool softShadows = false;
-  float shadowApertureDegrees = 6.0f;
-  float weightDirect = 1.0f, weightIndirect = 1.0f, weightGlossy = 1.0f, weightAo = 1.0f;
-  // Direct light and image.
-  bool shadows = true;
-  int shadowResolution = 256;
-  int pcfRadius = 1;
-  bool ambient = true;
-  float ambientRadiance = 0.03f;
-  float exposureEv = 0.0f;
-  ToneMap toneMap = ToneMap::AcesFitted;
+  // Effects, cones, shadows and image: the table shared with render and study
+  // (gi/FrameOptions.h), which also draws their part of the panel.
+  FrameOptions frame = demoFrameDefaults();
   int renderScale = 1;  // the frame is the window / this per axis
   // The scene's first light (applied by applyLight).
   LightControls light;

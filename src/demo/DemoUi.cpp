@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
+#include <string>
+#include <type_traits>
+#include <variant>
+#include <vector>
 
 #include <imgui.h>
 
@@ -19,6 +24,36 @@ void enumCombo(const char* label, Enum& value, const char* const* names, int cou
 }
 
 }  // namespace
+
+void drawFrameOptions(FrameOptions& options, const char* section) {
+  for (const FrameOption& o : frameOptionTable()) {
+    if (o.section == nullptr || std::strcmp(o.section, section) != 0) continue;
+    if (o.shownWhen != nullptr && !(options.*o.shownWhen)) continue;
+    ImGui::PushID(o.key);
+    std::visit(
+        [&](auto member) {
+          using T = std::remove_cvref_t<decltype(options.*member)>;
+          if constexpr (std::is_same_v<T, bool>) {
+            ImGui::Checkbox(o.label, &(options.*member));
+          } else if constexpr (std::is_enum_v<T>) {
+            std::vector<const char*> names;
+            for (const std::string& n : o.choiceLabels) names.push_back(n.c_str());
+            int v = choiceIndex(o, options);
+            if (combo(o.label, v, names.data(), int(names.size()))) setChoice(o, options, v);
+          } else if constexpr (std::is_same_v<T, int>) {
+            ImGui::SliderInt(o.label, &(options.*member), int(o.min), int(o.max));
+          } else {
+            // A range much wider than its start (blend factors, falloff, sky) on a log scale.
+            const bool wide = o.min >= 0.0 && o.max >= 50.0;
+            ImGui::SliderFloat(o.label, &(options.*member), float(o.min), float(o.max),
+                               o.format != nullptr ? o.format : "%.3f",
+                               wide ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None);
+          }
+        },
+        o.field);
+    ImGui::PopID();
+  }
+}
 
 void drawControlsWindow(DemoControls& c, UiStatus& status) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
@@ -65,39 +100,13 @@ void drawControlsWindow(DemoControls& c, UiStatus& status) {
     ImGui::RadioButton("dense grid (seed thesis)", &store, int(VoxelStore::DenseGrid));
     c.store = VoxelStore(store);
     ImGui::SliderInt("depth (rebuilds)", &c.depth, 4, status.maxDepth);
-    static const char* sets[] = {"normal + 6 (7 cones)", "icosahedron (6 cones)",
-                                 "19 cones (aperture ~37)"};
-    enumCombo("cone set", c.coneSet, sets, 3);
-    ImGui::SliderFloat("aperture (deg)", &c.apertureDegrees, 5.0f, 120.0f, "%.0f");
-    ImGui::SliderFloat("step factor", &c.stepFactor, 0.1f, 2.0f, "%.2f");
-    ImGui::Checkbox("empty-space skipping", &c.skipEmpty);
-    ImGui::SliderFloat("AO falloff", &c.aoFalloff, 0.0f, 20.0f, "%.1f");
-    ImGui::SliderInt("cone targets 1/N", &c.indirectScale, 1, 8);
+    drawFrameOptions(c.frame, "Voxels and cones");
   }
   if (ImGui::CollapsingHeader("Effects", ImGuiTreeNodeFlags_DefaultOpen)) {
-    ImGui::Checkbox("direct", &c.direct);
-    ImGui::SameLine(120);
-    ImGui::SliderFloat("##wd", &c.weightDirect, 0.0f, 4.0f, "x %.2f");
-    ImGui::Checkbox("indirect", &c.indirect);
-    ImGui::SameLine(120);
-    ImGui::SliderFloat("##wi", &c.weightIndirect, 0.0f, 4.0f, "x %.2f");
-    ImGui::Checkbox("glossy", &c.glossy);
-    ImGui::SameLine(120);
-    ImGui::SliderFloat("##wg", &c.weightGlossy, 0.0f, 4.0f, "x %.2f");
-    ImGui::Checkbox("AO", &c.ao);
-    ImGui::SameLine(120);
-    ImGui::SliderFloat("##wa", &c.weightAo, 0.0f, 1.0f, "x %.2f");
-    ImGui::Checkbox("soft shadows (cones)", &c.softShadows);
-    if (c.softShadows) {
-      ImGui::SliderFloat("shadow aperture", &c.shadowApertureDegrees, 0.5f, 60.0f, "%.1f");
-    }
-    ImGui::Checkbox("shadow maps", &c.shadows);
-    ImGui::SliderInt("PCF radius", &c.pcfRadius, 0, 8);
-    ImGui::Checkbox("ambient", &c.ambient);
-    if (c.ambient) ImGui::SliderFloat("sky radiance", &c.ambientRadiance, 0.0f, 1.0f, "%.3f");
-    ImGui::SliderFloat("exposure (EV)", &c.exposureEv, -8.0f, 8.0f, "%+.2f");
-    static const char* tones[] = {"ACES (fitted)", "Reinhard", "clamp"};
-    enumCombo("tone map", c.toneMap, tones, 3);
+    drawFrameOptions(c.frame, "Effects");
+  }
+  if (ImGui::CollapsingHeader("Direct light and image", ImGuiTreeNodeFlags_DefaultOpen)) {
+    drawFrameOptions(c.frame, "Direct light and image");
   }
   if (ImGui::CollapsingHeader("Light and animation", ImGuiTreeNodeFlags_DefaultOpen)) {
     ImGui::DragFloat3("position", &c.light.position.x, 0.005f);

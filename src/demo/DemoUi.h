@@ -33,6 +33,9 @@ struct UiStatus {
 };
 
 void drawControlsWindow(DemoControls& controls, UiStatus& status);
+// The rows of the frame option table (gi/FrameOptions.h) whose panel section is `section`:
+// a checkbox, slider or list each, with the table's label and range.
+void drawFrameOptions(FrameOptions& options, const char* section);
 void drawProfilerWindow(const TimingHistory& history);
 void drawMemoryWindow(const std::vector<MemoryLine>& lines);
 

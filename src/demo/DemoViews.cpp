@@ -56,8 +56,8 @@ void DemoViews::blit(GLuint texture, int mode, const DemoControls& c, glm::ivec2
   glDisable(GL_SCISSOR_TEST);
   view_.use();
   glUniform1i(view_.uniform("mode"), mode);
-  glUniform1f(view_.uniform("exposure"), std::exp2(c.exposureEv));
-  glUniform1i(view_.uniform("toneMapOp"), toneMapIndex(c.toneMap));
+  glUniform1f(view_.uniform("exposure"), std::exp2(c.frame.exposureEv));
+  glUniform1i(view_.uniform("toneMapOp"), toneMapIndex(c.frame.toneMap));
   glUniform1i(view_.uniform("sliceZ"), c.brickSlice);
   glUniform2f(view_.uniform("viewportSize"), float(viewport.x), float(viewport.y));
   if (mode >= kSlice) {

@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Writes the motion case of `svo stability` into scenes/stability (docs/stability.md):
+
+  motion-cube.json   a bright cube three voxels wide standing on a floor under a low ceiling
+                     panel, lit from the side; `svo stability` moves every mesh whose name
+                     starts with "mover" along +x in steps of 1/8 voxel and measures each
+                     receiver's one-bounce E/pi at every step, rays against cones: the rays
+                     change smoothly, the cones jump where the cube crosses voxel boundaries
+                     (flicker under motion).
+
+Depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-motion-scenes.py [DIR]
+"""
+import json, os, sys
+
+out_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(os.path.dirname(__file__), '..', 'scenes', 'stability')
+lo, hi, depth = -0.01, 1.01, 6
+voxel = (hi - lo) / 2 ** depth
+materials = {"white": {"albedo": [0.75, 0.75, 0.75], "roughness": 1.0},
+             "bright": {"albedo": [0.9, 0.9, 0.9], "roughness": 1.0}}
+
+def quad(name, material, corners):
+    return {"name": name, "material": material, "quads": [corners]}
+
+# Every face winds counter-clockwise seen from outside (normal = cross(v1 - v0, v2 - v0)).
+s = 3 * voxel                      # the cube's side: three voxels
+x0, z0 = 0.47, 0.28
+x1, z1, h = x0 + s, z0 + s, s
+cube = [
+    quad("mover_top", "bright", [[x0, h, z0], [x0, h, z1], [x1, h, z1], [x1, h, z0]]),
+    quad("mover_x1", "bright", [[x1, 0, z0], [x1, h, z0], [x1, h, z1], [x1, 0, z1]]),
+    quad("mover_x0", "bright", [[x0, 0, z0], [x0, 0, z1], [x0, h, z1], [x0, h, z0]]),
+    quad("mover_z1", "bright", [[x0, 0, z1], [x1, 0, z1], [x1, h, z1], [x0, h, z1]]),
+    quad("mover_z0", "bright", [[x0, 0, z0], [x0, h, z0], [x1, h, z0], [x1, 0, z0]]),
+]
+py = 0.15                          # the ceiling panel's height, facing down
+scene = {
+    "description": "Stability case (motion): a bright cube three voxels wide on a floor under a low ceiling panel, lit from the side; svo stability moves the meshes named mover* along +x by 1/8 voxel per step. Written by tools/make-motion-scenes.py.",
+    "materials": materials,
+    "meshes": [
+        quad("floor", "white", [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [1.0, 0.0, 0.0]]),
+        quad("panel", "white", [[0.3, py, 0.15], [0.8, py, 0.15], [0.8, py, 0.45], [0.3, py, 0.45]]),
+    ] + cube,
+    "lights": [{"type": "point", "position": [0.5, 0.1, 0.02], "color": [1, 1, 1], "intensity": 0.05}],
+    "camera": {"position": [0.12, 0.035, 0.3], "target": [0.6, 0.15, 0.3], "up": [0, 1, 0], "fov_y_degrees": 60},
+    "voxels": {"bounds": {"min": [lo, lo, lo], "max": [hi, hi, hi]}, "depth": depth},
+}
+
+with open(os.path.join(out_dir, "motion-cube.json"), "w") as f:
+    json.dump(scene, f, indent=1)
