@@ -515,6 +515,10 @@ add_test(NAME "cli: stability: the motion case measures every surface at every s
           ${SVO_CLI_OUT}/stability.json 4)
 set_tests_properties("cli: stability: the motion case measures every surface at every step"
   PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
+svo_cli_test("stability rejects a motion case without a mover, naming it" "gl;cli;stability" fail
+  "motion-no-mover[.]json: a motion case needs meshes named mover" --
+  $<TARGET_FILE:svo> stability --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/data/stability-motion-bad
+  --store octree --stride 32 --cone-rays 16 --json ${SVO_CLI_OUT}/stability-bad.json)
 svo_cli_test("stability rejects a missing scenes folder" "cpu;cli;stability" fail
   "--scenes-dir: .*no-such-folder is not a folder" --
   $<TARGET_FILE:svo> stability --scenes-dir ${SVO_CLI_OUT}/no-such-folder)

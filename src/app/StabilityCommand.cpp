@@ -16,6 +16,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -164,7 +165,7 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
       "stability",
       "Where voxel cone tracing fails, measured against ray casting, both stores: light leaking "
       "through walls from a quarter of a voxel to four voxels thick, an open box lit from "
-      "outside, concave corners (docs/stability.md)");
+      "outside, concave corners, the furnace, flicker under motion (docs/stability.md)");
   cmd->add_option("--scenes-dir", args.scenesDir, "Folder of the stability scenes")
       ->capture_default_str();
   cmd->add_option("--store", args.stores, "Voxel stores to measure (octree, dense)")
@@ -190,6 +191,14 @@ int runStability(const StabilityArgs& args) {
   const std::vector<LeakCase> cases = leakCases(args.scenesDir);
   const std::vector<fs::path> caseFiles = surfaceCases(args.scenesDir);
   const std::vector<fs::path> motionFiles = motionCases(args.scenesDir);
+  // The motion scenes are loaded and checked before any measurement, so that a bad one stops
+  // the run at once.
+  std::vector<std::pair<Scene, float>> motionScenes;
+  for (const fs::path& file : motionFiles) {
+    Scene scene = loadScene(file);
+    const float step = motionStep(scene, file);
+    motionScenes.emplace_back(std::move(scene), step);
+  }
   const std::size_t runs =
       (cases.size() + caseFiles.size() + motionFiles.size() * std::size_t(args.motionSteps)) *
       args.stores.size();
@@ -253,9 +262,9 @@ int runStability(const StabilityArgs& args) {
   }
   // The motion cases: the movers stepped along +x, every other surface measured at each step.
   nlohmann::json motionRows = nlohmann::json::array();
-  for (const fs::path& file : motionFiles) {
-    const Scene scene = loadScene(file);
-    const float step = motionStep(scene, file);
+  for (std::size_t f = 0; f < motionFiles.size(); ++f) {
+    const fs::path& file = motionFiles[f];
+    const auto& [scene, step] = motionScenes[f];
     std::printf("\n%s: one-bounce E/pi per surface while mover* moves %d steps of 1/8 voxel "
                 "(%.3g mm);\nstep change = mean |E(k+1) - E(k)| / mean E, max = the largest\n",
                 file.filename().string().c_str(), args.motionSteps, double(step) * 1000.0);
