@@ -1,4 +1,5 @@
 #include "octree/BrickPool.h"
+#include "octree/OctreeInvariants.h"
 
 #include <algorithm>
 #include <cmath>
@@ -203,6 +204,7 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
                                 std::to_string(count));
   }
   pool.used = result[0];
+  checkOctree(octree, "the brick allocation");
 }
 
 }  // namespace svo

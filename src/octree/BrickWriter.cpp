@@ -1,4 +1,5 @@
 #include "octree/BrickWriter.h"
+#include "octree/OctreeInvariants.h"
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
@@ -47,6 +48,7 @@ void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& li
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");
+  checkOctree(octree, "the leaf write");
 }
 
 void BrickWriter::resolveList(Octree& octree, const gl::Buffer& list, Profiler& profiler) {

@@ -1,4 +1,5 @@
 #include "octree/DynamicOctree.h"
+#include "octree/OctreeInvariants.h"
 
 #include <algorithm>
 #include <string>
@@ -135,6 +136,7 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
         values_.finishUpdate(octree, dynamic, touched_, touchedCount_, newTiles, profiler);
     stats.values = true;
   }
+  checkOctree(octree, "the dynamic update");
   return stats;
 }
 

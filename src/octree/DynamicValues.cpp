@@ -1,4 +1,5 @@
 #include "octree/DynamicValues.h"
+#include "octree/OctreeInvariants.h"
 
 #include <algorithm>
 #include <string>
@@ -316,6 +317,7 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
   previousList_.count = dynamic.count;
   previousList_.grid = dynamic.grid;
   havePrevious_ = true;
+  checkOctree(octree, "the dynamic values");
   return stats;
 }
 

@@ -1,5 +1,7 @@
 #include "octree/OctreeBuilder.h"
 
+#include "octree/OctreeInvariants.h"
+
 #include <algorithm>
 #include <string>
 #include <vector>
@@ -226,6 +228,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
     octree.levelRanges.resize(std::size_t(D) + 1);
     octree.levelRanges[std::size_t(l)] = {{final.levelStart[l], octree.levelTiles[std::size_t(l)]}};
   }
+  checkOctree(octree, "the build");
   return octree;
 }
 

@@ -1,4 +1,5 @@
 #include "octree/OctreeNeighbours.h"
+#include "octree/OctreeInvariants.h"
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
@@ -34,6 +35,7 @@ void OctreeNeighbours::run(Octree& octree, Profiler& profiler) {
     }
   }
   gl::checkErrors("octree.neighbours");
+  checkOctree(octree, "the neighbour pass");
 }
 
 }  // namespace svo

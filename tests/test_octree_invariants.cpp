@@ -1,0 +1,94 @@
+// The octree's invariants (src/octree/OctreeInvariants.h): a real build passes them after
+// every pass, and each invariant, broken on purpose, is caught and named.
+#include <catch2/catch.hpp>
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "GlTestContext.h"
+#include "OctreeTestUtil.h"
+#include "octree/OctreeInvariants.h"
+#include "scene/SceneLoader.h"
+
+using namespace svo;
+
+namespace {
+
+// Runs `breakIt` on the octree, expects checkOctree to throw a message holding `what`, then
+// runs `restore` and expects the octree to pass again.
+template <class Break, class Restore>
+void expectCaught(Octree& o, const char* what, Break breakIt, Restore restore) {
+  INFO(what);
+  breakIt(o);
+  try {
+    checkOctree(o, "the test");
+    FAIL("not caught");
+  } catch (const std::logic_error& e) {
+    CHECK_THAT(std::string(e.what()),
+               Catch::Contains("octree after the test") && Catch::Contains(what));
+  }
+  restore(o);
+  CHECK_NOTHROW(checkOctree(o, "the test"));
+}
+
+}  // namespace
+
+TEST_CASE("the octree's invariants hold after every pass and each broken one is named",
+          "[gl][octree]") {
+  test::glContext();
+  test::Built built = test::buildOnGpu(loadDefaultScene(), 5);
+  test::buildBricksOnGpu(built);  // neighbours, bricks, leaf write: each checks on its way out
+  Octree& o = built.octree;
+  REQUIRE_NOTHROW(checkOctree(o, "the test"));
+  REQUIRE(o.levelRanges.size() == 6);
+
+  const std::uint32_t used = o.tilesUsed, capacity = o.tileCapacity;
+  expectCaught(
+      o, "tiles used but the pool holds", [&](Octree& x) { x.tilesUsed = capacity + 1; },
+      [&](Octree& x) { x.tilesUsed = used; });
+  expectCaught(
+      o, "the levels' ranges cover",
+      [&](Octree& x) {
+        x.levelRanges[5].back().count -= 1;
+        x.levelTiles[5] -= 1;
+      },
+      [&](Octree& x) {
+        x.levelRanges[5].back().count += 1;
+        x.levelTiles[5] += 1;
+      });
+  expectCaught(
+      o, "belongs to two levels' ranges",
+      [&](Octree& x) { x.levelRanges[3].push_back(x.levelRanges[2].front()); },
+      [&](Octree& x) { x.levelRanges[3].pop_back(); });
+  expectCaught(
+      o, "first tile range is not the static build's", [&](Octree& x) { x.levelStart[4] += 1; },
+      [&](Octree& x) { x.levelStart[4] -= 1; });
+  expectCaught(
+      o, "per-level lists", [&](Octree& x) { x.occupied.push_back(0); },
+      [&](Octree& x) { x.occupied.pop_back(); });
+  expectCaught(
+      o, "level 0 (the root) has tile ranges",
+      [&](Octree& x) {
+        x.levelRanges[0].push_back({0, 0});
+      },
+      [&](Octree& x) { x.levelRanges[0].clear(); });
+  expectCaught(
+      o, "past the",
+      [&](Octree& x) {
+        x.levelRanges[5].push_back({used, 1});
+      },
+      [&](Octree& x) { x.levelRanges[5].pop_back(); });
+  const std::uint32_t bricks = o.bricks.used;
+  expectCaught(
+      o, "bricks handed out", [&](Octree& x) { x.bricks.used = x.bricks.capacity() + 1; },
+      [&](Octree& x) { x.bricks.used = bricks; });
+  gl::Buffer neighbours = std::move(o.neighbourPool);
+  expectCaught(
+      o, "neighbour pointers for",
+      [&](Octree& x) { x.neighbourPool = gl::Buffer("test.short", 24); },
+      [&](Octree& x) { x.neighbourPool = std::move(neighbours); });
+  expectCaught(
+      o, "the node pool buffer has", [&](Octree& x) { x.tileCapacity = capacity * 2; },
+      [&](Octree& x) { x.tileCapacity = capacity; });
+}
