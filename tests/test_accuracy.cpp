@@ -61,8 +61,8 @@ svo::PartComparison renderAndCompare(int depth) {
   const svo::IndirectInputs in = renderer.resolvedIndirect();
   std::map<std::string, svo::ImageF> parts;
   parts["direct"] = svo::readTexture(renderer.direct().id());
-  parts["indirect-diffuse"] = svo::readTexture(in.diffuse);
-  parts["ao"] = svo::readTexture(in.ao);
+  parts["indirect-diffuse"] = svo::readTexture(in.diffuse->id());
+  parts["ao"] = svo::readTexture(in.ao->id());
   parts["total"] = svo::readTexture(renderer.linear().id());
   const svo::ImageF positions = svo::readTexture(renderer.gbuffer().position.id());
   const float jump = 0.05f * glm::length(scene.worldBounds().center() - scene.camera->position);

@@ -34,7 +34,7 @@ Parts render(GlobalIllumination& gi, const Scene& scene, const GpuGeometry& geom
   if (maxVoxels > 0.0f) cones.cones.maxDistance = maxVoxels / float(1 << depth);
   gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);
   const IndirectInputs in = renderer.resolvedIndirect();
-  return {readTexture(in.diffuse), readTexture(in.glossy), readTexture(in.ao),
+  return {readTexture(in.diffuse->id()), readTexture(in.glossy->id()), readTexture(in.ao->id()),
           readTexture(renderer.linear().id()), readTexture(renderer.gbuffer().position.id())};
 }
 

@@ -59,9 +59,9 @@ TEST_CASE("global illumination of the default Cornell box matches its golden ima
   t.meanDifference = 1.0;
   check("cornell-gi-128", readTextureRgb8(renderer.display().id()), t);
   const IndirectInputs in = renderer.resolvedIndirect();
-  check("cornell-indirect-diffuse-128", encoded(in.diffuse, false), t);
-  check("cornell-glossy-128", encoded(in.glossy, false), t);
-  check("cornell-ao-128", encoded(in.ao, true), t);
+  check("cornell-indirect-diffuse-128", encoded(in.diffuse->id(), false), t);
+  check("cornell-glossy-128", encoded(in.glossy->id(), false), t);
+  check("cornell-ao-128", encoded(in.ao->id(), true), t);
   // Cone soft shadows instead of the shadow map.
   cones.softShadows = true;
   gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);

@@ -127,7 +127,7 @@ TEST_CASE("render: compositing blends direct, indirect, glossy, AO and emission 
   };
   for (const Case& c : cases) {
     in.indirect =
-        c.indirect ? IndirectInputs{diffuse.id(), glossy.id(), ao.id()} : IndirectInputs{};
+        c.indirect ? IndirectInputs{&diffuse, &glossy, &ao} : IndirectInputs{};
     const Output out = composite(in, c.s, w, h);
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {

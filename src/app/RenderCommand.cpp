@@ -206,9 +206,9 @@ int runRender(const RenderArgs& args) {
     if (!args.partsDir.empty()) {
       const IndirectInputs in = renderer.resolvedIndirect();
       parts[0] = readTexture(renderer.direct().id());
-      parts[1] = resample(readTexture(in.diffuse), args.width, args.height);
-      parts[2] = resample(readTexture(in.glossy), args.width, args.height);
-      parts[3] = resample(readTexture(in.ao), args.width, args.height);
+      parts[1] = resample(readTexture(in.diffuse->id()), args.width, args.height);
+      parts[2] = resample(readTexture(in.glossy->id()), args.width, args.height);
+      parts[3] = resample(readTexture(in.ao->id()), args.width, args.height);
       normal = readTexture(renderer.gbuffer().normal.id());
       albedo = readTexture(renderer.gbuffer().albedo.id());
     }

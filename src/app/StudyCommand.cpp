@@ -266,9 +266,9 @@ int runStudy(const StudyArgs& args) {
       const IndirectInputs in = renderer.resolvedIndirect();
       std::map<std::string, ImageF> parts;
       parts["direct"] = readTexture(renderer.direct().id());
-      parts["indirect-diffuse"] = resampleNearest(readTexture(in.diffuse), args.width, args.height);
-      parts["glossy"] = resampleNearest(readTexture(in.glossy), args.width, args.height);
-      parts["ao"] = resampleNearest(readTexture(in.ao), args.width, args.height);
+      parts["indirect-diffuse"] = resampleNearest(readTexture(in.diffuse->id()), args.width, args.height);
+      parts["glossy"] = resampleNearest(readTexture(in.glossy->id()), args.width, args.height);
+      parts["ao"] = resampleNearest(readTexture(in.ao->id()), args.width, args.height);
       parts["total"] = readTexture(renderer.linear().id());
       const ImageF positions = readTexture(renderer.gbuffer().position.id());
       // A geometric edge: the mesh changes, or the surface point jumps by more than 5% of the

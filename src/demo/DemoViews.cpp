@@ -142,13 +142,13 @@ void DemoViews::show(const DemoControls& c, const Renderer& renderer, const Glob
       blit(renderer.direct().id(), kRadiance, c, viewport);
       break;
     case View::IndirectDiffuse:
-      blit(in.diffuse, kRadiance, c, viewport);
+      blit(in.diffuse->id(), kRadiance, c, viewport);
       break;
     case View::Glossy:
-      blit(in.glossy, kRadiance, c, viewport);
+      blit(in.glossy->id(), kRadiance, c, viewport);
       break;
     case View::Ao:
-      blit(in.ao, kGrey, c, viewport);
+      blit(in.ao->id(), kGrey, c, viewport);
       break;
     case View::Normal:
       blit(renderer.gbuffer().normal.id(), kNormal, c, viewport);

@@ -109,9 +109,9 @@ IndirectInputs ConeTracePass::trace(const gl::Program& program, const GBuffer& g
     stats->skips = c[1];
   }
   IndirectInputs out;
-  out.diffuse = s.diffuse ? diffuse_.id() : 0;
-  out.glossy = s.glossy ? glossy_.id() : 0;
-  out.ao = s.diffuse ? ao_.id() : 0;
+  out.diffuse = s.diffuse ? &diffuse_ : nullptr;
+  out.glossy = s.glossy ? &glossy_ : nullptr;
+  out.ao = s.diffuse ? &ao_ : nullptr;
   return out;
 }
 

@@ -36,9 +36,9 @@ void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
   glBindTextureUnit(0, in.direct);
   glBindTextureUnit(1, in.emission);
   glBindTextureUnit(2, in.albedo);
-  glBindTextureUnit(3, in.indirect.diffuse ? in.indirect.diffuse : black_.id());
-  glBindTextureUnit(4, in.indirect.glossy ? in.indirect.glossy : black_.id());
-  glBindTextureUnit(5, in.indirect.ao ? in.indirect.ao : white_.id());
+  glBindTextureUnit(3, (in.indirect.diffuse != nullptr ? *in.indirect.diffuse : black_).id());
+  glBindTextureUnit(4, (in.indirect.glossy != nullptr ? *in.indirect.glossy : black_).id());
+  glBindTextureUnit(5, (in.indirect.ao != nullptr ? *in.indirect.ao : white_).id());
   for (GLuint unit = 3; unit <= 5; ++unit) glBindSampler(unit, bilinear_.id());
   glBindImageTexture(0, linear.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   glBindImageTexture(1, display.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);

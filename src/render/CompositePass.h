@@ -28,8 +28,8 @@ class CompositePass {
            Profiler& profiler);
 
   // The 1x1 textures that stand in for missing indirect inputs: 0 (diffuse, glossy), 1 (ao).
-  [[nodiscard]] GLuint black() const { return black_.id(); }
-  [[nodiscard]] GLuint white() const { return white_.id(); }
+  [[nodiscard]] const gl::Texture& black() const { return black_; }
+  [[nodiscard]] const gl::Texture& white() const { return white_; }
 
  private:
   gl::Program program_;

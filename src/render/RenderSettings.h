@@ -5,6 +5,8 @@
 #include <glad/gl.h>
 #include <glm/glm.hpp>
 
+#include "gl/Handles.h"
+
 namespace svo {
 
 // Tone-mapping operators applied after exposure, before sRGB encoding.
@@ -53,10 +55,12 @@ struct RenderSettings {
 //            Fresnel, W/(m^2 sr). Default 0.
 //   ao:      r = ambient visibility in [0, 1] (1: unoccluded). Default 1.
 // The textures stay owned by the caller and must live until Renderer::composite returns.
+// They are handed over as the owner's typed handles, not as GL names: a target the cone pass
+// re-creates (a resize) is the same gl::Texture with a new name, never a stale one.
 struct IndirectInputs {
-  GLuint diffuse = 0;
-  GLuint glossy = 0;
-  GLuint ao = 0;
+  const gl::Texture* diffuse = nullptr;
+  const gl::Texture* glossy = nullptr;
+  const gl::Texture* ao = nullptr;
 };
 
 }  // namespace svo

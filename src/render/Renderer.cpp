@@ -78,9 +78,9 @@ void Renderer::renderDirect(Profiler& profiler) {
 
 IndirectInputs Renderer::resolvedIndirect() const {
   IndirectInputs r = indirect_;
-  if (r.diffuse == 0) r.diffuse = compositePass_.black();
-  if (r.glossy == 0) r.glossy = compositePass_.black();
-  if (r.ao == 0) r.ao = compositePass_.white();
+  if (r.diffuse == nullptr) r.diffuse = &compositePass_.black();
+  if (r.glossy == nullptr) r.glossy = &compositePass_.black();
+  if (r.ao == nullptr) r.ao = &compositePass_.white();
   return r;
 }
 
