@@ -11,6 +11,7 @@
 // The sharing leaves are found along the neighbour pointers and summed in one fixed order,
 // so every duplicate gets exactly the same value. Interior levels need no transfer: their
 // mipmap computes every sample, shared ones included, from the whole lattice (mipmap.comp).
+#include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "lib/border_share.glsl"
@@ -19,14 +20,14 @@
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(binding = 0) uniform sampler3D albedoStaged;
-layout(binding = 1) uniform sampler3D normalStaged;
-layout(binding = 2) uniform sampler3D emissionStaged;
-layout(binding = 3) uniform sampler3D opacityStaged;
-layout(rgba8, binding = 0) writeonly restrict uniform image3D albedoOut;
-layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
-layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
-layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
+layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D albedoStaged;
+layout(binding = SVO_TEX_VOXEL_NORMAL) uniform sampler3D normalStaged;
+layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionStaged;
+layout(binding = SVO_TEX_VOXEL_OPACITY) uniform sampler3D opacityStaged;
+layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoOut;
+layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalOut;
+layout(rgba16f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
+layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3D opacityOut;
 
 uniform uint level;
 

@@ -3,15 +3,21 @@
 // brick's grid coordinates in the node's brick word. Empty nodes keep no brick.
 // A dynamic update runs it over its new tiles (firstNode on) and over the static nodes it
 // changed (useTouched), with the counter starting at the static bricks' watermark.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/brick.h"
 #include "shared/octree.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 1) restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 6) restrict buffer BrickCounter { uint brickCounter; uint brickOverflow; };
-layout(std430, binding = 10) readonly restrict buffer TouchedNodes { uint touched[]; };
+layout(std430, binding = SVO_BIND_NODE_POOL) restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = SVO_BIND_BRICK_COUNTER) restrict buffer BrickCounter {
+  uint brickCounter;
+  uint brickOverflow;
+};
+layout(std430, binding = SVO_BIND_TOUCHED_NODES) readonly restrict buffer TouchedNodes {
+  uint touched[];
+};
 
 uniform uint nodeCount;  // threads
 uniform uint firstNode;  // the first node (range mode)

@@ -2,14 +2,19 @@
 // accumulator with integer atomics. Integer sums are exact, so the result does not depend
 // on the order the fragments arrive in (unlike the RGBA8 moving average of Crassin & Green
 // 2012, which depends on it).
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "lib/brick_leaf.glsl"
 #include "shared/voxel_fragment.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = SVO_BIND_FRAGMENTS) readonly restrict buffer FragmentBuffer {
+  VoxelFragment fragments[];
+};
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
 
 uniform uint fragmentCount;
 uniform uint depth;

@@ -1,17 +1,20 @@
 // Leaf write, step 2: one thread per leaf node turns its accumulator into the exact mean
 // and writes it to every sample of its brick in the staging textures. The border transfer
 // then makes the duplicated samples agree with the neighbours'.
+#include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/brick_leaf.glsl"
 
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(rgba8, binding = 0) writeonly restrict uniform image3D albedoOut;
-layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
-layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
-layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoOut;
+layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalOut;
+layout(rgba16f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
+layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3D opacityOut;
 
 void main() {
   uint node;

@@ -1,11 +1,14 @@
 // Cone tracing at listed points (tests and measurements): one thread per probe gathers the
 // diffuse cones and traces one extra cone along the probe's direction.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/octree.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
 
 #include "lib/cone_gather.glsl"
 
@@ -20,8 +23,10 @@ struct ProbeResult {
   uvec4 counts;  // x: samples, y: empty nodes skipped
 };
 
-layout(std430, binding = 2) readonly restrict buffer Probes { Probe probes[]; };
-layout(std430, binding = 3) writeonly restrict buffer Results { ProbeResult results[]; };
+layout(std430, binding = SVO_BIND_PROBES) readonly restrict buffer Probes { Probe probes[]; };
+layout(std430, binding = SVO_BIND_PROBE_RESULTS) writeonly restrict buffer Results {
+  ProbeResult results[];
+};
 
 uniform uint probeCount;
 

@@ -6,23 +6,31 @@
 //     radiance weighted by Schlick's Fresnel;
 //   - optionally one shadow cone towards each of up to four lights: visibility = 1 - its
 //     opacity, the soft alternative to the shadow maps.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/octree.h"
 
 layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 2) restrict buffer Counters { uint coneSamples; uint coneSkips; };
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(std430, binding = SVO_BIND_CONE_COUNTERS) restrict buffer Counters {
+  uint coneSamples;
+  uint coneSkips;
+};
 
 #include "lib/cone_gather.glsl"
 
-layout(binding = 0) uniform sampler2D gPosition;  // rgb world position, a = 1 where covered
-layout(binding = 1) uniform sampler2D gNormal;    // rgb normal, a = roughness
-layout(binding = 2) uniform sampler2D gAlbedo;    // rgb albedo, a = F0
-layout(rgba16f, binding = 0) writeonly restrict uniform image2D diffuseOut;
-layout(rgba16f, binding = 1) writeonly restrict uniform image2D glossyOut;
-layout(rgba16f, binding = 2) writeonly restrict uniform image2D aoOut;
-layout(rgba16f, binding = 3) writeonly restrict uniform image2D visibilityOut;
+// The G-buffer: rgb world position, a = 1 where covered; rgb normal, a = roughness; rgb
+// albedo, a = F0.
+layout(binding = SVO_TEX_G_POSITION) uniform sampler2D gPosition;
+layout(binding = SVO_TEX_G_NORMAL) uniform sampler2D gNormal;
+layout(binding = SVO_TEX_G_ALBEDO) uniform sampler2D gAlbedo;
+layout(rgba16f, binding = SVO_IMG_CONE_DIFFUSE) writeonly restrict uniform image2D diffuseOut;
+layout(rgba16f, binding = SVO_IMG_CONE_GLOSSY) writeonly restrict uniform image2D glossyOut;
+layout(rgba16f, binding = SVO_IMG_CONE_AO) writeonly restrict uniform image2D aoOut;
+layout(rgba16f, binding = SVO_IMG_CONE_VISIBILITY) writeonly restrict uniform image2D visibilityOut;
 
 uniform ivec2 targetSize;
 uniform ivec2 frameSize;

@@ -2,13 +2,16 @@
 // voxel in the index image; the first fragment of a voxel that was empty takes the next slot
 // and records the voxel's position there. A slot past the capacity is counted, not written
 // (the host reports the overflow); a fragment outside the grid is ignored.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "lib/dense_slots.glsl"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
-layout(r32ui, binding = 0) restrict uniform uimage3D denseIndex;
+layout(std430, binding = SVO_BIND_FRAGMENTS) readonly restrict buffer FragmentBuffer {
+  VoxelFragment fragments[];
+};
+layout(r32ui, binding = SVO_IMG_DENSE_INDEX) restrict uniform uimage3D denseIndex;
 
 uniform uint fragmentCount;
 

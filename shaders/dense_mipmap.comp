@@ -7,17 +7,18 @@
 // the children's directional opacity of that axis; the four rows across the axis are then
 // averaged. The octree's lattice has a sample between the children and a [1 2 1]/4 Gaussian
 // across rows; the dense grid has only the children (docs/dense.md).
+#include "shared/bindings.h"
 #include "lib/dense_images.glsl"
 
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_VOLUME_TILE, local_size_y = SVO_VOLUME_TILE, local_size_z = SVO_VOLUME_TILE) in;
 
-layout(binding = 0) uniform sampler3D inXp;
-layout(binding = 1) uniform sampler3D inXn;
-layout(binding = 2) uniform sampler3D inYp;
-layout(binding = 3) uniform sampler3D inYn;
-layout(binding = 4) uniform sampler3D inZp;
-layout(binding = 5) uniform sampler3D inZn;
+layout(binding = SVO_TEX_RADIANCE_XP) uniform sampler3D inXp;
+layout(binding = SVO_TEX_RADIANCE_XN) uniform sampler3D inXn;
+layout(binding = SVO_TEX_RADIANCE_YP) uniform sampler3D inYp;
+layout(binding = SVO_TEX_RADIANCE_YN) uniform sampler3D inYn;
+layout(binding = SVO_TEX_RADIANCE_ZP) uniform sampler3D inZp;
+layout(binding = SVO_TEX_RADIANCE_ZN) uniform sampler3D inZn;
 
 uniform int level;  // 1..D, written; level - 1 is read
 uniform int size;   // texels per axis of `level`

@@ -3,13 +3,14 @@
 // texel or of any of its 26 neighbours of the same level, so that a texel without bit 1 lies
 // where every trilinear sample of this level or finer reads 0 (src/dense/DenseStore.h).
 // The near step reads and writes the same level; it changes bit 1 only, and reads bit 0 only.
+#include "shared/bindings.h"
 #include "shared/dense.h"
 
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_VOLUME_TILE, local_size_y = SVO_VOLUME_TILE, local_size_z = SVO_VOLUME_TILE) in;
 
-layout(binding = 0) uniform usampler3D occupancyIn;
-layout(r8ui, binding = 0) writeonly restrict uniform uimage3D occupancyOut;
+layout(binding = SVO_TEX_OCCUPANCY_PYRAMID) uniform usampler3D occupancyIn;
+layout(r8ui, binding = SVO_IMG_OCCUPANCY_PYRAMID) writeonly restrict uniform uimage3D occupancyOut;
 
 uniform int level;
 uniform int size;  // texels per axis of `level`

@@ -3,6 +3,7 @@
 // (radiance_resolve.comp): the voxel's mean emission plus light injection's irradiance
 // (light_injection_resolve.comp) reflected by its mean albedo (Lambert, albedo / pi), both
 // opacity-premultiplied; alpha is the voxel's opacity, the same in every direction.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/radiance.h"
 #include "lib/dense_slots.glsl"
@@ -10,9 +11,11 @@
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 16) readonly restrict buffer Injection { uint injection[]; };
-layout(binding = 0) uniform sampler3D albedoIn;
-layout(binding = 2) uniform sampler3D emissionIn;
+layout(std430, binding = SVO_BIND_INJECTION) readonly restrict buffer Injection {
+  uint injection[];
+};
+layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D albedoIn;
+layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionIn;
 
 const float kPi = 3.14159265358979;
 

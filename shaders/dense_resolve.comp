@@ -1,16 +1,17 @@
 // Dense store, fill step 4: one thread per slot turns its accumulator into the voxel's mean
 // (lib/brick_leaf.glsl, rounded as the octree's leaf write rounds) and writes it to level 0
 // of the albedo, normal and emission textures, and bit 0 of the occupancy's level 0.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "lib/dense_slots.glsl"
 #include "lib/brick_leaf.glsl"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(rgba8, binding = 1) writeonly restrict uniform image3D albedoOut;
-layout(rgba8, binding = 2) writeonly restrict uniform image3D normalOut;
-layout(rgba16f, binding = 3) writeonly restrict uniform image3D emissionOut;
-layout(r8ui, binding = 4) writeonly restrict uniform uimage3D occupancyOut;
+layout(rgba8, binding = SVO_IMG_DENSE_ALBEDO) writeonly restrict uniform image3D albedoOut;
+layout(rgba8, binding = SVO_IMG_DENSE_NORMAL) writeonly restrict uniform image3D normalOut;
+layout(rgba16f, binding = SVO_IMG_DENSE_EMISSION) writeonly restrict uniform image3D emissionOut;
+layout(r8ui, binding = SVO_IMG_DENSE_OCCUPANCY) writeonly restrict uniform uimage3D occupancyOut;
 
 void main() {
   uint s = svoThreadIndex();

@@ -6,16 +6,23 @@
 // A static node's pointer towards a new node was "none" before (that cell had no node), so
 // every such pointer written is listed, and mode 2 sets them back to none at the start of the
 // next update: one thread per listed pointer.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/octree.h"
 #include "shared/work_list.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 5) restrict buffer NeighbourPool { uint neighbours[]; };
-layout(std430, binding = 10) readonly restrict buffer TouchedNodes { uint touched[]; };
-layout(std430, binding = 15) restrict buffer Changed {
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(std430, binding = SVO_BIND_NEIGHBOUR_POOL) restrict buffer NeighbourPool {
+  uint neighbours[];
+};
+layout(std430, binding = SVO_BIND_TOUCHED_NODES) readonly restrict buffer TouchedNodes {
+  uint touched[];
+};
+layout(std430, binding = SVO_BIND_CHANGED) restrict buffer Changed {
   uint changedCount;
   uint changedCapacity;
   uint changedOverflow;

@@ -5,6 +5,7 @@
 // (light_injection_resolve.comp) then takes the mean over a leaf's texels, so texels that
 // share a voxel are averaged, not added: a voxel's irradiance does not depend on how many
 // texels see it; the lights' means add up.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/light_params.h"
 #include "shared/octree.h"
@@ -13,21 +14,23 @@
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std140, binding = 0) uniform LightBlock { LightParams light; };
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 16) restrict buffer Injection { uint injection[]; };
+layout(std140, binding = SVO_BIND_LIGHT_PARAMS) uniform LightBlock { LightParams light; };
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(std430, binding = SVO_BIND_INJECTION) restrict buffer Injection { uint injection[]; };
 #ifdef SVO_DENSE_STORE
 // Dense-store hook (docs/dense.md): the voxel's slot comes from the dense store's index image
 // instead of an octree descent; the sums are per slot.
-layout(r32ui, binding = 2) readonly restrict uniform uimage3D denseIndex;
+layout(r32ui, binding = SVO_IMG_LIGHT_DENSE_INDEX) readonly restrict uniform uimage3D denseIndex;
 uniform uint slotCount;
 #endif
 #ifdef SVO_CUBE
-layout(rgba32f, binding = 0) readonly restrict uniform imageCube lightPosition;
-layout(rgba16f, binding = 1) readonly restrict uniform imageCube lightNormal;
+layout(rgba32f, binding = SVO_IMG_LIGHT_POSITION) readonly restrict uniform imageCube lightPosition;
+layout(rgba16f, binding = SVO_IMG_LIGHT_NORMAL) readonly restrict uniform imageCube lightNormal;
 #else
-layout(rgba32f, binding = 0) readonly restrict uniform image2D lightPosition;
-layout(rgba16f, binding = 1) readonly restrict uniform image2D lightNormal;
+layout(rgba32f, binding = SVO_IMG_LIGHT_POSITION) readonly restrict uniform image2D lightPosition;
+layout(rgba16f, binding = SVO_IMG_LIGHT_NORMAL) readonly restrict uniform image2D lightNormal;
 #endif
 
 uniform uint resolution;  // texels per side (of each face)

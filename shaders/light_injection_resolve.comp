@@ -9,6 +9,7 @@
 #ifndef SVO_LIGHT_TYPE
 #error "light_injection_resolve.comp needs SVO_LIGHT_TYPE (0 point, 1 spot, 2 directional)"
 #endif
+#include "shared/bindings.h"
 #include "shared/brick.h"
 #include "shared/dispatch.h"
 #include "shared/light_params.h"
@@ -18,23 +19,27 @@
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std140, binding = 0) uniform LightBlock { LightParams light; };
-layout(std430, binding = 16) restrict buffer Injection { uint injection[]; };
+layout(std140, binding = SVO_BIND_LIGHT_PARAMS) uniform LightBlock { LightParams light; };
+layout(std430, binding = SVO_BIND_INJECTION) restrict buffer Injection { uint injection[]; };
 #ifdef SVO_DENSE_STORE
 // Dense-store hook (docs/dense.md): one thread per slot of the dense store's voxel list
-// (binding 1), its normal from the dense normal texture; the rest is the octree's code.
+// (SVO_BIND_DENSE_VOXELS), its normal from the dense normal texture; the rest is the octree's code.
 #include "lib/dense_slots.glsl"
-layout(binding = 1) uniform sampler3D denseNormal;
+layout(binding = SVO_TEX_VOXEL_NORMAL) uniform sampler3D denseNormal;
 #else
 #include "lib/work_nodes.glsl"
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 8) readonly restrict buffer NodePositions { uint positions[]; };
-layout(binding = 1) uniform sampler3D normalPool;
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(std430, binding = SVO_BIND_NODE_POSITIONS) readonly restrict buffer NodePositions {
+  uint positions[];
+};
+layout(binding = SVO_TEX_VOXEL_NORMAL) uniform sampler3D normalPool;
 #endif
 #if SVO_LIGHT_TYPE == 0
-layout(binding = 3) uniform samplerCubeShadow shadowMap;
+layout(binding = SVO_TEX_SHADOW_MAP) uniform samplerCubeShadow shadowMap;
 #else
-layout(binding = 3) uniform sampler2DShadow shadowMap;
+layout(binding = SVO_TEX_SHADOW_MAP) uniform sampler2DShadow shadowMap;
 #endif
 
 uniform uvec3 brickGrid;

@@ -8,6 +8,7 @@
 // their covers overlap), then takes the Gaussian across the rows. Every sample, shared ones too, sees its whole kernel, so every node
 // sharing a sample computes the same value from the same lattice points in the same order:
 // the duplicates agree with no border transfer, and the results go straight to the pool.
+#include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "lib/brick_lattice.glsl"
@@ -16,14 +17,14 @@
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(binding = 0) uniform sampler3D albedoPool;
-layout(binding = 1) uniform sampler3D normalPool;
-layout(binding = 2) uniform sampler3D emissionPool;
-layout(binding = 3) uniform sampler3D opacityPool;
-layout(rgba8, binding = 0) writeonly restrict uniform image3D albedoOut;
-layout(rgba8, binding = 1) writeonly restrict uniform image3D normalOut;
-layout(rgba16f, binding = 2) writeonly restrict uniform image3D emissionOut;
-layout(rgba8, binding = 3) writeonly restrict uniform image3D opacityOut;
+layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D albedoPool;
+layout(binding = SVO_TEX_VOXEL_NORMAL) uniform sampler3D normalPool;
+layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionPool;
+layout(binding = SVO_TEX_VOXEL_OPACITY) uniform sampler3D opacityPool;
+layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoOut;
+layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalOut;
+layout(rgba16f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
+layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3D opacityOut;
 
 uniform uint level;
 

@@ -1,14 +1,17 @@
 // Octree build, counting step: marks, for every level 1..D-1, which cells hold a voxel
 // fragment (one bit per cell) and counts each cell once. The counts size the node pool
 // exactly before the level loop: level l + 1 has 8 nodes per occupied cell of level l.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/voxel_fragment.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
-layout(std430, binding = 3) restrict buffer OccupancyBits { uint bits[]; };
-layout(std430, binding = 4) restrict buffer LevelCounts { uint occupied[]; };
+layout(std430, binding = SVO_BIND_FRAGMENTS) readonly restrict buffer FragmentBuffer {
+  VoxelFragment fragments[];
+};
+layout(std430, binding = SVO_BIND_OCCUPANCY_BITS) restrict buffer OccupancyBits { uint bits[]; };
+layout(std430, binding = SVO_BIND_LEVEL_COUNTS) restrict buffer LevelCounts { uint occupied[]; };
 
 uniform uint fragmentCount;
 uniform uint depth;

@@ -3,13 +3,18 @@
 // of level `level` - 1 writes the pointers of its eight children at `level`. A child's
 // neighbour is a sibling in the same tile, or a child of the parent's neighbour; none
 // (0xFFFFFFFF) where that region is empty or outside the grid.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/octree.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 5) restrict buffer NeighbourPool { uint neighbours[]; };
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(std430, binding = SVO_BIND_NEIGHBOUR_POOL) restrict buffer NeighbourPool {
+  uint neighbours[];
+};
 
 uniform uint level;        // the children's level (>= 1)
 uniform uint parentStart;  // first tile of level - 1 (unused for level 1)

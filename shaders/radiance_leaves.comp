@@ -17,6 +17,7 @@
 // leaf sharing a point computes it from the same group in the same order, so the duplicates
 // are equal, and each thread writes only its own brick: no ownership, no read-back of the
 // radiance textures, no staging copy.
+#include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "lib/border_share.glsl"
@@ -26,11 +27,13 @@
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 16) readonly restrict buffer Injection { uint injection[]; };
+layout(std430, binding = SVO_BIND_INJECTION) readonly restrict buffer Injection {
+  uint injection[];
+};
 #include "lib/radiance_images.glsl"
-layout(binding = 0) uniform sampler3D albedoPool;
-layout(binding = 2) uniform sampler3D emissionPool;
-layout(binding = 6) uniform sampler3D opacityPool;
+layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D albedoPool;
+layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionPool;
+layout(binding = SVO_TEX_RADIANCE_OPACITY) uniform sampler3D opacityPool;
 
 uniform uvec3 brickGrid;
 uniform uint level;

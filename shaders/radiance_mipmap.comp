@@ -9,6 +9,7 @@
 // sum between two samples is computed once. Shared samples see their whole kernel and are
 // computed from the same points in the same order in every node holding them, so the
 // duplicates agree without a border transfer.
+#include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "lib/brick_lattice.glsl"
@@ -19,13 +20,13 @@
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
 // Six samplers by name, not an array: indexing a sampler array in a loop is not reliable.
-layout(binding = 0) uniform sampler3D inXp;
-layout(binding = 1) uniform sampler3D inXn;
-layout(binding = 2) uniform sampler3D inYp;
-layout(binding = 3) uniform sampler3D inYn;
-layout(binding = 4) uniform sampler3D inZp;
-layout(binding = 5) uniform sampler3D inZn;
-layout(binding = 6) uniform sampler3D opacityPool;
+layout(binding = SVO_TEX_RADIANCE_XP) uniform sampler3D inXp;
+layout(binding = SVO_TEX_RADIANCE_XN) uniform sampler3D inXn;
+layout(binding = SVO_TEX_RADIANCE_YP) uniform sampler3D inYp;
+layout(binding = SVO_TEX_RADIANCE_YN) uniform sampler3D inYn;
+layout(binding = SVO_TEX_RADIANCE_ZP) uniform sampler3D inZp;
+layout(binding = SVO_TEX_RADIANCE_ZN) uniform sampler3D inZn;
+layout(binding = SVO_TEX_RADIANCE_OPACITY) uniform sampler3D opacityPool;
 
 uniform uint level;
 

@@ -3,6 +3,7 @@
 // triangle's plane crosses, and appends one voxel fragment per overlapping voxel through an
 // atomic counter. The counting pass only counts; the writing pass stores. The attributes come
 // from shared/voxel_attributes.h, which the CPU reference (ReferenceValues) runs too.
+#include "shared/bindings.h"
 #include "lib/voxelize_common.glsl"
 #include "shared/tri_box_overlap.h"
 #include "shared/voxel_attributes.h"
@@ -12,9 +13,11 @@ flat in vec4 gClipBox;
 flat in uint gAxis;
 flat in uint gTriangle;
 
-layout(binding = 0) uniform atomic_uint fragmentCounter;
-layout(std430, binding = 0) writeonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
-layout(binding = 0) uniform sampler2D albedoTexture;
+layout(binding = SVO_BIND_FRAGMENT_COUNTER) uniform atomic_uint fragmentCounter;
+layout(std430, binding = SVO_BIND_FRAGMENTS) writeonly restrict buffer FragmentBuffer {
+  VoxelFragment fragments[];
+};
+layout(binding = SVO_TEX_MATERIAL_ALBEDO) uniform sampler2D albedoTexture;
 
 void main() {
   vec2 c = gl_FragCoord.xy;

@@ -1,7 +1,7 @@
 // Building the dynamic update's work lists (DynamicValues): the nodes of one level whose
 // values the update recomputes. Each mode (SVO_WORK_LIST_*, shared/work_list.h) appends
-// nodes to the target list (binding 12), once each: a bit per node (binding 14) says whether
-// it is in the list already. One thread per source entry, except where noted.
+// nodes to the target list (SVO_BIND_WORK_LIST), once each: a bit per node (SVO_BIND_MARKS)
+// says whether it is in the list already. One thread per source entry, except where noted.
 //   KEPT:    the static nodes (below the watermark) of the source list, that is,
 //            last frame's list: what last frame's dynamic content changed must be
 //            recomputed now that it is gone;
@@ -13,22 +13,25 @@
 //   RING:    each source node and its 26 neighbours that have bricks;
 //   CLEAR:   clears the bits of the target list's own entries (one thread each);
 //   PREPARE: one thread writes the target list's indirect dispatch arguments.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "lib/octree_neighbours.glsl"
 #include "shared/work_list.h"
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
-layout(std430, binding = 12) restrict buffer TargetList {
+layout(std430, binding = SVO_BIND_FRAGMENTS) readonly restrict buffer FragmentBuffer {
+  VoxelFragment fragments[];
+};
+layout(std430, binding = SVO_BIND_WORK_LIST) restrict buffer TargetList {
   WorkListHeader target;
   uint targetNodes[];
 };
-layout(std430, binding = 13) readonly restrict buffer SourceList {
+layout(std430, binding = SVO_BIND_SOURCE_LIST) readonly restrict buffer SourceList {
   WorkListHeader source;
   uint sourceNodes[];
 };
-layout(std430, binding = 14) restrict buffer Marks { uint marks[]; };
+layout(std430, binding = SVO_BIND_MARKS) restrict buffer Marks { uint marks[]; };
 
 uniform uint mode;            // SVO_WORK_LIST_* (shared/work_list.h)
 uniform uint level;            // the level of the target list's nodes

@@ -101,6 +101,7 @@ TEST_CASE("profiler names and times passes", "[gl][platform]") {
 
 #include "gl/Dispatch.h"
 #include "gl/ShaderLoader.h"
+#include "shared/bindings.h"
 
 TEST_CASE("one-dimensional dispatches split over x and y reach every thread once",
           "[gl][platform]") {
@@ -112,7 +113,7 @@ TEST_CASE("one-dimensional dispatches split over x and y reach every thread once
   svo::gl::Program p = svo::test::shaderLibrary().build("test.dispatch", {"test/dispatch.comp"});
   svo::gl::Buffer marks("test.marks", std::size_t(threads) * 4);
   marks.clearToZero();
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, marks.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TEST_MARKS, marks.id());
   p.use();
   glUniform1ui(p.uniform("threadCount"), threads);
   svo::gl::dispatchThreads(threads);

@@ -1,18 +1,23 @@
 // The shader loader: #include, defines, #version, and errors as file:line with the source.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <regex>
 #include <set>
+#include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <unistd.h>
 
 #include "GlTestContext.h"
 #include "gl/ShaderLoader.h"
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 
 using namespace svo;
@@ -99,16 +104,18 @@ TEST_CASE("missing includes, missing files and #version are errors", "[gl][shade
   CHECK_THROWS_AS(gl::ShaderLibrary(dir.root / "absent"), gl::ShaderError);
 }
 
+namespace {
+
 // Every program the passes build, with the defines they build it with (the same lists as the
-// passes' constructors), and every stage file under shaders/ in at least one of them: a new
-// shader without an entry here fails the second check.
-TEST_CASE("every pass shader in shaders/ compiles", "[gl][shaders]") {
-  struct Program {
-    std::vector<std::string> files;
-    std::vector<gl::ShaderDefine> defines;
-  };
+// passes' constructors).
+struct PassProgram {
+  std::vector<std::string> files;
+  std::vector<gl::ShaderDefine> defines;
+};
+
+std::vector<PassProgram> passPrograms() {
   const std::vector<gl::ShaderDefine> dense{{"SVO_DENSE_STORE", "1"}}, list{{"SVO_NODE_LIST", "1"}};
-  std::vector<Program> programs{
+  std::vector<PassProgram> programs{
       {{"voxelize.vert", "voxelize.geom", "voxelize.frag"}, {}},
       {{"octree_count.comp"}, {}},
       {{"octree_flag.comp"}, {}},
@@ -159,9 +166,18 @@ TEST_CASE("every pass shader in shaders/ compiles", "[gl][shaders]") {
     programs.push_back({{"light_injection_resolve.comp"}, {{"SVO_DENSE_STORE", "1"}, {"SVO_LIGHT_TYPE", type}}});
     programs.push_back({{"render/direct_light.comp"}, {{"SVO_LIGHT_TYPE", type}}});
   }
+  return programs;
+}
+
+}  // namespace
+
+// Every program of passPrograms() compiles, and every stage file under shaders/ is in at least
+// one of them: a new shader without an entry there fails the second check.
+TEST_CASE("every pass shader in shaders/ compiles", "[gl][shaders]") {
+  const std::vector<PassProgram> programs = passPrograms();
   const gl::ShaderLibrary& lib = test::shaderLibrary();
   std::set<std::string> built;
-  for (const Program& p : programs) {
+  for (const PassProgram& p : programs) {
     std::string name;
     for (const std::string& f : p.files) name += f + " ";
     for (const gl::ShaderDefine& d : p.defines) name += d.name + "=" + d.value + " ";
@@ -178,7 +194,7 @@ TEST_CASE("every pass shader in shaders/ compiles", "[gl][shaders]") {
     if (ext != ".comp" && ext != ".vert" && ext != ".geom" && ext != ".frag") continue;
     const std::string rel = fs::relative(e.path(), root).generic_string();
     ++stages;
-    INFO(rel << " is a stage file that no program above builds");
+    INFO(rel << " is a stage file that no program of passPrograms() builds");
     CHECK(built.count(rel) == 1);
   }
   CHECK(stages >= 40);
@@ -210,4 +226,188 @@ TEST_CASE("compute shaders take their group sizes from shared/dispatch.h", "[cpu
   CHECK(SVO_GROUP_SIZE == 64u);
   CHECK(shared::svoTiles(17u, SVO_IMAGE_TILE) == 3u);
   CHECK(shared::svoTiles(16u, SVO_VOLUME_TILE) == 4u);
+}
+
+namespace {
+
+std::string readText(const fs::path& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+int lineOf(const std::string& text, std::ptrdiff_t offset) {
+  return 1 + int(std::count(text.begin(), text.begin() + offset, '\n'));
+}
+
+// The binding names of shared/bindings.h and their numbers.
+std::map<std::string, int> bindingNames() {
+  const std::string text = readText(fs::path(SVO_SHADER_DIR) / "shared" / "bindings.h");
+  const std::regex define(R"(#define\s+(SVO_(BIND|TEX|IMG)_\w+)\s+([0-9]+)\b)");
+  std::map<std::string, int> names;
+  for (auto it = std::sregex_iterator(text.begin(), text.end(), define);
+       it != std::sregex_iterator(); ++it) {
+    names[(*it)[1].str()] = std::stoi((*it)[3].str());
+  }
+  return names;
+}
+
+// The lines of a resolved stage that its defines keep: enough of the preprocessor for the
+// conditionals in shaders/ (#ifdef, #ifndef, #if NAME == N, #else, #endif; any other #if
+// counts as true), with #define NAME VALUE tracked.
+std::string activeText(const std::string& text) {
+  const std::regex defineRe(R"(^\s*#\s*define\s+(\w+)\s*(\S*))");
+  const std::regex ifdefRe(R"(^\s*#\s*(ifdef|ifndef)\s+(\w+))");
+  const std::regex ifEqualRe(R"(^\s*#\s*if\s+(\w+)\s*==\s*(\w+)\s*$)");
+  const std::regex ifRe(R"(^\s*#\s*if\b)"), elseRe(R"(^\s*#\s*else\b)");
+  const std::regex endifRe(R"(^\s*#\s*endif\b)");
+  std::map<std::string, std::string> defined;
+  std::vector<std::pair<bool, bool>> stack;  // (this branch taken, enclosing active)
+  const auto active = [&] { return stack.empty() || (stack.back().first && stack.back().second); };
+  std::istringstream in(text);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (line.find('#') == std::string::npos) {
+      if (active()) out += line + "\n";
+    } else if (std::regex_search(line, m, ifdefRe)) {
+      const bool isDefined = defined.count(m[2].str()) == 1;
+      stack.emplace_back(m[1].str() == "ifdef" ? isDefined : !isDefined, active());
+    } else if (std::regex_search(line, m, ifEqualRe)) {
+      const auto d = defined.find(m[1].str());
+      stack.emplace_back(d != defined.end() && d->second == m[2].str(), active());
+    } else if (std::regex_search(line, ifRe)) {
+      stack.emplace_back(true, active());
+    } else if (std::regex_search(line, elseRe) && !stack.empty()) {
+      stack.back().first = !stack.back().first;
+    } else if (std::regex_search(line, endifRe) && !stack.empty()) {
+      stack.pop_back();
+    } else if (active()) {
+      if (std::regex_search(line, m, defineRe)) defined[m[1].str()] = m[2].str();
+      out += line + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+// The C++/GLSL contract on binding points: every buffer, image and texture binding is a name
+// from shared/bindings.h on both sides, so that the shader and the host cannot drift apart.
+// Fails, naming file and line, on a `binding = <digits>` in any shader file and on a binding
+// call in src/ whose binding point or unit is an integer literal.
+TEST_CASE("binding points are names from shared/bindings.h, in shaders and in src/",
+          "[cpu][shaders]") {
+  const std::regex shaderLiteral(R"(binding\s*=\s*[0-9])");
+  int shaderFiles = 0, namedBindings = 0;
+  for (const fs::directory_entry& e : fs::recursive_directory_iterator(fs::path(SVO_SHADER_DIR))) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".comp" && ext != ".vert" && ext != ".geom" && ext != ".frag" && ext != ".glsl" &&
+        ext != ".h") {
+      continue;
+    }
+    ++shaderFiles;
+    const std::string text = readText(e.path());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), shaderLiteral);
+         it != std::sregex_iterator(); ++it) {
+      FAIL_CHECK(e.path().string() << ":" << lineOf(text, it->position())
+                                   << ": a binding number, not a name from shared/bindings.h");
+    }
+    const std::string named = "binding = SVO_";
+    for (std::size_t at = text.find(named); at != std::string::npos;
+         at = text.find(named, at + 1)) {
+      ++namedBindings;
+    }
+  }
+  CHECK(shaderFiles >= 50);
+  CHECK(namedBindings >= 180);
+
+  // The binding point or unit argument of the GL calls and of the pools' bind helpers.
+  const std::regex hostLiteral(
+      R"(\b(glBindBufferBase|glBindBufferRange)\s*\(\s*\w+\s*,\s*[0-9])"
+      R"(|\b(glBindImageTexture|glBindTextureUnit|glBindSampler)\s*\(\s*[0-9])"
+      R"(|\.(bindSamplers|bindImages)\s*\(\s*[0-9])");
+  int sourceFiles = 0;
+  for (const fs::directory_entry& e :
+       fs::recursive_directory_iterator(fs::path(SVO_SOURCE_DIR) / "src")) {
+    const std::string ext = e.path().extension().string();
+    if (ext != ".cpp" && ext != ".h") continue;
+    ++sourceFiles;
+    const std::string text = readText(e.path());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), hostLiteral);
+         it != std::sregex_iterator(); ++it) {
+      FAIL_CHECK(e.path().string() << ":" << lineOf(text, it->position()) << ": " << it->str()
+                                   << ": a binding number, not a name from shared/bindings.h");
+    }
+  }
+  CHECK(sourceFiles >= 100);
+  CHECK(SVO_BIND_NODE_POOL == 1);
+  CHECK(bindingNames().size() >= 90);
+}
+
+// Within one program (its stages with their includes, as its defines select them), no two
+// names of one kind of binding point share a number (one name may serve two declarations: the
+// same block in several stages, or lib/dense_sample.glsl's samplers on the units of the
+// octree's, which a dense-store program leaves unused); each name is one of
+// shared/bindings.h, with the prefix of its kind: SVO_BIND_ buffers, SVO_TEX_ texture units,
+// SVO_IMG_ image units.
+TEST_CASE("no two binding names of one kind share a number in one program", "[cpu][shaders]") {
+  const std::map<std::string, int> names = bindingNames();
+  const gl::ShaderLibrary lib;
+  // layout(... binding = NAME ...) and what follows up to the block's brace or the semicolon.
+  const std::regex declaration(R"(layout\s*\(([^)]*)\)([^;{]*))");
+  const std::regex bindingName(R"(binding\s*=\s*(\w+))");
+  // The declared name (a block's or a variable's) and the word before it: the type (uniform
+  // for a uniform block).
+  const std::regex storage(R"(\bbuffer\b)"), typeRe(R"((\w+)\s+(\w+)\s*(\[[^\]]*\])?\s*$)");
+  const std::regex image(R"([iu]?image\w+)"), sampler(R"([iu]?sampler\w+)");
+  int programs = 0, declarations = 0;
+  for (const PassProgram& p : passPrograms()) {
+    ++programs;
+    std::string program;
+    for (const std::string& f : p.files) program += f + " ";
+    for (const gl::ShaderDefine& d : p.defines) program += d.name + "=" + d.value + " ";
+    // kind, number, name: the declared names
+    std::map<std::string, std::map<int, std::map<std::string, std::set<std::string>>>> used;
+    for (const std::string& file : p.files) {
+      const std::string text = activeText(lib.resolve(file, p.defines).text);
+      for (auto it = std::sregex_iterator(text.begin(), text.end(), declaration);
+           it != std::sregex_iterator(); ++it) {
+        const std::string qualifiers = (*it)[1].str(), rest = (*it)[2].str();
+        std::smatch b, u;
+        if (!std::regex_search(qualifiers, b, bindingName)) continue;
+        ++declarations;
+        const std::string name = b[1].str();
+        const bool typed = std::regex_search(rest, u, typeRe);
+        const std::string type = typed ? u[1].str() : "", declared = typed ? u[2].str() : "";
+        std::string kind = "uniform block", prefix = "SVO_BIND_";
+        if (std::regex_search(rest, storage)) {
+          kind = "storage buffer";
+        } else if (type == "atomic_uint") {
+          kind = "atomic counter buffer";
+        } else if (std::regex_match(type, image)) {
+          kind = "image unit", prefix = "SVO_IMG_";
+        } else if (std::regex_match(type, sampler)) {
+          kind = "texture unit", prefix = "SVO_TEX_";
+        }
+        INFO(program << "| " << file << ": " << it->str());
+        CHECK(names.count(name) == 1);
+        CHECK(name.rfind(prefix, 0) == 0);
+        if (names.count(name) == 1) used[kind][names.at(name)][name].insert(declared);
+      }
+    }
+    for (const auto& [kind, numbers] : used) {
+      for (const auto& [number, users] : numbers) {
+        std::string list;
+        for (const auto& [n, declared] : users) {
+          list += n + " (";
+          for (const std::string& d : declared) list += " " + d;
+          list += " ) ";
+        }
+        INFO(program << "| " << kind << " " << number << ": " << list);
+        CHECK(users.size() == 1);
+      }
+    }
+  }
+  CHECK(programs >= 40);
+  CHECK(declarations >= 200);
 }

@@ -10,6 +10,7 @@
 #include "GlTestContext.h"
 #include "TestMeshes.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/tri_box_overlap.h"
 #include "shared/voxel_fragment.h"
 #include "shared/voxelize_params.h"
@@ -117,10 +118,10 @@ TEST_CASE("shared functions give the same results in C++ and GLSL", "[gl][layout
   gl::Buffer out("test.results", cases.size() * 4);
   gl::Buffer col("test.colours", colours.size() * sizeof(glm::vec4), colours.data());
   gl::Buffer packed("test.packed", colours.size() * sizeof(shared::VoxelFragment));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, in.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, out.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, col.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, packed.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TEST_INPUTS, in.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TEST_RESULTS, out.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TEST_COLOURS, col.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TEST_PACKED, packed.id());
   p.use();
   glUniform1ui(p.uniform("caseCount"), GLuint(cases.size()));
   glUniform1ui(p.uniform("colourCount"), GLuint(colours.size()));

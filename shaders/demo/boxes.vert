@@ -1,11 +1,16 @@
 // Wireframe boxes of the octree's nodes of one level: 24 vertices (12 edges) per node of the
 // tile range drawn, the node's cell from its position (the build's node positions); nodes
 // without content collapse outside the clip volume.
+#include "shared/bindings.h"
 #include "shared/octree.h"
 #include "shared/voxel_fragment.h"
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 8) readonly restrict buffer NodePositions { uint positions[]; };
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(std430, binding = SVO_BIND_NODE_POSITIONS) readonly restrict buffer NodePositions {
+  uint positions[];
+};
 
 uniform mat4 viewProjection;
 uniform vec3 gridOrigin;

@@ -1,5 +1,6 @@
 // The demo's views: one texture of the renderer shown over the viewport (modes below), or a
 // z slice of a brick-pool 3D texture fitted into the viewport with its aspect kept.
+#include "shared/bindings.h"
 #include "render/tonemap.glsl"
 
 #define VIEW_AS_IS 0        // display-ready RGBA8 (already sRGB)
@@ -11,8 +12,8 @@
 #define VIEW_SLICE_HDR 6    // 3D texture slice, premultiplied radiance: exposure, tone map
 #define VIEW_SLICE_RAW 7    // 3D texture slice, rgb as stored
 
-layout(binding = 0) uniform sampler2D source;
-layout(binding = 1) uniform sampler3D volume;
+layout(binding = SVO_TEX_VIEW_SOURCE) uniform sampler2D source;
+layout(binding = SVO_TEX_VIEW_VOLUME) uniform sampler3D volume;
 
 uniform int mode;
 uniform float exposure;  // 2^EV

@@ -3,6 +3,7 @@
 // the descent meets a node without content at level l <= L it jumps to where the ray leaves
 // that node's cell, and where it reaches a node of level L the pixel shows the node's brick
 // albedo (the mean of its 27 premultiplied samples), shaded by the face the ray entered.
+#include "shared/bindings.h"
 #include "shared/brick.h"
 #include "shared/octree.h"
 #include "render/tonemap.glsl"
@@ -10,9 +11,11 @@
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(binding = 0) uniform sampler3D brickAlbedo;  // albedo * opacity, opacity
-layout(rgba8, binding = 0) writeonly restrict uniform image2D outImage;
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D brickAlbedo;  // albedo * opacity, opacity
+layout(rgba8, binding = SVO_IMG_DEMO_VOXELS) writeonly restrict uniform image2D outImage;
 
 uniform mat4 inverseViewProjection;
 uniform vec3 cameraPosition;  // world

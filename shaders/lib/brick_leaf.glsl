@@ -1,9 +1,12 @@
 // Reading the leaf write's accumulators: the exact mean of a leaf's voxel fragments.
+#include "shared/bindings.h"
 #include "shared/brick.h"
 #include "shared/octree.h"
 #include "shared/voxel_fragment.h"
 
-layout(std430, binding = 7) restrict buffer LeafAccumulators { int accumulators[]; };
+layout(std430, binding = SVO_BIND_LEAF_ACCUMULATORS) restrict buffer LeafAccumulators {
+  int accumulators[];
+};
 
 uniform uvec3 brickGrid;
 

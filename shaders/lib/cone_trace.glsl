@@ -9,20 +9,21 @@
 // that node (empty-space skipping), unless switched off: to the first position of its step
 // sequence past the exit, so the samples it does take are the ones it takes without skipping.
 //
-// Needs the node pool (binding 1, OctreeNode nodes[]) declared by the including shader.
+// Needs the node pool (SVO_BIND_NODE_POOL, OctreeNode nodes[]) declared by the including shader.
+#include "shared/bindings.h"
 #include "shared/brick.h"
 #include "shared/octree.h"
 
-// The six radiance directions, units 8..13, by name: the one a sample reads depends on the
-// cone's direction, which differs between invocations, and a sampler array may only be
-// indexed uniformly.
-layout(binding = 8) uniform sampler3D coneXp;
-layout(binding = 9) uniform sampler3D coneXn;
-layout(binding = 10) uniform sampler3D coneYp;
-layout(binding = 11) uniform sampler3D coneYn;
-layout(binding = 12) uniform sampler3D coneZp;
-layout(binding = 13) uniform sampler3D coneZn;
-layout(binding = 14) uniform sampler3D coneOpacity;     // the brick pool's opacity
+// The six radiance directions (units 8..13, SVO_TEX_CONE_*) by name, then the brick pool's
+// opacity: the direction a sample reads depends on the cone's direction, which differs
+// between invocations, and a sampler array may only be indexed uniformly.
+layout(binding = SVO_TEX_CONE_XP) uniform sampler3D coneXp;
+layout(binding = SVO_TEX_CONE_XN) uniform sampler3D coneXn;
+layout(binding = SVO_TEX_CONE_YP) uniform sampler3D coneYp;
+layout(binding = SVO_TEX_CONE_YN) uniform sampler3D coneYn;
+layout(binding = SVO_TEX_CONE_ZP) uniform sampler3D coneZp;
+layout(binding = SVO_TEX_CONE_ZN) uniform sampler3D coneZn;
+layout(binding = SVO_TEX_CONE_OPACITY) uniform sampler3D coneOpacity;
 
 uniform uint coneDepth;         // D
 uniform vec3 conePoolTexels;    // size of the pool textures in texels

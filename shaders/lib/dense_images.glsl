@@ -1,12 +1,13 @@
-// The dense store's six radiance textures as images (units 0..5, one mip level bound), by
+// The dense store's six radiance textures as images (SVO_IMG_RADIANCE_*, one mip level bound), by
 // name with a switch, as lib/radiance_images.glsl does for the octree's (an image array
 // indexed in a loop is not read reliably by every driver: llvmpipe loads the first element).
-layout(rgba16f, binding = 0) writeonly restrict uniform image3D denseOutXp;
-layout(rgba16f, binding = 1) writeonly restrict uniform image3D denseOutXn;
-layout(rgba16f, binding = 2) writeonly restrict uniform image3D denseOutYp;
-layout(rgba16f, binding = 3) writeonly restrict uniform image3D denseOutYn;
-layout(rgba16f, binding = 4) writeonly restrict uniform image3D denseOutZp;
-layout(rgba16f, binding = 5) writeonly restrict uniform image3D denseOutZn;
+#include "shared/bindings.h"
+layout(rgba16f, binding = SVO_IMG_RADIANCE_XP) writeonly restrict uniform image3D denseOutXp;
+layout(rgba16f, binding = SVO_IMG_RADIANCE_XN) writeonly restrict uniform image3D denseOutXn;
+layout(rgba16f, binding = SVO_IMG_RADIANCE_YP) writeonly restrict uniform image3D denseOutYp;
+layout(rgba16f, binding = SVO_IMG_RADIANCE_YN) writeonly restrict uniform image3D denseOutYn;
+layout(rgba16f, binding = SVO_IMG_RADIANCE_ZP) writeonly restrict uniform image3D denseOutZp;
+layout(rgba16f, binding = SVO_IMG_RADIANCE_ZN) writeonly restrict uniform image3D denseOutZn;
 
 void storeDense(int d, ivec3 t, vec4 v) {
   switch (d) {

@@ -6,19 +6,20 @@
 //    size = the octree node size of that level) instead of a brick sample.
 //  - coneLookup: no descent; one or two texel fetches in the occupancy pyramid say whether the
 //    sample's cells of the two levels hold a voxel, and where the empty cell to skip ends.
+#include "shared/bindings.h"
 #include "shared/dense.h"
 
-// The six radiance directions, units 8..13, by name (a sampler array may only be indexed
-// uniformly); rgb premultiplied radiance, a the directional opacity. The occupancy pyramid on
-// unit 15. (The octree's samplers, declared above these, are unused here.) Level 0 of the
-// textures holds 2^coneDepth texels per axis.
-layout(binding = 8) uniform sampler3D denseXp;
-layout(binding = 9) uniform sampler3D denseXn;
-layout(binding = 10) uniform sampler3D denseYp;
-layout(binding = 11) uniform sampler3D denseYn;
-layout(binding = 12) uniform sampler3D denseZp;
-layout(binding = 13) uniform sampler3D denseZn;
-layout(binding = 15) uniform usampler3D denseOccupancy;
+// The six radiance directions, SVO_TEX_CONE_*, by name (a sampler array may only be indexed
+// uniformly); rgb premultiplied radiance, a the directional opacity. The occupancy pyramid
+// on SVO_TEX_CONE_OCCUPANCY. (The octree's samplers, declared above these, are unused here.)
+// Level 0 of the textures holds 2^coneDepth texels per axis.
+layout(binding = SVO_TEX_CONE_XP) uniform sampler3D denseXp;
+layout(binding = SVO_TEX_CONE_XN) uniform sampler3D denseXn;
+layout(binding = SVO_TEX_CONE_YP) uniform sampler3D denseYp;
+layout(binding = SVO_TEX_CONE_YN) uniform sampler3D denseYn;
+layout(binding = SVO_TEX_CONE_ZP) uniform sampler3D denseZp;
+layout(binding = SVO_TEX_CONE_ZN) uniform sampler3D denseZn;
+layout(binding = SVO_TEX_CONE_OCCUPANCY) uniform usampler3D denseOccupancy;
 
 // 0: the cells of a level without a voxel read 0, as the octree's empty nodes do (default);
 // 1: the seed thesis's plain textureLod, whose trilinear filter also reads a texel's

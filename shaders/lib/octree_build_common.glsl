@@ -1,18 +1,27 @@
 // Bindings shared by the octree build passes.
+#include "shared/bindings.h"
 #include "shared/octree.h"
 #include "shared/octree_build.h"
 #include "shared/voxel_fragment.h"
 
-layout(std430, binding = 0) readonly restrict buffer FragmentBuffer { VoxelFragment fragments[]; };
-layout(std430, binding = 1) restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 2) restrict buffer BuildState { OctreeBuildState state; };
+layout(std430, binding = SVO_BIND_FRAGMENTS) readonly restrict buffer FragmentBuffer {
+  VoxelFragment fragments[];
+};
+layout(std430, binding = SVO_BIND_NODE_POOL) restrict buffer NodePool { OctreeNode nodes[]; };
+layout(std430, binding = SVO_BIND_BUILD_STATE) restrict buffer BuildState {
+  OctreeBuildState state;
+};
 // Build-only: each non-empty node's position at its level (packed like voxel positions).
-layout(std430, binding = 8) writeonly restrict buffer NodePositions { uint positions[]; };
+layout(std430, binding = SVO_BIND_NODE_POSITIONS) writeonly restrict buffer NodePositions {
+  uint positions[];
+};
 
 // Nodes the flag step newly marked for subdivision: the allocate step's work list.
-layout(std430, binding = 9) restrict buffer FlaggedNodes { uint flagged[]; };
+layout(std430, binding = SVO_BIND_FLAGGED_NODES) restrict buffer FlaggedNodes { uint flagged[]; };
 // Dynamic updates: nodes below the static watermark they changed, restored next frame.
-layout(std430, binding = 10) writeonly restrict buffer TouchedNodes { uint touched[]; };
+layout(std430, binding = SVO_BIND_TOUCHED_NODES) writeonly restrict buffer TouchedNodes {
+  uint touched[];
+};
 
 uniform uint fragmentCount;
 uniform uint staticNodeCount;  // nodes below the static watermark (0 for the static build)

@@ -1,12 +1,19 @@
 // Finding nodes next to a node: along the neighbour pointers, or by descent from the root.
-// Needs the NodePool (binding 1), NeighbourPool (binding 5) and NodePositions (binding 8)
-// buffers and the uniforms depth and nodeCount.
+// Declares the NodePool, NeighbourPool and NodePositions buffers (shared/bindings.h); needs
+// the uniforms depth and nodeCount.
+#include "shared/bindings.h"
 #include "shared/octree.h"
 #include "shared/voxel_fragment.h"
 
-layout(std430, binding = 1) readonly restrict buffer NodePool { OctreeNode nodes[]; };
-layout(std430, binding = 5) readonly restrict buffer NeighbourPool { uint neighbours[]; };
-layout(std430, binding = 8) readonly restrict buffer NodePositions { uint positions[]; };
+layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
+  OctreeNode nodes[];
+};
+layout(std430, binding = SVO_BIND_NEIGHBOUR_POOL) readonly restrict buffer NeighbourPool {
+  uint neighbours[];
+};
+layout(std430, binding = SVO_BIND_NODE_POSITIONS) readonly restrict buffer NodePositions {
+  uint positions[];
+};
 
 uniform uint depth;
 uniform uint nodeCount;

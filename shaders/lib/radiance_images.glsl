@@ -1,12 +1,13 @@
-// The six radiance direction textures as images (units 0..5), by name with a switch: an
+// The six radiance direction textures as images (SVO_IMG_RADIANCE_*), by name with a switch: an
 // image array indexed in a loop is not read reliably by every driver (llvmpipe loads the
 // first element).
-layout(r11f_g11f_b10f, binding = 0) restrict uniform image3D radianceXp;
-layout(r11f_g11f_b10f, binding = 1) restrict uniform image3D radianceXn;
-layout(r11f_g11f_b10f, binding = 2) restrict uniform image3D radianceYp;
-layout(r11f_g11f_b10f, binding = 3) restrict uniform image3D radianceYn;
-layout(r11f_g11f_b10f, binding = 4) restrict uniform image3D radianceZp;
-layout(r11f_g11f_b10f, binding = 5) restrict uniform image3D radianceZn;
+#include "shared/bindings.h"
+layout(r11f_g11f_b10f, binding = SVO_IMG_RADIANCE_XP) restrict uniform image3D radianceXp;
+layout(r11f_g11f_b10f, binding = SVO_IMG_RADIANCE_XN) restrict uniform image3D radianceXn;
+layout(r11f_g11f_b10f, binding = SVO_IMG_RADIANCE_YP) restrict uniform image3D radianceYp;
+layout(r11f_g11f_b10f, binding = SVO_IMG_RADIANCE_YN) restrict uniform image3D radianceYn;
+layout(r11f_g11f_b10f, binding = SVO_IMG_RADIANCE_ZP) restrict uniform image3D radianceZp;
+layout(r11f_g11f_b10f, binding = SVO_IMG_RADIANCE_ZN) restrict uniform image3D radianceZn;
 
 vec3 loadRadiance(int d, ivec3 t) {
   switch (d) {

@@ -1,8 +1,11 @@
 // Bindings shared by the voxelization stages.
+#include "shared/bindings.h"
 #include "shared/tri_box_overlap.h"
 #include "shared/voxelize_params.h"
 
-layout(std140, binding = 0) uniform VoxelizeParamsBlock { VoxelizeParams params; };
+layout(std140, binding = SVO_BIND_VOXELIZE_PARAMS) uniform VoxelizeParamsBlock {
+  VoxelizeParams params;
+};
 
 // Swizzle so that the dominant axis becomes z: x-dominant -> (y, z, x), y-dominant ->
 // (z, x, y), z-dominant -> (x, y, z); and back.
@@ -22,7 +25,9 @@ vec3 toGridSpace(vec3 world) {
 }
 
 // The scene's vertex buffer read as storage: GpuVertex is 8 floats (position, normal, uv).
-layout(std430, binding = 1) readonly restrict buffer SceneVertices { float sceneVertices[]; };
+layout(std430, binding = SVO_BIND_SCENE_VERTICES) readonly restrict buffer SceneVertices {
+  float sceneVertices[];
+};
 
 vec3 vertexPosition(uint v) {
   uint o = v * 8u;

@@ -1,11 +1,12 @@
 // The node a thread of a per-node pass works on. By default the pass runs over a level's
 // tile range (uniforms levelStart, levelNodes); compiled with SVO_NODE_LIST it runs over a
-// work list (binding 12, shared/work_list.h) with an indirect dispatch instead.
+// work list (SVO_BIND_WORK_LIST, shared/work_list.h) with an indirect dispatch instead.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include "shared/work_list.h"
 
 #ifdef SVO_NODE_LIST
-layout(std430, binding = 12) readonly restrict buffer WorkList {
+layout(std430, binding = SVO_BIND_WORK_LIST) readonly restrict buffer WorkList {
   WorkListHeader workHeader;
   uint workNodes[];
 };

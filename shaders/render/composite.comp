@@ -3,19 +3,20 @@
 //   ao'     = mix(1, ao, wAo)
 //   display = srgb(toneMap(linear * 2^ev))
 // The indirect inputs may have any size; they are sampled bilinearly at the pixel centres.
+#include "shared/bindings.h"
 #include "render/tonemap.glsl"
 
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
-layout(binding = 0) uniform sampler2D directTexture;
-layout(binding = 1) uniform sampler2D emissionTexture;
-layout(binding = 2) uniform sampler2D albedoTexture;
-layout(binding = 3) uniform sampler2D indirectDiffuseTexture;
-layout(binding = 4) uniform sampler2D glossyTexture;
-layout(binding = 5) uniform sampler2D aoTexture;
-layout(rgba32f, binding = 0) uniform writeonly restrict image2D linearImage;
-layout(rgba8, binding = 1) uniform writeonly restrict image2D displayImage;
+layout(binding = SVO_TEX_COMPOSITE_DIRECT) uniform sampler2D directTexture;
+layout(binding = SVO_TEX_COMPOSITE_EMISSION) uniform sampler2D emissionTexture;
+layout(binding = SVO_TEX_COMPOSITE_ALBEDO) uniform sampler2D albedoTexture;
+layout(binding = SVO_TEX_COMPOSITE_DIFFUSE) uniform sampler2D indirectDiffuseTexture;
+layout(binding = SVO_TEX_COMPOSITE_GLOSSY) uniform sampler2D glossyTexture;
+layout(binding = SVO_TEX_COMPOSITE_AO) uniform sampler2D aoTexture;
+layout(rgba32f, binding = SVO_IMG_COMPOSITE_LINEAR) uniform writeonly restrict image2D linearImage;
+layout(rgba8, binding = SVO_IMG_COMPOSITE_DISPLAY) uniform writeonly restrict image2D displayImage;
 
 layout(location = 0) uniform vec4 uWeights;  // direct, indirect diffuse, glossy, ao
 layout(location = 1) uniform float uExposure;  // 2^ev

@@ -5,28 +5,29 @@
 #ifndef SVO_LIGHT_TYPE
 #error "direct_light.comp needs SVO_LIGHT_TYPE (0 point, 1 spot, 2 directional)"
 #endif
+#include "shared/bindings.h"
 #include "render/brdf.glsl"
 #include "shared/light_params.h"
 
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
-layout(std140, binding = 0) uniform LightBlock { LightParams light; };
-layout(binding = 0) uniform sampler2D gPosition;
-layout(binding = 1) uniform sampler2D gNormal;
-layout(binding = 2) uniform sampler2D gAlbedo;
+layout(std140, binding = SVO_BIND_LIGHT_PARAMS) uniform LightBlock { LightParams light; };
+layout(binding = SVO_TEX_G_POSITION) uniform sampler2D gPosition;
+layout(binding = SVO_TEX_G_NORMAL) uniform sampler2D gNormal;
+layout(binding = SVO_TEX_G_ALBEDO) uniform sampler2D gAlbedo;
 #if SVO_LIGHT_TYPE == 0
-layout(binding = 3) uniform samplerCubeShadow shadowMap;
+layout(binding = SVO_TEX_SHADOW_MAP) uniform samplerCubeShadow shadowMap;
 #else
-layout(binding = 3) uniform sampler2DShadow shadowMap;
+layout(binding = SVO_TEX_SHADOW_MAP) uniform sampler2DShadow shadowMap;
 #endif
-layout(rgba32f, binding = 0) uniform restrict image2D directImage;
+layout(rgba32f, binding = SVO_IMG_DIRECT) uniform restrict image2D directImage;
 layout(location = 0) uniform vec3 uCameraPosition;
 // Cone soft shadows (ConeTracePass): this light's visibility is channel uConeShadow of
 // coneVisibility (sampled at the pixel centre; it may be smaller than the frame) instead of
 // the shadow map; -1: the shadow map.
 layout(location = 1) uniform int uConeShadow;
-layout(binding = 4) uniform sampler2D coneVisibility;
+layout(binding = SVO_TEX_CONE_VISIBILITY) uniform sampler2D coneVisibility;
 
 #include "render/shadow_lookup.glsl"
 

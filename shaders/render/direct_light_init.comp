@@ -1,12 +1,13 @@
 // Direct lighting, first step: the ambient (constant sky) term, or zero. A surface reflects
 // (1 - F0) albedo L_sky (a Lambertian surface under a uniform sky of radiance L_sky); the
 // background shows L_sky itself.
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_IMAGE_TILE, local_size_y = SVO_IMAGE_TILE) in;
 
-layout(binding = 0) uniform sampler2D gPosition;
-layout(binding = 2) uniform sampler2D gAlbedo;
-layout(rgba32f, binding = 0) uniform writeonly restrict image2D directImage;
+layout(binding = SVO_TEX_G_POSITION) uniform sampler2D gPosition;
+layout(binding = SVO_TEX_G_ALBEDO) uniform sampler2D gAlbedo;
+layout(rgba32f, binding = SVO_IMG_DIRECT) uniform writeonly restrict image2D directImage;
 layout(location = 0) uniform vec3 uAmbientRadiance;  // 0 when the term is off
 
 void main() {

@@ -1,5 +1,6 @@
 // Test kernel: evaluates the shared C++/GLSL helpers on inputs from the host, so a test can
 // compare them with the same functions compiled as C++.
+#include "shared/bindings.h"
 #include "shared/tri_box_overlap.h"
 #include "shared/voxel_fragment.h"
 
@@ -13,10 +14,12 @@ struct TriBoxCase {
   vec4 voxel;  // xyz voxel, w unused
 };
 
-layout(std430, binding = 0) readonly buffer Inputs { TriBoxCase cases[]; };
-layout(std430, binding = 1) writeonly buffer Results { uint results[]; };
-layout(std430, binding = 2) readonly buffer Colours { vec4 colours[]; };
-layout(std430, binding = 3) writeonly buffer Packed { VoxelFragment packedFragments[]; };
+layout(std430, binding = SVO_BIND_TEST_INPUTS) readonly buffer Inputs { TriBoxCase cases[]; };
+layout(std430, binding = SVO_BIND_TEST_RESULTS) writeonly buffer Results { uint results[]; };
+layout(std430, binding = SVO_BIND_TEST_COLOURS) readonly buffer Colours { vec4 colours[]; };
+layout(std430, binding = SVO_BIND_TEST_PACKED) writeonly buffer Packed {
+  VoxelFragment packedFragments[];
+};
 
 uniform uint caseCount;
 uniform uint colourCount;

@@ -5,6 +5,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo::demo {
 namespace {
@@ -61,16 +62,16 @@ void DemoViews::blit(GLuint texture, int mode, const DemoControls& c, glm::ivec2
   glUniform1i(view_.uniform("sliceZ"), c.brickSlice);
   glUniform2f(view_.uniform("viewportSize"), float(viewport.x), float(viewport.y));
   if (mode >= kSlice) {
-    glBindTextureUnit(1, texture);
-    glBindSampler(1, 0);
+    glBindTextureUnit(SVO_TEX_VIEW_VOLUME, texture);
+    glBindSampler(SVO_TEX_VIEW_VOLUME, 0);
   } else {
-    glBindTextureUnit(0, texture);
-    glBindSampler(0, linear_.id());
+    glBindTextureUnit(SVO_TEX_VIEW_SOURCE, texture);
+    glBindSampler(SVO_TEX_VIEW_SOURCE, linear_.id());
   }
   glBindVertexArray(vao_.id());
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
-  glBindSampler(0, 0);
+  glBindSampler(SVO_TEX_VIEW_SOURCE, 0);
 }
 
 void DemoViews::voxels(const DemoControls& c, const Renderer& renderer,
@@ -95,9 +96,10 @@ void DemoViews::voxels(const DemoControls& c, const Renderer& renderer,
   glUniform1ui(voxels_.uniform("depth"), std::uint32_t(octree.depth()));
   glUniform1ui(voxels_.uniform("level"),
                std::uint32_t(std::clamp(c.voxelLevel, 1, octree.depth())));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-  glBindTextureUnit(0, octree.bricks.textures.albedo.id());
-  glBindImageTexture(0, voxelImage_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindTextureUnit(SVO_TEX_VOXEL_ALBEDO, octree.bricks.textures.albedo.id());
+  glBindImageTexture(SVO_IMG_DEMO_VOXELS, voxelImage_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_RGBA8);
   glDispatchCompute(shared::svoTiles(std::uint32_t(w), SVO_IMAGE_TILE), shared::svoTiles(std::uint32_t(h), SVO_IMAGE_TILE), 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   gl::checkErrors("view.voxels");
@@ -119,8 +121,8 @@ void DemoViews::boxes(const DemoControls& c, const Renderer& renderer, const Glo
   glUniform3fv(boxes_.uniform("gridOrigin"), 1, &octree.grid.origin[0]);
   glUniform1f(boxes_.uniform("gridExtent"), octree.grid.extent);
   glUniform1ui(boxes_.uniform("level"), std::uint32_t(level));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
   glBindVertexArray(vao_.id());
   for (const Octree::TileRange& r : octree.levelRanges[std::size_t(level)]) {
     glUniform1ui(boxes_.uniform("firstNode"), r.start * 8u);

@@ -5,6 +5,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/brick.h"
 #include "shared/radiance.h"
 
@@ -44,7 +45,7 @@ std::string mib(std::uint64_t bytes) {
 }  // namespace
 
 void bindDenseSlots(const gl::Program& p, const DenseStore& s) {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, s.voxels.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_DENSE_VOXELS, s.voxels.id());
   glUniform1ui(p.uniform("slotCapacity"), s.slotCapacity);
   glUniform1ui(p.uniform("resolution"), GLuint(s.resolution()));
 }
@@ -154,8 +155,8 @@ std::uint32_t DenseBuilder::mark(DenseStore& s, const FragmentList& list) const 
     mark_.use();
     bindDenseSlots(mark_, s);
     glUniform1ui(mark_.uniform("fragmentCount"), list.count);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-    glBindImageTexture(0, s.index.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
+    glBindImageTexture(SVO_IMG_DENSE_INDEX, s.index.id(), 0, GL_TRUE, 0, GL_READ_WRITE, GL_R32UI);
     gl::dispatchThreads(list.count);
     glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT | GL_SHADER_STORAGE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -179,10 +180,11 @@ void DenseBuilder::assignSlots(DenseStore& s, std::uint32_t first, bool clear) c
   glUniform1ui(slot_.uniform("firstSlot"), first);
   glUniform1ui(slot_.uniform("slotCount"), s.voxelCount);
   glUniform1i(slot_.uniform("clearSlots"), clear ? 1 : 0);
-  glBindImageTexture(0, s.index.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_R32UI);
-  glBindImageTexture(1, s.albedo.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
-  glBindImageTexture(2, s.normal.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
-  glBindImageTexture(3, s.emission.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(SVO_IMG_DENSE_INDEX, s.index.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_R32UI);
+  glBindImageTexture(SVO_IMG_DENSE_ALBEDO, s.albedo.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  glBindImageTexture(SVO_IMG_DENSE_NORMAL, s.normal.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  glBindImageTexture(SVO_IMG_DENSE_EMISSION, s.emission.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY,
+                     GL_RGBA16F);
   gl::dispatchThreads(s.voxelCount - first);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   gl::checkErrors("dense.slot");
@@ -193,9 +195,9 @@ void DenseBuilder::accumulate(DenseStore& s, const FragmentList& list) const {
   accumulate_.use();
   bindDenseSlots(accumulate_, s);
   glUniform1ui(accumulate_.uniform("fragmentCount"), list.count);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, s.accumulators.id());
-  glBindImageTexture(0, s.index.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS, s.accumulators.id());
+  glBindImageTexture(SVO_IMG_DENSE_INDEX, s.index.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
   gl::dispatchThreads(list.count);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   gl::checkErrors("dense.accumulate");
@@ -206,11 +208,13 @@ void DenseBuilder::resolve(DenseStore& s) const {
   if (s.voxelCount > 0) {
     resolve_.use();
     bindDenseSlots(resolve_, s);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, s.accumulators.id());
-    glBindImageTexture(1, s.albedo.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
-    glBindImageTexture(2, s.normal.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
-    glBindImageTexture(3, s.emission.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-    glBindImageTexture(4, s.occupancy.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_R8UI);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS, s.accumulators.id());
+    glBindImageTexture(SVO_IMG_DENSE_ALBEDO, s.albedo.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
+    glBindImageTexture(SVO_IMG_DENSE_NORMAL, s.normal.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA8);
+    glBindImageTexture(SVO_IMG_DENSE_EMISSION, s.emission.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY,
+                       GL_RGBA16F);
+    glBindImageTexture(SVO_IMG_DENSE_OCCUPANCY, s.occupancy.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY,
+                       GL_R8UI);
     gl::dispatchThreads(s.voxelCount);
   }
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
@@ -220,12 +224,13 @@ void DenseBuilder::resolve(DenseStore& s) const {
 void DenseBuilder::occupancy(DenseStore& s, Profiler& profiler) const {
   auto scope = profiler.scope("dense.occupancy");
   occupancy_.use();
-  glBindTextureUnit(0, s.occupancy.id());
+  glBindTextureUnit(SVO_TEX_OCCUPANCY_PYRAMID, s.occupancy.id());
   for (int level = 0; level <= s.depth(); ++level) {
     const int n = s.resolution() >> level;
     glUniform1i(occupancy_.uniform("level"), level);
     glUniform1i(occupancy_.uniform("size"), n);
-    glBindImageTexture(0, s.occupancy.id(), level, GL_TRUE, 0, GL_WRITE_ONLY, GL_R8UI);
+    glBindImageTexture(SVO_IMG_OCCUPANCY_PYRAMID, s.occupancy.id(), level, GL_TRUE, 0,
+                       GL_WRITE_ONLY, GL_R8UI);
     for (int nearStep = level == 0 ? 1 : 0; nearStep <= 1; ++nearStep) {
       glUniform1i(occupancy_.uniform("nearStep"), nearStep);
       dispatch3d(n);

@@ -51,7 +51,7 @@ class DenseBuilder {
   gl::Program mark_, slot_, accumulate_, resolve_, occupancy_;
 };
 
-// Binds the slot list (binding 1) and sets the slot uniforms every dense pass reads.
+// Binds the slot list (SVO_BIND_DENSE_VOXELS) and sets the slot uniforms every dense pass reads.
 void bindDenseSlots(const gl::Program& program, const DenseStore& store);
 
 }  // namespace svo

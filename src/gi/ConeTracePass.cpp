@@ -1,6 +1,7 @@
 #include "gi/ConeTracePass.h"
 
 #include <algorithm>
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 #include <cmath>
 
@@ -84,20 +85,22 @@ IndirectInputs ConeTracePass::trace(const gl::Program& program, const GBuffer& g
   if (!cones.empty())
     glUniform4fv(program.uniform("lightCone"), GLsizei(cones.size()), &cones[0].x);
   glUniform1f(program.uniform("shadowAperture"), s.shadowApertureDegrees * 3.14159265f / 180.0f);
-  glBindTextureUnit(0, g.position.id());
-  glBindTextureUnit(1, g.normal.id());
-  glBindTextureUnit(2, g.albedo.id());
-  glBindImageTexture(0, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glBindImageTexture(1, glossy_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glBindImageTexture(2, ao_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
-  glBindImageTexture(3, visibility_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindTextureUnit(SVO_TEX_G_POSITION, g.position.id());
+  glBindTextureUnit(SVO_TEX_G_NORMAL, g.normal.id());
+  glBindTextureUnit(SVO_TEX_G_ALBEDO, g.albedo.id());
+  glBindImageTexture(SVO_IMG_CONE_DIFFUSE, diffuse_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_RGBA16F);
+  glBindImageTexture(SVO_IMG_CONE_GLOSSY, glossy_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(SVO_IMG_CONE_AO, ao_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+  glBindImageTexture(SVO_IMG_CONE_VISIBILITY, visibility_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_RGBA16F);
   if (!counters_) {
     const std::uint32_t zero[2] = {0, 0};
     counters_ = gl::Buffer("cones.counters", sizeof zero, zero);
   } else {
     counters_.clearToZero();
   }
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, counters_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_CONE_COUNTERS, counters_.id());
   glDispatchCompute(shared::svoTiles(GLuint(w), SVO_IMAGE_TILE), shared::svoTiles(GLuint(h), SVO_IMAGE_TILE), 1);
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT |
                   GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -6,6 +6,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 namespace {
@@ -132,16 +133,16 @@ void ConeTracer::bind(const gl::Program& p, const Octree& octree, const Radiance
   bindCones(p, octree.grid, s);
   const glm::vec3 texels(radiance.texels());
   glUniform3f(p.uniform("conePoolTexels"), texels.x, texels.y, texels.z);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-  radiance.bindSamplers(8);
-  glBindTextureUnit(14, octree.bricks.textures.opacity.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  radiance.bindSamplers(SVO_TEX_CONE_XP);
+  glBindTextureUnit(SVO_TEX_CONE_OPACITY, octree.bricks.textures.opacity.id());
 }
 
 void ConeTracer::bind(const gl::Program& p, const DenseStore& dense, const ConeSettings& s) {
   bindCones(p, dense.grid, s);
   glUniform1i(p.uniform("conePlainDense"), s.densePlain ? 1 : 0);
-  for (GLuint d = 0; d < 6; ++d) glBindTextureUnit(8 + d, dense.radiance[d].id());
-  glBindTextureUnit(15, dense.occupancy.id());
+  for (GLuint d = 0; d < 6; ++d) glBindTextureUnit(SVO_TEX_CONE_XP + d, dense.radiance[d].id());
+  glBindTextureUnit(SVO_TEX_CONE_OCCUPANCY, dense.occupancy.id());
 }
 
 void ConeTracer::bindCones(const gl::Program& p, const Grid& grid, const ConeSettings& s) {
@@ -189,8 +190,8 @@ std::vector<ConeProbeResult> ConeTracer::runProbe(const gl::Program& program,
   gl::Buffer probeBuffer("cone.probes", in.size() * sizeof(ProbeGpu), in.data());
   gl::Buffer resultBuffer("cone.probe.results", in.size() * sizeof(ProbeResultGpu));
   glUniform1ui(program.uniform("probeCount"), GLuint(in.size()));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, probeBuffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, resultBuffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_PROBES, probeBuffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_PROBE_RESULTS, resultBuffer.id());
   gl::dispatchThreads(in.size());
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
   gl::checkErrors("cone.probe");

@@ -81,11 +81,11 @@ class ConeTracer {
   explicit ConeTracer(const gl::ShaderLibrary& shaders);
 
   // Sets the cone-tracing uniforms of `program` (which includes lib/cone_gather.glsl) and
-  // binds the node pool (binding 1), the radiance (units 8..13) and the opacity (unit 14).
+  // binds the node pool, the radiance and the opacity (SVO_TEX_CONE_*, shared/bindings.h).
   static void bind(const gl::Program& program, const Octree& octree, const RadiancePool& radiance,
                    const ConeSettings& settings);
   // The same for a program compiled with SVO_DENSE_STORE: the dense store's radiance
-  // textures (units 8..13) and occupancy pyramid (unit 15).
+  // textures and occupancy pyramid (SVO_TEX_CONE_*).
   static void bind(const gl::Program& program, const DenseStore& dense,
                    const ConeSettings& settings);
 

@@ -5,6 +5,7 @@
 #include "dense/DenseBuilder.h"
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 
@@ -41,12 +42,15 @@ InjectionStats DenseRadiance::inject(DenseStore& s, const std::vector<LightView>
     glUniform1ui(program.uniform("slotCount"), s.voxelCount);
     glUniform3f(program.uniform("gridOrigin"), s.grid.origin.x, s.grid.origin.y, s.grid.origin.z);
     glUniform1f(program.uniform("gridScale"), s.grid.scale());
-    glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, s.injection.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, s.injection.id());
     const GLboolean layered = view.faces == 6 ? GL_TRUE : GL_FALSE;
-    glBindImageTexture(0, view.position.id(), 0, layered, 0, GL_READ_ONLY, GL_RGBA32F);
-    glBindImageTexture(1, view.normal.id(), 0, layered, 0, GL_READ_ONLY, GL_RGBA16F);
-    glBindImageTexture(2, s.index.id(), 0, GL_TRUE, 0, GL_READ_ONLY, GL_R32UI);
+    glBindImageTexture(SVO_IMG_LIGHT_POSITION, view.position.id(), 0, layered, 0, GL_READ_ONLY,
+                       GL_RGBA32F);
+    glBindImageTexture(SVO_IMG_LIGHT_NORMAL, view.normal.id(), 0, layered, 0, GL_READ_ONLY,
+                       GL_RGBA16F);
+    glBindImageTexture(SVO_IMG_LIGHT_DENSE_INDEX, s.index.id(), 0, GL_TRUE, 0, GL_READ_ONLY,
+                       GL_R32UI);
     gl::dispatchThreads(texels);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     stats.texels += texels;
@@ -63,13 +67,13 @@ InjectionStats DenseRadiance::inject(DenseStore& s, const std::vector<LightView>
     glUniform3f(resolve.uniform("gridOrigin"), s.grid.origin.x, s.grid.origin.y, s.grid.origin.z);
     glUniform1f(resolve.uniform("leafSize"), s.grid.voxelSize());
     glUniform1i(resolve.uniform("gather"), 1);
-    glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, s.injection.id());
-    glBindTextureUnit(1, s.normal.id());
-    glBindTextureUnit(3, view.depth ? view.depth.id() : 0);
+    glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, s.injection.id());
+    glBindTextureUnit(SVO_TEX_VOXEL_NORMAL, s.normal.id());
+    glBindTextureUnit(SVO_TEX_SHADOW_MAP, view.depth ? view.depth.id() : 0);
     gl::dispatchThreads(s.voxelCount);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    glBindTextureUnit(3, 0);
+    glBindTextureUnit(SVO_TEX_SHADOW_MAP, 0);
   }
   gl::checkErrors("dense.inject");
   return stats;
@@ -89,25 +93,27 @@ void DenseRadiance::run(DenseStore& s, Profiler& profiler) const {
     if (s.voxelCount > 0) {
       leaves_.use();
       bindDenseSlots(leaves_, s);
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, s.injection.id());
-      glBindTextureUnit(0, s.albedo.id());
-      glBindTextureUnit(2, s.emission.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, s.injection.id());
+      glBindTextureUnit(SVO_TEX_VOXEL_ALBEDO, s.albedo.id());
+      glBindTextureUnit(SVO_TEX_VOXEL_EMISSION, s.emission.id());
       for (GLuint d = 0; d < 6; ++d) {
-        glBindImageTexture(d, s.radiance[d].id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindImageTexture(SVO_IMG_RADIANCE_XP + d, s.radiance[d].id(), 0, GL_TRUE, 0,
+                           GL_WRITE_ONLY, GL_RGBA16F);
       }
       gl::dispatchThreads(s.voxelCount);
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }
   }
   mipmap_.use();
-  for (GLuint d = 0; d < 6; ++d) glBindTextureUnit(d, s.radiance[d].id());
+  for (GLuint d = 0; d < 6; ++d) glBindTextureUnit(SVO_TEX_RADIANCE_XP + d, s.radiance[d].id());
   for (int level = 1; level <= s.depth(); ++level) {
     auto m = profiler.scope("radiance.mipmap.level" + std::to_string(s.depth() - level));
     const int n = s.resolution() >> level;
     glUniform1i(mipmap_.uniform("level"), level);
     glUniform1i(mipmap_.uniform("size"), n);
     for (GLuint d = 0; d < 6; ++d) {
-      glBindImageTexture(d, s.radiance[d].id(), level, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+      glBindImageTexture(SVO_IMG_RADIANCE_XP + d, s.radiance[d].id(), level, GL_TRUE, 0,
+                         GL_WRITE_ONLY, GL_RGBA16F);
     }
     const GLuint g = shared::svoTiles(GLuint(n), SVO_VOLUME_TILE);
     glDispatchCompute(g, g, g);

@@ -2,6 +2,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 
@@ -39,12 +40,14 @@ InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,
     glUniform3f(program.uniform("gridOrigin"), octree.grid.origin.x, octree.grid.origin.y,
                 octree.grid.origin.z);
     glUniform1f(program.uniform("gridScale"), octree.grid.scale());
-    glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, radiance.injection.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, radiance.injection.id());
     const GLboolean layered = view.faces == 6 ? GL_TRUE : GL_FALSE;
-    glBindImageTexture(0, view.position.id(), 0, layered, 0, GL_READ_ONLY, GL_RGBA32F);
-    glBindImageTexture(1, view.normal.id(), 0, layered, 0, GL_READ_ONLY, GL_RGBA16F);
+    glBindImageTexture(SVO_IMG_LIGHT_POSITION, view.position.id(), 0, layered, 0, GL_READ_ONLY,
+                       GL_RGBA32F);
+    glBindImageTexture(SVO_IMG_LIGHT_NORMAL, view.normal.id(), 0, layered, 0, GL_READ_ONLY,
+                       GL_RGBA16F);
     gl::dispatchThreads(texels);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     stats.texels += texels;
@@ -60,15 +63,15 @@ InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,
                 octree.grid.origin.z);
     glUniform1f(resolve.uniform("leafSize"), octree.grid.voxelSize());
     glUniform1i(resolve.uniform("gather"), 1);
-    glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, radiance.injection.id());
-    glBindTextureUnit(1, octree.bricks.textures.normal.id());
-    glBindTextureUnit(3, view.depth ? view.depth.id() : 0);
+    glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, radiance.injection.id());
+    glBindTextureUnit(SVO_TEX_VOXEL_NORMAL, octree.bricks.textures.normal.id());
+    glBindTextureUnit(SVO_TEX_SHADOW_MAP, view.depth ? view.depth.id() : 0);
     dispatchLevelNodes(octree, octree.depth(), resolve);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    glBindTextureUnit(3, 0);
+    glBindTextureUnit(SVO_TEX_SHADOW_MAP, 0);
   }
   gl::checkErrors("inject");
   return stats;

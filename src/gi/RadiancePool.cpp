@@ -5,6 +5,7 @@
 #include "gl/TextureMemory.h"
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/radiance.h"
 
 namespace svo {
@@ -71,14 +72,14 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
     glUniform1ui(leaves_.uniform("level"), GLuint(D));
     glUniform1ui(leaves_.uniform("depth"), GLuint(D));
     glUniform1ui(leaves_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 16, pool.injection.id());
-    glBindTextureUnit(0, bricks.textures.albedo.id());
-    glBindTextureUnit(2, bricks.textures.emission.id());
-    glBindTextureUnit(6, bricks.textures.opacity.id());
-    pool.bindImages(0, GL_WRITE_ONLY);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, pool.injection.id());
+    glBindTextureUnit(SVO_TEX_VOXEL_ALBEDO, bricks.textures.albedo.id());
+    glBindTextureUnit(SVO_TEX_VOXEL_EMISSION, bricks.textures.emission.id());
+    glBindTextureUnit(SVO_TEX_RADIANCE_OPACITY, bricks.textures.opacity.id());
+    pool.bindImages(SVO_IMG_RADIANCE_XP, GL_WRITE_ONLY);
     dispatchLevelNodes(octree, D, leaves_);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   }
@@ -89,12 +90,14 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
       glUniform1ui(mipmap_.uniform("level"), GLuint(level));
       glUniform1ui(mipmap_.uniform("depth"), GLuint(D));
       glUniform1ui(mipmap_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-      pool.bindSamplers(0);
-      glBindTextureUnit(6, bricks.textures.opacity.id());
-      pool.bindImages(0, GL_WRITE_ONLY);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
+                       octree.neighbourPool.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
+                       octree.nodePositions.id());
+      pool.bindSamplers(SVO_TEX_RADIANCE_XP);
+      glBindTextureUnit(SVO_TEX_RADIANCE_OPACITY, bricks.textures.opacity.id());
+      pool.bindImages(SVO_IMG_RADIANCE_XP, GL_WRITE_ONLY);
       dispatchLevelNodes(octree, level, mipmap_);
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }

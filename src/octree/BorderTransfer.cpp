@@ -4,6 +4,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 
@@ -18,11 +19,11 @@ void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level)
   glUniform1ui(program.uniform("level"), GLuint(level));
   glUniform1ui(program.uniform("depth"), GLuint(octree.depth()));
   glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-  pool.staging.bindSamplers(0);
-  pool.textures.bindImages(0, GL_WRITE_ONLY);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+  pool.staging.bindSamplers(SVO_TEX_VOXEL_ALBEDO);
+  pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
 }
 
 void BorderTransfer::run(Octree& octree, int level, Profiler& profiler) {

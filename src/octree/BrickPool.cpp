@@ -8,6 +8,7 @@
 #include "gl/GlError.h"
 #include "octree/Octree.h"
 #include "octree/OctreeBuilder.h"
+#include "shared/bindings.h"
 
 namespace svo {
 
@@ -189,8 +190,8 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
     glUniform1ui(program_.uniform("firstNode"), 0u);
     glUniform1ui(program_.uniform("useTouched"), 0u);
     glUniform3ui(program_.uniform("brickGrid"), grid.x, grid.y, grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, counter.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BRICK_COUNTER, counter.id());
     gl::dispatchThreads(nodesInUse);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   }

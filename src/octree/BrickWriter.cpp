@@ -2,6 +2,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/brick.h"
 
 namespace svo {
@@ -21,9 +22,10 @@ void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign)
   glUniform1i(accumulate_.uniform("weightSign"), sign);
   glUniform3ui(accumulate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
   glUniform1ui(accumulate_.uniform("fragmentCount"), list.count);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
+                   octree.leafAccumulators.id());
   gl::dispatchThreads(list.count);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
@@ -40,9 +42,10 @@ void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& li
     const int D = octree.depth();
     resolve_.use();
     glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
-    pool.staging.bindImages(0, GL_WRITE_ONLY);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
+                     octree.leafAccumulators.id());
+    pool.staging.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
     dispatchLevelNodes(octree, D, resolve_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
@@ -55,9 +58,10 @@ void BrickWriter::resolveList(Octree& octree, const gl::Buffer& list, Profiler& 
     auto scope = profiler.scope("brick.write");
     resolveList_.use();
     glUniform3ui(resolveList_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 7, octree.leafAccumulators.id());
-    pool.staging.bindImages(0, GL_WRITE_ONLY);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
+                     octree.leafAccumulators.id());
+    pool.staging.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
     dispatchWorkList(list);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }

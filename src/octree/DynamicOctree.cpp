@@ -5,6 +5,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/octree_build.h"
 
 namespace svo {
@@ -37,9 +38,9 @@ DynamicUpdateStats DynamicOctree::update(Octree& octree, const FragmentList& dyn
     auto s = profiler.scope("dynamic.restore");
     restore_.use();
     glUniform1ui(restore_.uniform("touchedCount"), touchedCount_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, touched_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 11, staticNodes_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TOUCHED_NODES, touched_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_STATIC_NODES, staticNodes_.id());
     gl::dispatchThreads(touchedCount_);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
     stats.restored = touchedCount_;

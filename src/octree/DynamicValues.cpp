@@ -6,6 +6,7 @@
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
 #include "octree/OctreeBuilder.h"
+#include "shared/bindings.h"
 #include "shared/brick.h"
 #include "shared/work_list.h"
 
@@ -76,8 +77,8 @@ void DynamicValues::beginUpdate(Octree& octree, Profiler& profiler) {
     neighbours_.use();
     glUniform1ui(neighbours_.uniform("mode"), SVO_DYNAMIC_NEIGHBOURS_RESET);
     glUniform1ui(neighbours_.uniform("threads"), header[0]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 15, changed_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_CHANGED, changed_.id());
     gl::dispatchThreads(header[0]);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   }
@@ -100,14 +101,15 @@ void DynamicValues::buildStep(std::uint32_t mode, int level, const WorkList& tar
                               const WorkList* source, std::uint32_t threads) {
   glUniform1ui(lists_.uniform("mode"), mode);
   glUniform1ui(lists_.uniform("level"), GLuint(level));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, target.buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_WORK_LIST, target.buffer.id());
   if (mode == kPrepare) {
     glDispatchCompute(1, 1, 1);
   } else if (mode == kLeaves) {
     gl::dispatchThreads(threads);
   } else {
     const gl::Buffer& args = mode == kClear ? target.buffer : source->buffer;
-    if (source != nullptr) glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 13, source->buffer.id());
+    if (source != nullptr)
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_SOURCE_LIST, source->buffer.id());
     dispatchIndirect(args);
   }
   glMemoryBarrier(kListBarrier);
@@ -135,10 +137,10 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     changed_.upload(header, sizeof header);
     neighbours_.use();
     glUniform1ui(neighbours_.uniform("staticTiles"), staticTiles_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, touched.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 15, changed_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TOUCHED_NODES, touched.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_CHANGED, changed_.id());
     for (int l = 2; l <= D; ++l) {
       glUniform1ui(neighbours_.uniform("level"), GLuint(l));
       const Octree::TileRange& range = newTiles[std::size_t(l - 1)];
@@ -180,9 +182,9 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     gl::Buffer brickCounter("dynamic.bricks.counter", sizeof counter, counter);
     allocate_.use();
     glUniform3ui(allocate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 6, brickCounter.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, touched.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BRICK_COUNTER, brickCounter.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TOUCHED_NODES, touched.id());
     glUniform1ui(allocate_.uniform("useTouched"), 0u);
     glUniform1ui(allocate_.uniform("firstNode"), staticTiles_ * 8);
     glUniform1ui(allocate_.uniform("nodeCount"), newNodes);
@@ -223,11 +225,11 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     glUniform1ui(lists_.uniform("nodeCount"), GLuint(octree.nodeCount()));
     glUniform1ui(lists_.uniform("staticNodeCount"), staticTiles_ * 8);
     glUniform1ui(lists_.uniform("fragmentCount"), dynamic.count);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, dynamic.buffer.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 14, marks_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, dynamic.buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_MARKS, marks_.id());
   };
   for (int l = D; l >= 1; --l) {
     auto s = profiler.scope("dynamic.level" + std::to_string(l));

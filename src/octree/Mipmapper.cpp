@@ -4,6 +4,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 
@@ -17,12 +18,12 @@ void Mipmapper::bind(const gl::Program& program, Octree& octree, int level) {
   glUniform1ui(program.uniform("level"), GLuint(level));
   glUniform1ui(program.uniform("depth"), GLuint(octree.depth()));
   glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
   // Reads the level below and writes this level's bricks, in the same textures.
-  pool.textures.bindSamplers(0);
-  pool.textures.bindImages(0, GL_WRITE_ONLY);
+  pool.textures.bindSamplers(SVO_TEX_VOXEL_ALBEDO);
+  pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
 }
 
 void Mipmapper::run(Octree& octree, Profiler& profiler) {

@@ -8,6 +8,7 @@
 #include "gl/Dispatch.h"
 #include "gl/Handles.h"
 #include "octree/BrickPool.h"
+#include "shared/bindings.h"
 #include "shared/octree.h"
 #include "voxelize/Grid.h"
 
@@ -70,9 +71,9 @@ inline void dispatchIndirect(const gl::Buffer& args) {
 }
 
 // Runs the bound program (compiled with SVO_NODE_LIST, lib/work_nodes.glsl) once per node of
-// the work list `list`: binds it at 12 and dispatches with the arguments it holds.
+// the work list `list`: binds it at SVO_BIND_WORK_LIST and dispatches with the arguments it holds.
 inline void dispatchWorkList(const gl::Buffer& list) {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 12, list.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_WORK_LIST, list.id());
   dispatchIndirect(list);
 }
 

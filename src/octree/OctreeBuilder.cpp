@@ -6,6 +6,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/octree_build.h"
 
 namespace svo {
@@ -38,9 +39,9 @@ std::vector<std::uint32_t> OctreeBuilder::countCells(const FragmentList& list,
   gl::Buffer counts("octree.count.levels", 16 * sizeof(std::uint32_t));
   counts.clearToZero();
   if (list.count > 0 && D > 1) {
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, occupancy.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, counts.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_OCCUPANCY_BITS, occupancy.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEVEL_COUNTS, counts.id());
     for (GLuint clear : {0u, 1u}) {
       // A kept bit grid is cleared again by the same fragments, so reuse costs what they do.
       if (clear == 1u && keepBits == nullptr) break;
@@ -64,12 +65,12 @@ std::vector<std::uint32_t> OctreeBuilder::countCells(const FragmentList& list,
 void OctreeBuilder::bindLevelBuffers(const FragmentList& list, Octree& octree,
                                      const gl::Buffer& state, const gl::Buffer& flagged,
                                      const gl::Buffer& touched) {
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, state.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 8, octree.nodePositions.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 9, flagged.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 10, touched.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BUILD_STATE, state.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FLAGGED_NODES, flagged.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TOUCHED_NODES, touched.id());
   glBindBuffer(GL_DISPATCH_INDIRECT_BUFFER, state.id());
 }
 

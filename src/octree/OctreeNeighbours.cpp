@@ -2,6 +2,7 @@
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 
@@ -14,8 +15,8 @@ void OctreeNeighbours::run(Octree& octree, Profiler& profiler) {
       gl::Buffer("octree.neighbours", octree.nodeCount() * 6 * sizeof(std::uint32_t));
   {
     auto scope = profiler.scope("octree.neighbours");
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
     program_.use();
     for (int l = 1; l <= D; ++l) {
       glUniform1ui(program_.uniform("level"), GLuint(l));

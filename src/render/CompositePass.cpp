@@ -1,6 +1,7 @@
 #include "render/CompositePass.h"
 
 #include <cmath>
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 
 #include "gl/GlError.h"
@@ -33,15 +34,20 @@ void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
                         const gl::Texture& linear, const gl::Texture& display, int width,
                         int height, Profiler& profiler) {
   auto scope = profiler.scope("composite");
-  glBindTextureUnit(0, in.direct);
-  glBindTextureUnit(1, in.emission);
-  glBindTextureUnit(2, in.albedo);
-  glBindTextureUnit(3, in.indirect.diffuse ? in.indirect.diffuse : black_.id());
-  glBindTextureUnit(4, in.indirect.glossy ? in.indirect.glossy : black_.id());
-  glBindTextureUnit(5, in.indirect.ao ? in.indirect.ao : white_.id());
-  for (GLuint unit = 3; unit <= 5; ++unit) glBindSampler(unit, bilinear_.id());
-  glBindImageTexture(0, linear.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
-  glBindImageTexture(1, display.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA8);
+  glBindTextureUnit(SVO_TEX_COMPOSITE_DIRECT, in.direct);
+  glBindTextureUnit(SVO_TEX_COMPOSITE_EMISSION, in.emission);
+  glBindTextureUnit(SVO_TEX_COMPOSITE_ALBEDO, in.albedo);
+  glBindTextureUnit(SVO_TEX_COMPOSITE_DIFFUSE,
+                    in.indirect.diffuse ? in.indirect.diffuse : black_.id());
+  glBindTextureUnit(SVO_TEX_COMPOSITE_GLOSSY,
+                    in.indirect.glossy ? in.indirect.glossy : black_.id());
+  glBindTextureUnit(SVO_TEX_COMPOSITE_AO, in.indirect.ao ? in.indirect.ao : white_.id());
+  for (GLuint unit = SVO_TEX_COMPOSITE_DIFFUSE; unit <= SVO_TEX_COMPOSITE_AO; ++unit)
+    glBindSampler(unit, bilinear_.id());
+  glBindImageTexture(SVO_IMG_COMPOSITE_LINEAR, linear.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_RGBA32F);
+  glBindImageTexture(SVO_IMG_COMPOSITE_DISPLAY, display.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
+                     GL_RGBA8);
   program_.use();
   glProgramUniform4f(program_.id(), 0, s.direct, s.indirectDiffuse, s.glossy, s.ao);
   glProgramUniform1f(program_.id(), 1, std::exp2(s.exposureEv));
@@ -49,7 +55,8 @@ void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
   glDispatchCompute(shared::svoTiles(GLuint(width), SVO_IMAGE_TILE), shared::svoTiles(GLuint(height), SVO_IMAGE_TILE), 1);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                   GL_TEXTURE_UPDATE_BARRIER_BIT);
-  for (GLuint unit = 3; unit <= 5; ++unit) glBindSampler(unit, 0);
+  for (GLuint unit = SVO_TEX_COMPOSITE_DIFFUSE; unit <= SVO_TEX_COMPOSITE_AO; ++unit)
+    glBindSampler(unit, 0);
   gl::checkErrors("composite");
 }
 

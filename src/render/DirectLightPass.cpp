@@ -1,6 +1,7 @@
 #include "render/DirectLightPass.h"
 
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/dispatch.h"
 
 namespace svo {
@@ -26,17 +27,17 @@ void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights
                           const RenderSettings& settings, const gl::Texture& target,
                           Profiler& profiler, GLuint coneVisibility) {
   auto scope = profiler.scope("direct");
-  glBindTextureUnit(0, g.position.id());
-  glBindTextureUnit(1, g.normal.id());
-  glBindTextureUnit(2, g.albedo.id());
-  glBindImageTexture(0, target.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
+  glBindTextureUnit(SVO_TEX_G_POSITION, g.position.id());
+  glBindTextureUnit(SVO_TEX_G_NORMAL, g.normal.id());
+  glBindTextureUnit(SVO_TEX_G_ALBEDO, g.albedo.id());
+  glBindImageTexture(SVO_IMG_DIRECT, target.id(), 0, GL_FALSE, 0, GL_READ_WRITE, GL_RGBA32F);
 
   init_.use();
   const glm::vec3 ambient = settings.ambient ? settings.ambientRadiance : glm::vec3(0.0f);
   glProgramUniform3fv(init_.id(), 0, 1, &ambient[0]);
   dispatchPixels(g.width, g.height);
 
-  glBindTextureUnit(4, coneVisibility);
+  glBindTextureUnit(SVO_TEX_CONE_VISIBILITY, coneVisibility);
   int index = 0;
   for (const LightView& view : lights) {
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -47,14 +48,14 @@ void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights
     glProgramUniform3fv(program.id(), 0, 1, &g.cameraPosition[0]);
     glProgramUniform1i(program.id(), 1, coneVisibility != 0 && index < 4 ? index : -1);
     ++index;
-    glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
     // A view without maps (shadows off) is not looked up: p.shadows is 0.
-    glBindTextureUnit(3, view.depth ? view.depth.id() : 0);
+    glBindTextureUnit(SVO_TEX_SHADOW_MAP, view.depth ? view.depth.id() : 0);
     dispatchPixels(g.width, g.height);
   }
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                   GL_TEXTURE_UPDATE_BARRIER_BIT);
-  glBindTextureUnit(3, 0);
+  glBindTextureUnit(SVO_TEX_SHADOW_MAP, 0);
   gl::checkErrors("direct");
 }
 

@@ -5,6 +5,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 namespace {
@@ -87,7 +88,7 @@ void GBufferPass::run(const GpuGeometry& geometry, const Camera& camera, GBuffer
     const Material& m = geometry.materials()[r.material];
     glProgramUniform4f(program_.id(), 2, m.albedo.x, m.albedo.y, m.albedo.z, m.specular);
     glProgramUniform4f(program_.id(), 3, m.emission.x, m.emission.y, m.emission.z, m.roughness);
-    glBindTextureUnit(0, geometry.albedoTexture(r.material).id());
+    glBindTextureUnit(SVO_TEX_MATERIAL_ALBEDO, geometry.albedoTexture(r.material).id());
     glDrawArrays(GL_TRIANGLES, GLint(r.firstVertex), GLsizei(r.vertexCount));
   }
   glBindVertexArray(0);

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 
 namespace svo {
 namespace {
@@ -199,7 +200,7 @@ void ShadowMapPass::draw(const GpuGeometry& geometry, const LightView& v, int fa
   for (const DrawRange& r : geometry.ranges()) {
     const Material& m = geometry.materials()[r.material];
     glProgramUniform4f(program_.id(), 2, m.albedo.x, m.albedo.y, m.albedo.z, 1.0f);
-    glBindTextureUnit(0, geometry.albedoTexture(r.material).id());
+    glBindTextureUnit(SVO_TEX_MATERIAL_ALBEDO, geometry.albedoTexture(r.material).id());
     glDrawArrays(GL_TRIANGLES, GLint(r.firstVertex), GLsizei(r.vertexCount));
   }
   glDisable(GL_POLYGON_OFFSET_FILL);

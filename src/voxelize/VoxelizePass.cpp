@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gl/GlError.h"
+#include "shared/bindings.h"
 #include "shared/voxelize_params.h"
 
 namespace svo {
@@ -35,9 +36,9 @@ void VoxelizePass::draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode
   counter_.clearToZero();
   program_.use();
   glBindVertexArray(geometry.vertexArray().id());
-  glBindBufferBase(GL_UNIFORM_BUFFER, 0, params_.id());
-  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, 0, counter_.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, geometry.vertexBuffer().id());
+  glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_VOXELIZE_PARAMS, params_.id());
+  glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, SVO_BIND_FRAGMENT_COUNTER, counter_.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_SCENE_VERTICES, geometry.vertexBuffer().id());
   for (const DrawRange& r : geometry.ranges()) {
     const Material& m = geometry.materials()[r.material];
     shared::VoxelizeParams p{};
@@ -50,7 +51,7 @@ void VoxelizePass::draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode
     p.writeFragments = write ? 1u : 0u;
     p.firstTriangle = r.firstVertex / 3;
     params_.upload(&p, sizeof p);
-    glBindTextureUnit(0, geometry.albedoTexture(r.material).id());
+    glBindTextureUnit(SVO_TEX_MATERIAL_ALBEDO, geometry.albedoTexture(r.material).id());
     glDrawArrays(GL_TRIANGLES, GLint(r.firstVertex), GLsizei(r.vertexCount));
   }
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_ATOMIC_COUNTER_BARRIER_BIT |
@@ -105,7 +106,7 @@ FragmentList VoxelizePass::run(const GpuGeometry& geometry, const Grid& grid, Vo
   }
   {
     auto scope = profiler.scope("voxelize.write");
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, list.buffer.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
     draw(geometry, grid, mode, capacity, true);
     std::uint32_t written = 0;
     counter_.download(&written, sizeof written);
