@@ -138,3 +138,66 @@ TEST_CASE("render: compositing blends direct, indirect, glossy, AO and emission 
     }
   }
 }
+
+// Cones traced at 1/4 of the frame (--indirect-scale 4): the left half of the frame is one
+// surface, whose texels carry light 1, the right half another, whose texels carry 0. The
+// edge-aware upsampling keeps each half's light on its side (to 1e-6); bilinear (the control)
+// mixes them next to the edge. Two edges: a crease (the normals differ) and a depth step (the
+// same normal, planes 5 cm apart).
+TEST_CASE("render: edge-aware upsampling keeps each surface's light on its side of an edge",
+          "[gl][render]") {
+  test::glContext();
+  const int w = 16, h = 8, lw = 4, lh = 2;
+  const gl::Texture zero = constant("test.zero", GL_RGBA16F, w, h, 0.0f);
+  const gl::Texture one = constant("test.one", GL_RGBA16F, w, h, 1.0f);
+  std::vector<float> low(std::size_t(lw * lh * 4), 0.0f);
+  for (int y = 0; y < lh; ++y) {
+    for (int x = 0; x < lw / 2; ++x) {
+      for (int c = 0; c < 4; ++c) low[std::size_t((y * lw + x) * 4 + c)] = 1.0f;
+    }
+  }
+  const gl::Texture diffuse = texture("test.indirect.quarter", GL_RGBA16F, lw, lh, low);
+  for (const bool crease : {true, false}) {
+    INFO((crease ? "crease" : "depth step"));
+    std::vector<float> position(std::size_t(w * h * 4)), normal(std::size_t(w * h * 4));
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        const std::size_t i = std::size_t((y * w + x) * 4);
+        const bool left = x < w / 2;
+        const float u = 0.01f * float(x), v = 0.01f * float(y);
+        if (left || !crease) {  // the plane z = 0, or z = 0.05 right of a depth step
+          position[i] = u, position[i + 1] = v, position[i + 2] = left ? 0.0f : 0.05f;
+          normal[i + 2] = 1.0f;
+        } else {  // the plane x = 0.08, at right angles to the left one
+          position[i] = 0.08f, position[i + 1] = v, position[i + 2] = u - 0.08f;
+          normal[i] = 1.0f;
+        }
+        position[i + 3] = 1.0f;
+      }
+    }
+    const gl::Texture p = texture("test.gbuffer.position", GL_RGBA32F, w, h, position);
+    const gl::Texture n = texture("test.gbuffer.normal", GL_RGBA16F, w, h, normal);
+    CompositeInputs in;
+    in.direct = zero.id();
+    in.emission = zero.id();
+    in.albedo = one.id();
+    in.position = p.id();
+    in.normal = n.id();
+    in.indirect.diffuse = &diffuse;
+    CompositeSettings s;
+    s.toneMap = ToneMap::Clamp;
+    const Output edge = composite(in, s, w, h);
+    s.edgeAwareUpsample = false;
+    const Output bilinear = composite(in, s, w, h);
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) {
+        INFO("pixel " << x << "," << y);
+        const float want = x < w / 2 ? 1.0f : 0.0f;
+        CHECK(edge.linear.rgba[std::size_t((y * w + x) * 4)] == Approx(want).margin(1e-6));
+      }
+    }
+    // The control: bilinear weights put 0.625 of the left texel on the last left pixel.
+    CHECK(bilinear.linear.rgba[std::size_t((0 * w + 7) * 4)] == Approx(0.625f).margin(1e-3));
+    CHECK(bilinear.linear.rgba[std::size_t((0 * w + 8) * 4)] == Approx(0.375f).margin(1e-3));
+  }
+}

@@ -85,6 +85,8 @@
 #define SVO_TEX_COMPOSITE_DIFFUSE 3
 #define SVO_TEX_COMPOSITE_GLOSSY 4
 #define SVO_TEX_COMPOSITE_AO 5
+#define SVO_TEX_COMPOSITE_POSITION 6  // the G-buffer's, for the edge-aware upsampling
+#define SVO_TEX_COMPOSITE_NORMAL 7
 // Dense occupancy pyramid (dense_occupancy.comp): the level read.
 #define SVO_TEX_OCCUPANCY_PYRAMID 0
 // Demo view (demo/view.frag): a 2D image or a 3D texture's slice.

@@ -23,6 +23,7 @@ RenderSettings renderSettingsOf(const FrameOptions& o, int width, int height) {
   s.composite.ao = o.ao ? o.weightAo : 0.0f;
   s.composite.exposureEv = o.exposureEv;
   s.composite.toneMap = o.toneMap;
+  s.composite.edgeAwareUpsample = o.edgeUpsample;
   return s;
 }
 
@@ -67,6 +68,10 @@ std::vector<FrameOption> makeTable() {
        "%.1f"});
   add({"--indirect-scale", "indirect_scale", "cones", kCones, "cone targets 1/N",
        "Trace the cones at the image size / this", &O::indirectScale, 1, 8});
+  add({"!--no-edge-upsample", "edge_upsample", "cones", kCones, "edge-aware upsampling",
+       "Upsample cones traced at --indirect-scale N > 1 bilinearly only, not weighted by how "
+       "well each texel's surface matches the pixel's",
+       &O::edgeUpsample});
   // Effects and their blend factors.
   add({"!--no-direct", "direct", "effects", kEffects, "direct", "No direct light in the composite",
        &O::direct});

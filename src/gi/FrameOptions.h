@@ -23,6 +23,7 @@ struct FrameOptions {
   bool skipEmpty = true;          // empty-space skipping
   float aoFalloff = 2.0f;         // occlusion weight 1 / (1 + k d), d in grid units
   int indirectScale = 1;          // the cone targets are the image / this per axis
+  bool edgeUpsample = true;       // upsample those targets edge-aware (else bilinear)
   // Effects and their blend factors (docs/rendering.md, "Compositing").
   bool direct = true;
   bool indirect = true;  // indirect diffuse light; the diffuse cones also run for AO

@@ -37,6 +37,9 @@ void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
   glBindTextureUnit(SVO_TEX_COMPOSITE_DIRECT, in.direct);
   glBindTextureUnit(SVO_TEX_COMPOSITE_EMISSION, in.emission);
   glBindTextureUnit(SVO_TEX_COMPOSITE_ALBEDO, in.albedo);
+  const bool edgeAware = s.edgeAwareUpsample && in.position != 0 && in.normal != 0;
+  glBindTextureUnit(SVO_TEX_COMPOSITE_POSITION, edgeAware ? in.position : black_.id());
+  glBindTextureUnit(SVO_TEX_COMPOSITE_NORMAL, edgeAware ? in.normal : black_.id());
   glBindTextureUnit(SVO_TEX_COMPOSITE_DIFFUSE,
                     (in.indirect.diffuse != nullptr ? *in.indirect.diffuse : black_).id());
   glBindTextureUnit(SVO_TEX_COMPOSITE_GLOSSY,
@@ -53,6 +56,7 @@ void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
   glProgramUniform4f(program_.id(), 0, s.direct, s.indirectDiffuse, s.glossy, s.ao);
   glProgramUniform1f(program_.id(), 1, std::exp2(s.exposureEv));
   glProgramUniform1i(program_.id(), 2, int(s.toneMap));
+  glProgramUniform1i(program_.id(), 3, edgeAware ? 1 : 0);
   glDispatchCompute(shared::svoTiles(GLuint(width), SVO_IMAGE_TILE), shared::svoTiles(GLuint(height), SVO_IMAGE_TILE), 1);
   glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT |
                   GL_TEXTURE_UPDATE_BARRIER_BIT);

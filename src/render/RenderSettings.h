@@ -36,6 +36,10 @@ struct CompositeSettings {
   float ao = 1.0f;
   float exposureEv = 0.0f;
   ToneMap toneMap = ToneMap::AcesFitted;
+  // Indirect inputs smaller than the frame (--indirect-scale > 1): weight the four texels
+  // around a pixel by how well each one's surface (G-buffer normal and tangent plane) matches
+  // the pixel's, instead of bilinear alone, so that light does not bleed across edges.
+  bool edgeAwareUpsample = true;
 };
 
 struct RenderSettings {

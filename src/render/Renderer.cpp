@@ -89,6 +89,8 @@ void Renderer::composite(Profiler& profiler) {
   in.direct = direct_.id();
   in.emission = gbuffer_.emission.id();
   in.albedo = gbuffer_.albedo.id();
+  in.position = gbuffer_.position.id();
+  in.normal = gbuffer_.normal.id();
   in.indirect = indirect_;
   compositePass_.run(in, settings_.composite, linear_, display_, settings_.width, settings_.height,
                      profiler);
