@@ -143,7 +143,7 @@ std::vector<Injected> injectedPerLeaf(const Traced& t) {
   }
   const std::vector<shared::OctreeNode> nodes = t.voxels.octree.downloadNodes();
   const std::vector<Location> where = locateNodes(nodes);
-  const glm::uvec3 grid = t.voxels.octree.bricks.grid;
+  const glm::uvec3 grid = t.voxels.octree.bricks().grid;
   const std::vector<std::uint32_t> sums =
       t.radiance.injection.read<std::uint32_t>(t.radiance.injection.size() / sizeof(std::uint32_t));
   for (std::size_t n = 0; n < nodes.size(); ++n) {

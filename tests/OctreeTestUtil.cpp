@@ -66,7 +66,7 @@ std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {
 
 BrickComparison compareBricks(const Octree& octree, const ReferenceBricks& cpu) {
   BrickComparison r;
-  const BrickPool& pool = octree.bricks;
+  const BrickPool& pool = octree.bricks();
   const glm::uvec3 size = pool.texels();
   const BrickTextureImage gpu[4] = {BrickTextureImage(pool.textures.albedo, size),
                                     BrickTextureImage(pool.textures.normal, size),

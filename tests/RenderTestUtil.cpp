@@ -48,12 +48,12 @@ RenderedFrame renderFrame(const Scene& scene, const Camera& camera,
   renderer.renderFrame(geometry, camera, scene.lights, scene.worldBounds(), profiler);
   RenderedFrame f;
   const GBuffer& g = renderer.gbuffer();
-  f.position = readTexture(g.position.id());
-  f.normal = readTexture(g.normal.id());
-  f.albedo = readTexture(g.albedo.id());
-  f.direct = readTexture(renderer.direct().id());
-  f.linear = readTexture(renderer.linear().id());
-  f.display = readTextureRgb8(renderer.display().id());
+  f.position = readTexture(g.position);
+  f.normal = readTexture(g.normal);
+  f.albedo = readTexture(g.albedo);
+  f.direct = readTexture(renderer.direct());
+  f.linear = readTexture(renderer.linear());
+  f.display = readTextureRgb8(renderer.display());
   f.cameraPosition = camera.position;
   return f;
 }

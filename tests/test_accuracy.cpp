@@ -60,11 +60,11 @@ svo::PartComparison renderAndCompare(int depth) {
   gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);
   const svo::IndirectInputs in = renderer.resolvedIndirect();
   std::map<std::string, svo::ImageF> parts;
-  parts["direct"] = svo::readTexture(renderer.direct().id());
-  parts["indirect-diffuse"] = svo::readTexture(in.diffuse->id());
-  parts["ao"] = svo::readTexture(in.ao->id());
-  parts["total"] = svo::readTexture(renderer.linear().id());
-  const svo::ImageF positions = svo::readTexture(renderer.gbuffer().position.id());
+  parts["direct"] = svo::readTexture(renderer.direct());
+  parts["indirect-diffuse"] = svo::readTexture(*in.diffuse);
+  parts["ao"] = svo::readTexture(*in.ao);
+  parts["total"] = svo::readTexture(renderer.linear());
+  const svo::ImageF positions = svo::readTexture(renderer.gbuffer().position);
   const float jump = 0.05f * glm::length(scene.worldBounds().center() - scene.camera->position);
   svo::PartComparison cmp = svo::compareToReference(parts, ref.images, positions, jump);
   for (const auto& [name, s] : cmp.parts)

@@ -98,7 +98,7 @@ glm::vec3 movingAverage(const std::vector<glm::vec3>& values) {
 void checkBricks(const Scene& scene, int depth, const char* name) {
   test::Built b = test::buildOnGpu(scene, depth);
   test::buildBricksOnGpu(b);
-  const BrickPool& pool = b.octree.bricks;
+  const BrickPool& pool = b.octree.bricks();
   const ReferenceOctree ref(b.fragments, depth);
 
   // Pool sized to the non-empty nodes.
@@ -240,7 +240,7 @@ TEST_CASE("a brick pool over its limit names the bytes and the deepest level tha
   std::uint64_t sum = 0;
   int deepest = 0;
   for (int l = 1; l <= 6; ++l) {
-    sum += b.octree.occupied[std::size_t(l)];
+    sum += b.octree.occupied()[std::size_t(l)];
     if (sum * BrickAllocator::kBytesPerBrick <= limit) deepest = l;
   }
   REQUIRE(deepest < 6);
@@ -251,5 +251,5 @@ TEST_CASE("a brick pool over its limit names the bytes and the deepest level tha
     CHECK_THAT(e.what(), Catch::Contains("bytes") && Catch::Contains("deepest level that fits is " +
                                                                      std::to_string(deepest)));
   }
-  CHECK(b.octree.bricks.capacity() == 0);  // nothing was allocated
+  CHECK(b.octree.bricks().capacity() == 0);  // nothing was allocated
 }

@@ -144,7 +144,7 @@ TEST_CASE("empty-space skipping gives the same light with fewer samples", "[gl][
     return s;
   }();
   const Traced t = test::build(scene, store);
-  const Grid& g = store == StoreKind::Dense ? t.dense.grid : t.voxels.octree.grid;
+  const Grid& g = store == StoreKind::Dense ? t.dense.grid : t.voxels.octree.grid();
   std::vector<ConeProbe> probes;
   // Points on the floor and the walls of the box, with a glossy cone each.
   for (int i = 0; i < 8; ++i) {

@@ -62,11 +62,11 @@ TEST_CASE("demo session: the dynamic object moves, its voxels follow, every view
   CHECK(session.updates() == updates + 1);
   const Bounds moved = session.gi().dynamicFragmentBounds();
   CHECK(glm::length(session.dynamicOffset()) > 0.01f);
-  CHECK(glm::length(moved.min - rest.min) > 0.5f * session.gi().voxels().octree.grid.voxelSize());
+  CHECK(glm::length(moved.min - rest.min) > 0.5f * session.gi().voxels().octree.grid().voxelSize());
   // The same time again: no update.
   session.render(c, camera, 1.0f, {64, 48}, profiler);
   CHECK(session.updates() == updates + 1);
-  const ImageRgb8 frame = readTextureRgb8(session.renderer().display().id());
+  const ImageRgb8 frame = readTextureRgb8(session.renderer().display());
   CHECK(distinctColours(frame) > 20);
 
   // Every view into a framebuffer of the frame's size.
@@ -80,7 +80,7 @@ TEST_CASE("demo session: the dynamic object moves, its voxels follow, every view
     c.brickSlice = 4;
     session.show(c, {64, 48}, profiler);
     glFinish();
-    const ImageRgb8 shown = readTextureRgb8(target.id());
+    const ImageRgb8 shown = readTextureRgb8(target);
     INFO("view " << viewName(c.view));
     CHECK(distinctColours(shown) > (c.view == View::Ao ? 1u : 4u));
   }
@@ -98,11 +98,11 @@ TEST_CASE("demo session: the panel switches to the dense store and back without 
                       profiler);
   const Camera camera = sceneCamera(session.scene().scene);
   session.render(c, camera, 0.0f, {64, 48}, profiler);
-  const ImageRgb8 octreeFrame = readTextureRgb8(session.renderer().display().id());
+  const ImageRgb8 octreeFrame = readTextureRgb8(session.renderer().display());
   c.store = VoxelStore::DenseGrid;
   session.render(c, camera, 0.0f, {64, 48}, profiler);
   REQUIRE(session.gi().store() == StoreKind::Dense);
-  CHECK(session.gi().voxels().octree.nodePool.size() == 0);  // the octree was released
+  CHECK(session.gi().voxels().octree.nodePool().size() == 0);  // the octree was released
   CHECK(session.gi().dense().voxelCount > 0);
   const Bounds rest = session.gi().dynamicFragmentBounds();
   const std::uint32_t voxels = session.gi().dense().voxelCount;
@@ -111,7 +111,7 @@ TEST_CASE("demo session: the panel switches to the dense store and back without 
   CHECK(glm::length(moved.min - rest.min) > 0.5f * session.gi().dense().grid.voxelSize());
   CHECK(session.gi().denseUpdate().dynamicFragments > 0);
   CHECK(session.gi().dense().voxelCount > voxels / 2);
-  const ImageRgb8 denseFrame = readTextureRgb8(session.renderer().display().id());
+  const ImageRgb8 denseFrame = readTextureRgb8(session.renderer().display());
   CHECK(distinctColours(denseFrame) > 20);
   CHECK(denseFrame.rgb != octreeFrame.rgb);
   gl::Texture target("test.demo.view", GL_TEXTURE_2D);
@@ -125,7 +125,7 @@ TEST_CASE("demo session: the panel switches to the dense store and back without 
     session.show(c, {64, 48}, profiler);
     glFinish();
     INFO("view " << viewName(c.view));
-    CHECK(distinctColours(readTextureRgb8(target.id())) > 1u);
+    CHECK(distinctColours(readTextureRgb8(target)) > 1u);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   gl::checkErrors("test.demo.dense.views");
@@ -136,7 +136,7 @@ TEST_CASE("demo session: the panel switches to the dense store and back without 
   c.store = VoxelStore::SparseOctree;
   session.render(c, camera, 1.0f, {64, 48}, profiler);
   CHECK(session.gi().store() == StoreKind::Octree);
-  CHECK(session.gi().voxels().octree.nodePool.size() > 0);
+  CHECK(session.gi().voxels().octree.nodePool().size() > 0);
 }
 
 TEST_CASE("demo session: panel settings reach the renderer, a new size remakes the targets",
@@ -154,10 +154,10 @@ TEST_CASE("demo session: panel settings reach the renderer, a new size remakes t
   CHECK(session.renderer().settings().composite.exposureEv == 2.0f);
   CHECK(session.renderer().settings().composite.glossy == 0.5f);
   CHECK(session.renderer().settings().shadows.pcfRadius == 0);
-  const ImageRgb8 bright = readTextureRgb8(session.renderer().display().id());
+  const ImageRgb8 bright = readTextureRgb8(session.renderer().display());
   c.frame.exposureEv = -2.0f;
   session.render(c, camera, 0.0f, {32, 32}, profiler);
-  const ImageRgb8 dark = readTextureRgb8(session.renderer().display().id());
+  const ImageRgb8 dark = readTextureRgb8(session.renderer().display());
   double sumBright = 0.0, sumDark = 0.0;
   for (std::size_t i = 0; i < bright.rgb.size(); ++i) {
     sumBright += bright.rgb[i];
@@ -184,7 +184,7 @@ TEST_CASE("demo session: hot reload with a broken shader keeps the old programs"
   DemoSession session(shaders, prepareDemoScene(loadDefaultScene()), c, {32, 32}, profiler);
   const Camera camera = sceneCamera(session.scene().scene);
   session.render(c, camera, 0.0f, {32, 32}, profiler);
-  const ImageRgb8 before = readTextureRgb8(session.renderer().display().id());
+  const ImageRgb8 before = readTextureRgb8(session.renderer().display());
 
   std::string original;
   {
@@ -197,7 +197,7 @@ TEST_CASE("demo session: hot reload with a broken shader keeps the old programs"
   const std::string error = session.reloadShaders();
   CHECK_THAT(error, Catch::Contains("cone_trace.comp"));
   session.render(c, camera, 0.0f, {32, 32}, profiler);  // the old programs still work
-  const ImageRgb8 after = readTextureRgb8(session.renderer().display().id());
+  const ImageRgb8 after = readTextureRgb8(session.renderer().display());
   CHECK(after.rgb == before.rgb);
 
   std::ofstream(root / "cone_trace.comp") << original;

@@ -46,10 +46,10 @@ TEST_CASE("the dense store's voxels are the octree's leaves", "[gl][dense]") {
   const DenseLevel albedo = readDenseLevel(d.albedo, n, 0), normal = readDenseLevel(d.normal, n, 0),
                    emission = readDenseLevel(d.emission, n, 0);
   const std::vector<std::uint32_t> index = readDenseIntegers(d.index, n, 0);
-  const glm::uvec3 size = b.octree.bricks.texels();
-  const BrickTextureImage pool[3] = {BrickTextureImage(b.octree.bricks.textures.albedo, size),
-                                     BrickTextureImage(b.octree.bricks.textures.normal, size),
-                                     BrickTextureImage(b.octree.bricks.textures.emission, size)};
+  const glm::uvec3 size = b.octree.bricks().texels();
+  const BrickTextureImage pool[3] = {BrickTextureImage(b.octree.bricks().textures.albedo, size),
+                                     BrickTextureImage(b.octree.bricks().textures.normal, size),
+                                     BrickTextureImage(b.octree.bricks().textures.emission, size)};
   std::size_t leaves = 0, differing = 0;
   for (const IndexedNode& node : enumerateNodePoolIndexed(b.octree.downloadNodes(), depth)) {
     if ((node.node.flags & SVO_NODE_LEAF) == 0) continue;

@@ -34,8 +34,8 @@ Parts render(GlobalIllumination& gi, const Scene& scene, const GpuGeometry& geom
   if (maxVoxels > 0.0f) cones.cones.maxDistance = maxVoxels / float(1 << depth);
   gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);
   const IndirectInputs in = renderer.resolvedIndirect();
-  return {readTexture(in.diffuse->id()), readTexture(in.glossy->id()), readTexture(in.ao->id()),
-          readTexture(renderer.linear().id()), readTexture(renderer.gbuffer().position.id())};
+  return {readTexture(*in.diffuse), readTexture(*in.glossy), readTexture(*in.ao),
+          readTexture(renderer.linear()), readTexture(renderer.gbuffer().position)};
 }
 
 // Covered pixels (the G-buffer's alpha).

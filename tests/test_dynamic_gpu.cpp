@@ -68,7 +68,7 @@ TEST_CASE(
   pipeline.buildValues(octree, {&staticList}, profiler);
   DynamicOctree dynamic(test::shaderLibrary(), builder);
   dynamic.setStatic(octree);
-  const std::uint32_t staticTiles = octree.tilesUsed;
+  const std::uint32_t staticTiles = octree.tilesUsed();
 
   // The block slides across the floor and up, in steps smaller and larger than a voxel.
   const std::vector<glm::vec3> path{{0.0f, 0.0f, 0.0f},   {0.003f, 0.0f, 0.0f},
@@ -92,16 +92,17 @@ TEST_CASE(
     INFO("step " << k << ": " << error << diff);
     CHECK(error.empty());
     CHECK(diff.empty());
-    CHECK(octree.tilesUsed == reference.tileCount());
+    CHECK(octree.tilesUsed() == reference.tileCount());
     // Neighbours, updated incrementally: as the full top-down pass computes them.
     {
       static OctreeNeighbours neighbours(test::shaderLibrary());
-      const std::size_t words = std::size_t(octree.tilesUsed) * 8 * 6;
-      const auto incremental = octree.neighbourPool.read<std::uint32_t>(words);
-      gl::Buffer kept = std::move(octree.neighbourPool);
+      const std::size_t words = std::size_t(octree.tilesUsed()) * 8 * 6;
+      const auto incremental = octree.neighbourPool().read<std::uint32_t>(words);
+      gl::Buffer kept;
+      octree.edit("the test", [&](Octree::Contents& c) { kept = std::move(c.neighbourPool); });
       neighbours.run(octree, profiler);
-      const auto full = octree.neighbourPool.read<std::uint32_t>(words);
-      octree.neighbourPool = std::move(kept);
+      const auto full = octree.neighbourPool().read<std::uint32_t>(words);
+      octree.edit("the test", [&](Octree::Contents& c) { c.neighbourPool = std::move(kept); });
       std::size_t differ = 0;
       for (std::size_t w = 0; w < words; ++w) differ += incremental[w] != full[w] ? 1 : 0;
       INFO("step " << k << ": " << differ << " of " << words << " neighbour pointers differ");
@@ -114,7 +115,7 @@ TEST_CASE(
     INFO("values: albedo " << values.maxErr[0] << " opacity " << values.maxErr[3] << ", "
                            << values.missing << " missing");
     CHECK(values.missing == 0);
-    CHECK(values.compared == 27 * std::size_t(octree.bricks.used));
+    CHECK(values.compared == 27 * std::size_t(octree.bricks().used));
     CHECK(values.maxErr[0] <= 1.0 / 255.0 + 1e-6);
     CHECK(values.maxErr[1] <= 1.0 / 255.0 + 1e-6);
     CHECK(values.maxErr[2] <= 4e-3);
@@ -141,7 +142,7 @@ TEST_CASE(
   empty.buffer = gl::Buffer("test.empty", 16);
   const DynamicUpdateStats stats = dynamic.update(octree, empty, profiler);
   CHECK(stats.newTiles == 0);
-  CHECK(octree.tilesUsed == staticTiles);
+  CHECK(octree.tilesUsed() == staticTiles);
   const ReferenceOctree staticOnly(staticFragments, depth);
   CHECK(describeDifference(enumerateNodePool(octree.downloadNodes(), depth), staticOnly.nodes())
             .empty());
@@ -151,7 +152,7 @@ TEST_CASE(
   INFO("values: albedo " << values.maxErr[0] << " opacity " << values.maxErr[3] << ", "
                          << values.missing << " missing");
   CHECK(values.missing == 0);
-  CHECK(values.compared == 27 * std::size_t(octree.bricks.used));
+  CHECK(values.compared == 27 * std::size_t(octree.bricks().used));
   CHECK(values.maxErr[0] <= 1.0 / 255.0 + 1e-6);
   CHECK(values.maxErr[3] <= 1.0 / 255.0 + 1e-6);
   CHECK(double(values.differing) <= 1e-3 * double(values.compared * 16));

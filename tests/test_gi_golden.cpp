@@ -16,7 +16,7 @@ using namespace svo;
 
 namespace {
 
-ImageRgb8 encoded(GLuint texture, bool visibility) {
+ImageRgb8 encoded(const gl::Texture& texture, bool visibility) {
   const ImageF f = readTexture(texture);
   return toRgb8(f, [&](const glm::vec3& c) {
     if (visibility) return glm::vec3(c.x);
@@ -57,13 +57,13 @@ TEST_CASE("global illumination of the default Cornell box matches its golden ima
   test::GoldenThresholds t;
   t.maxDifference = 40;
   t.meanDifference = 1.0;
-  check("cornell-gi-128", readTextureRgb8(renderer.display().id()), t);
+  check("cornell-gi-128", readTextureRgb8(renderer.display()), t);
   const IndirectInputs in = renderer.resolvedIndirect();
-  check("cornell-indirect-diffuse-128", encoded(in.diffuse->id(), false), t);
-  check("cornell-glossy-128", encoded(in.glossy->id(), false), t);
-  check("cornell-ao-128", encoded(in.ao->id(), true), t);
+  check("cornell-indirect-diffuse-128", encoded(*in.diffuse, false), t);
+  check("cornell-glossy-128", encoded(*in.glossy, false), t);
+  check("cornell-ao-128", encoded(*in.ao, true), t);
   // Cone soft shadows instead of the shadow map.
   cones.softShadows = true;
   gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);
-  check("cornell-soft-shadows-128", readTextureRgb8(renderer.display().id()), t);
+  check("cornell-soft-shadows-128", readTextureRgb8(renderer.display()), t);
 }

@@ -36,16 +36,16 @@ void checkTopology(const Scene& scene, int depth, const char* name) {
   INFO(diff);
   CHECK(diff.empty());
   CHECK(gpu.size() == reference.nodes().size());
-  CHECK(b.octree.tilesUsed == reference.tileCount());
+  CHECK(b.octree.tilesUsed() == reference.tileCount());
   // The pool is sized exactly from the counting step: every tile is in use.
-  CHECK(b.octree.tilesUsed == b.octree.tileCapacity);
+  CHECK(b.octree.tilesUsed() == b.octree.tileCapacity());
   CHECK(b.octree.nodePoolUtilization() >= 0.95);
   for (int l = 1; l < depth; ++l) {
-    CHECK(b.octree.occupied[std::size_t(l)] == reference.occupiedCount(l));
+    CHECK(b.octree.occupied()[std::size_t(l)] == reference.occupiedCount(l));
   }
   std::printf("[octree %s %d^3] %zu nodes, %u tiles (%.1f KiB), utilization %.1f%%\n", name,
-              1 << depth, gpu.size(), b.octree.tilesUsed, double(b.octree.nodePoolBytes()) / 1024.0,
-              100.0 * b.octree.nodePoolUtilization());
+              1 << depth, gpu.size(), b.octree.tilesUsed(),
+              double(b.octree.nodePoolBytes()) / 1024.0, 100.0 * b.octree.nodePoolUtilization());
 }
 
 }  // namespace
@@ -97,7 +97,7 @@ TEST_CASE("neighbour pointers point to the same-level node next door, symmetrica
     neighbours.run(b.octree, profiler);
     CHECK(b.octree.neighbourPoolBytes() == b.octree.nodeCount() * 6 * 4);
     const auto pool = b.octree.downloadNodes();
-    const auto nb = b.octree.neighbourPool.read<std::uint32_t>(pool.size() * 6);
+    const auto nb = b.octree.neighbourPool().read<std::uint32_t>(pool.size() * 6);
     const std::vector<Location> where = locateNodes(pool);
     const ReferenceOctree reference(b.fragments, depth);
     std::set<std::pair<int, std::uint32_t>> exists;

@@ -15,20 +15,19 @@ using namespace svo;
 
 namespace {
 
-// Runs `breakIt` on the octree, expects checkOctree to throw a message holding `what`, then
-// runs `restore` and expects the octree to pass again.
+// Breaks the octree inside `edit`, expects the edit to throw a message holding `what`, then
+// restores it in another edit, which must pass.
 template <class Break, class Restore>
 void expectCaught(Octree& o, const char* what, Break breakIt, Restore restore) {
   INFO(what);
-  breakIt(o);
   try {
-    checkOctree(o, "the test");
+    o.edit("the test", breakIt);
     FAIL("not caught");
   } catch (const std::logic_error& e) {
     CHECK_THAT(std::string(e.what()),
                Catch::Contains("octree after the test") && Catch::Contains(what));
   }
-  restore(o);
+  CHECK_NOTHROW(o.edit("the test", restore));
   CHECK_NOTHROW(checkOctree(o, "the test"));
 }
 
@@ -41,54 +40,71 @@ TEST_CASE("the octree's invariants hold after every pass and each broken one is 
   test::buildBricksOnGpu(built);  // neighbours, bricks, leaf write: each checks on its way out
   Octree& o = built.octree;
   REQUIRE_NOTHROW(checkOctree(o, "the test"));
-  REQUIRE(o.levelRanges.size() == 6);
+  REQUIRE(o.levelRanges().size() == 6);
 
-  const std::uint32_t used = o.tilesUsed, capacity = o.tileCapacity;
+  const std::uint32_t used = o.tilesUsed(), capacity = o.tileCapacity();
   expectCaught(
-      o, "tiles used but the pool holds", [&](Octree& x) { x.tilesUsed = capacity + 1; },
-      [&](Octree& x) { x.tilesUsed = used; });
+      o, "tiles used but the pool holds", [&](Octree::Contents& x) { x.tilesUsed = capacity + 1; },
+      [&](Octree::Contents& x) { x.tilesUsed = used; });
   expectCaught(
       o, "the levels' ranges cover",
-      [&](Octree& x) {
+      [&](Octree::Contents& x) {
         x.levelRanges[5].back().count -= 1;
         x.levelTiles[5] -= 1;
       },
-      [&](Octree& x) {
+      [&](Octree::Contents& x) {
         x.levelRanges[5].back().count += 1;
         x.levelTiles[5] += 1;
       });
   expectCaught(
       o, "belongs to two levels' ranges",
-      [&](Octree& x) { x.levelRanges[3].push_back(x.levelRanges[2].front()); },
-      [&](Octree& x) { x.levelRanges[3].pop_back(); });
+      [&](Octree::Contents& x) { x.levelRanges[3].push_back(x.levelRanges[2].front()); },
+      [&](Octree::Contents& x) { x.levelRanges[3].pop_back(); });
   expectCaught(
-      o, "first tile range is not the static build's", [&](Octree& x) { x.levelStart[4] += 1; },
-      [&](Octree& x) { x.levelStart[4] -= 1; });
+      o, "first tile range is not the static build's",
+      [&](Octree::Contents& x) { x.levelStart[4] += 1; },
+      [&](Octree::Contents& x) { x.levelStart[4] -= 1; });
   expectCaught(
-      o, "per-level lists", [&](Octree& x) { x.occupied.push_back(0); },
-      [&](Octree& x) { x.occupied.pop_back(); });
+      o, "per-level lists", [&](Octree::Contents& x) { x.occupied.push_back(0); },
+      [&](Octree::Contents& x) { x.occupied.pop_back(); });
   expectCaught(
       o, "level 0 (the root) has tile ranges",
-      [&](Octree& x) {
+      [&](Octree::Contents& x) {
         x.levelRanges[0].push_back({0, 0});
       },
-      [&](Octree& x) { x.levelRanges[0].clear(); });
+      [&](Octree::Contents& x) { x.levelRanges[0].clear(); });
   expectCaught(
       o, "past the",
-      [&](Octree& x) {
+      [&](Octree::Contents& x) {
         x.levelRanges[5].push_back({used, 1});
       },
-      [&](Octree& x) { x.levelRanges[5].pop_back(); });
-  const std::uint32_t bricks = o.bricks.used;
+      [&](Octree::Contents& x) { x.levelRanges[5].pop_back(); });
+  const std::uint32_t bricks = o.bricks().used;
   expectCaught(
-      o, "bricks handed out", [&](Octree& x) { x.bricks.used = x.bricks.capacity() + 1; },
-      [&](Octree& x) { x.bricks.used = bricks; });
-  gl::Buffer neighbours = std::move(o.neighbourPool);
+      o, "bricks handed out", [&](Octree::Contents& x) { x.bricks.used = x.bricks.capacity() + 1; },
+      [&](Octree::Contents& x) { x.bricks.used = bricks; });
+  gl::Buffer neighbours;
+  o.edit("the test", [&](Octree::Contents& x) { neighbours = std::move(x.neighbourPool); });
   expectCaught(
       o, "neighbour pointers for",
-      [&](Octree& x) { x.neighbourPool = gl::Buffer("test.short", 24); },
-      [&](Octree& x) { x.neighbourPool = std::move(neighbours); });
+      [&](Octree::Contents& x) { x.neighbourPool = gl::Buffer("test.short", 24); },
+      [&](Octree::Contents& x) { x.neighbourPool = std::move(neighbours); });
   expectCaught(
-      o, "the node pool buffer has", [&](Octree& x) { x.tileCapacity = capacity * 2; },
-      [&](Octree& x) { x.tileCapacity = capacity; });
+      o, "the node pool buffer has", [&](Octree::Contents& x) { x.tileCapacity = capacity * 2; },
+      [&](Octree::Contents& x) { x.tileCapacity = capacity; });
+
+  // An edit inside an edit is checked once, when the outermost ends: the inner one may see
+  // the outer one's half-made change.
+  CHECK_NOTHROW(o.edit("the test", [&](Octree::Contents& x) {
+    x.tilesUsed = capacity + 1;
+    o.edit("the inner test", [](Octree::Contents&) {});
+    x.tilesUsed = used;
+  }));
+  // A change that throws goes on with its own exception, and the next edit is checked again.
+  CHECK_THROWS_WITH(o.edit("the test", [](Octree::Contents&) { throw std::runtime_error("gone"); }),
+                    "gone");
+  CHECK_THROWS_WITH(o.edit("the test", [&](Octree::Contents& x) { x.tilesUsed = capacity + 1; }),
+                    Catch::Contains("tiles used but the pool holds"));
+  o.edit("the test", [&](Octree::Contents& x) { x.tilesUsed = used; });
+  CHECK_NOTHROW(checkOctree(o, "the test"));
 }

@@ -38,13 +38,14 @@ void checkPlanAgainstBuild(const Scene& scene, int depth) {
   RadiancePool radiance;
   RadianceBuilder::prepare(voxels.octree, radiance);
   std::vector<PoolFigure> built = poolFigures(voxels);
-  for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks.used)) built.push_back(f);
+  for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks().used))
+    built.push_back(f);
 
   INFO("depth " << depth);
-  REQUIRE(voxels.octree.occupied.size() == counts.occupied.size());
+  REQUIRE(voxels.octree.occupied().size() == counts.occupied.size());
   for (std::size_t l = 1; l < counts.occupied.size(); ++l) {
     INFO("level " << l);
-    CHECK(voxels.octree.occupied[l] == counts.occupied[l]);
+    CHECK(voxels.octree.occupied()[l] == counts.occupied[l]);
   }
   CHECK(voxels.fragments.count == counts.fragments);
   REQUIRE(built.size() == plan.frame.size());
@@ -57,8 +58,8 @@ void checkPlanAgainstBuild(const Scene& scene, int depth) {
     CHECK(it->usedBytes == p.usedBytes);
     CHECK(p.allocatedBytes > 0);
   }
-  CHECK(plan.bricks == voxels.octree.bricks.used);
-  CHECK(plan.brickGrid == voxels.octree.bricks.grid);
+  CHECK(plan.bricks == voxels.octree.bricks().used);
+  CHECK(plan.brickGrid == voxels.octree.bricks().grid);
   // The peak holds at least a frame, and the build's staging copy with the brick textures.
   CHECK(plan.peakBytes >= plan.frameBytes());
 }

@@ -156,8 +156,8 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   const glm::uvec3 size = radiance.texels();
   Pools g;
   for (std::size_t d = 0; d < 6; ++d) g.dir[d] = download(radiance.directions[d], size);
-  const Volume emission = download(v.octree.bricks.textures.emission, size);
-  g.opacity = download(v.octree.bricks.textures.opacity, size);
+  const Volume emission = download(v.octree.bricks().textures.emission, size);
+  g.opacity = download(v.octree.bricks().textures.opacity, size);
   g.nodes = v.octree.downloadNodes();
   const std::vector<shared::OctreeNode>& nodes = g.nodes;
   const std::vector<test::Location> where = test::locateNodes(nodes);
@@ -216,7 +216,7 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
               "nodes, 27 samples x 6 directions each; worst error %.2f of its tolerance; %zu interior "
               "nodes with X+ and X- differing by over 5%%\n",
               leaves, leafBorderAnisotropic, interior, double(worst), anisotropic);
-  CHECK(leaves == v.octree.occupied[std::size_t(depth)]);
+  CHECK(leaves == v.octree.occupied()[std::size_t(depth)]);
   CHECK(interior > 0);
   CHECK(emitted > 0.0);  // the light's voxels emit
   CHECK(bad == 0);

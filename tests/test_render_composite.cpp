@@ -39,7 +39,7 @@ Output composite(const CompositeInputs& in, const CompositeSettings& s, int w, i
   const gl::Texture display = constant("test.display", GL_RGBA8, w, h, 0.0f);
   Profiler profiler(false);
   pass.run(in, s, linear, display, w, h, profiler);
-  return {readTexture(linear.id()), readTextureRgb8(display.id())};
+  return {readTexture(linear), readTextureRgb8(display)};
 }
 
 }  // namespace
@@ -61,9 +61,9 @@ TEST_CASE("render: exposure, tone maps and sRGB match the CPU reference", "[gl][
   const gl::Texture direct = texture("test.direct", GL_RGBA32F, w, h, ramp);
   const gl::Texture zero = constant("test.zero", GL_RGBA16F, w, h, 0.0f);
   CompositeInputs in;
-  in.direct = direct.id();
-  in.emission = zero.id();
-  in.albedo = zero.id();
+  in.direct = &direct;
+  in.emission = &zero;
+  in.albedo = &zero;
   for (ToneMap op : {ToneMap::AcesFitted, ToneMap::Reinhard, ToneMap::Clamp}) {
     for (float ev : {0.0f, 1.5f, -2.0f}) {
       CompositeSettings s;
@@ -103,9 +103,9 @@ TEST_CASE("render: compositing blends direct, indirect, glossy, AO and emission 
   const gl::Texture glossy = constant("test.glossy", GL_RGBA16F, 2, 2, 0.125f);
   const gl::Texture ao = constant("test.ao", GL_RGBA16F, 1, 1, 0.5f);
   CompositeInputs in;
-  in.direct = direct.id();
-  in.emission = emission.id();
-  in.albedo = albedo.id();
+  in.direct = &direct;
+  in.emission = &emission;
+  in.albedo = &albedo;
 
   struct Case {
     bool indirect;
@@ -178,11 +178,11 @@ TEST_CASE("render: edge-aware upsampling keeps each surface's light on its side 
     const gl::Texture p = texture("test.gbuffer.position", GL_RGBA32F, w, h, position);
     const gl::Texture n = texture("test.gbuffer.normal", GL_RGBA16F, w, h, normal);
     CompositeInputs in;
-    in.direct = zero.id();
-    in.emission = zero.id();
-    in.albedo = one.id();
-    in.position = p.id();
-    in.normal = n.id();
+    in.direct = &zero;
+    in.emission = &zero;
+    in.albedo = &one;
+    in.position = &p;
+    in.normal = &n;
     in.indirect.diffuse = &diffuse;
     CompositeSettings s;
     s.toneMap = ToneMap::Clamp;
@@ -200,4 +200,21 @@ TEST_CASE("render: edge-aware upsampling keeps each surface's light on its side 
     CHECK(bilinear.linear.rgba[std::size_t((0 * w + 7) * 4)] == Approx(0.625f).margin(1e-3));
     CHECK(bilinear.linear.rgba[std::size_t((0 * w + 8) * 4)] == Approx(0.375f).margin(1e-3));
   }
+}
+
+TEST_CASE("render: the composite refuses a missing input and names it", "[gl][render]") {
+  test::glContext();
+  const gl::Texture zero = constant("test.zero", GL_RGBA16F, 4, 4, 0.0f);
+  const gl::Texture released;  // a texture that was given back (or never made)
+  CompositeInputs in;
+  in.direct = &zero;
+  in.emission = &zero;
+  CHECK_THROWS_WITH(composite(in, CompositeSettings{}, 4, 4), "composite: no albedo texture");
+  in.albedo = &released;
+  CHECK_THROWS_WITH(composite(in, CompositeSettings{}, 4, 4), "composite: no albedo texture");
+  in.albedo = &zero;
+  in.direct = nullptr;
+  CHECK_THROWS_WITH(composite(in, CompositeSettings{}, 4, 4), "composite: no direct texture");
+  in.direct = &zero;
+  CHECK_NOTHROW(composite(in, CompositeSettings{}, 4, 4));
 }

@@ -30,7 +30,7 @@ TEST_CASE("robust: a node pool that overflows on the GPU is reported, not overru
   CHECK_NOTHROW(gl::checkErrors("after the overflowing build"));
   // The same build with the counted pool succeeds, and its guard-free pool is exact.
   const test::Built ok = test::buildOnGpu(loadDefaultScene(), 5);
-  CHECK(ok.octree.tilesUsed == ok.octree.tileCapacity);
+  CHECK(ok.octree.tilesUsed() == ok.octree.tileCapacity());
 }
 
 // The fragment list: the counting pass sizes it exactly, so the writing pass can only overflow

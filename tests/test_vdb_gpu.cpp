@@ -58,7 +58,7 @@ void checkGpuBounds(const Scene& scene, int depth, const char* name) {
             << check.missingInner << " leaves " << check.leaves << " far " << check.farLeaves
             << " max d " << check.maxLeafDistance);
   CHECK(check.leaves == leaves.size());
-  CHECK(check.leaves == b.octree.occupied.back());
+  CHECK(check.leaves == b.octree.occupied().back());
   CHECK(check.inner > 0);
   CHECK(check.missingInner == 0);
   CHECK(check.farLeaves == 0);
@@ -195,11 +195,11 @@ TEST_CASE("GPU octree export: occupancy only, one level, bad input", "[gl][vdb]"
   std::vector<shared::OctreeNode> nodes = b.octree.downloadNodes();
   for (shared::OctreeNode& n : nodes) {
     if ((n.child & SVO_NODE_SUBDIVIDE) != 0u) {
-      n.child = SVO_NODE_SUBDIVIDE | (b.octree.tileCapacity + 5u);
+      n.child = SVO_NODE_SUBDIVIDE | (b.octree.tileCapacity() + 5u);
       break;
     }
   }
-  glNamedBufferSubData(b.octree.nodePool.id(), 0, GLsizeiptr(nodes.size() * sizeof(nodes[0])),
+  glNamedBufferSubData(b.octree.nodePool().id(), 0, GLsizeiptr(nodes.size() * sizeof(nodes[0])),
                        nodes.data());
   CHECK_THROWS_WITH(gpuOctreeLevels(b.octree, false),
                     Catch::Contains("corrupt") && Catch::Contains("out of range"));

@@ -115,11 +115,11 @@ int runMemory(const MemoryArgs& args) {
         RadiancePool radiance;
         RadianceBuilder::prepare(voxels.octree, radiance);
         row.pools = poolFigures(voxels);
-        for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks.used)) {
+        for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks().used)) {
           row.pools.push_back(std::move(f));
         }
-        row.voxels = voxels.octree.occupied[std::size_t(depth)];
-        row.occupied.assign(voxels.octree.occupied.begin(), voxels.octree.occupied.end());
+        row.voxels = voxels.octree.occupied()[std::size_t(depth)];
+        row.occupied.assign(voxels.octree.occupied().begin(), voxels.octree.occupied().end());
         row.planAgrees = samePools(plan->frame, row.pools);
       } catch (const std::exception& e) {
         row.measured = false;

@@ -201,16 +201,16 @@ int runRender(const RenderArgs& args) {
   ImageF parts[4];
   {
     auto scope = profiler.scope("readback");
-    display = readTextureRgb8(renderer.display().id());
-    linear = readTexture(renderer.linear().id());
+    display = readTextureRgb8(renderer.display());
+    linear = readTexture(renderer.linear());
     if (!args.partsDir.empty()) {
       const IndirectInputs in = renderer.resolvedIndirect();
-      parts[0] = readTexture(renderer.direct().id());
-      parts[1] = resample(readTexture(in.diffuse->id()), args.width, args.height);
-      parts[2] = resample(readTexture(in.glossy->id()), args.width, args.height);
-      parts[3] = resample(readTexture(in.ao->id()), args.width, args.height);
-      normal = readTexture(renderer.gbuffer().normal.id());
-      albedo = readTexture(renderer.gbuffer().albedo.id());
+      parts[0] = readTexture(renderer.direct());
+      parts[1] = resample(readTexture(*in.diffuse), args.width, args.height);
+      parts[2] = resample(readTexture(*in.glossy), args.width, args.height);
+      parts[3] = resample(readTexture(*in.ao), args.width, args.height);
+      normal = readTexture(renderer.gbuffer().normal);
+      albedo = readTexture(renderer.gbuffer().albedo);
     }
   }
   const float ev = wanted.exposureEv;
@@ -275,7 +275,7 @@ int runRender(const RenderArgs& args) {
         args.densePlain ? ", plain trilinear lookup" : "");
   } else {
     std::printf("octree           %d^3, %u tiles, %u bricks, %.2f MiB; radiance pool %.2f MiB\n",
-                1 << depth, voxels.octree.tilesUsed, voxels.octree.bricks.used,
+                1 << depth, voxels.octree.tilesUsed(), voxels.octree.bricks().used,
                 double(octreeBytes) / 1048576.0, double(radianceBytes) / 1048576.0);
   }
   std::printf(
@@ -318,8 +318,8 @@ int runRender(const RenderArgs& args) {
                             {"plain_lookup", args.densePlain}}},
                           {"octree",
                            {{"depth", depth},
-                            {"tiles", voxels.octree.tilesUsed},
-                            {"bricks", voxels.octree.bricks.used}}},
+                            {"tiles", voxels.octree.tilesUsed()},
+                            {"bricks", voxels.octree.bricks().used}}},
                           {"cones",
                            {{"samples", coneStats.coneSamples},
                             {"skips", coneStats.skips},

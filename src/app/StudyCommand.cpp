@@ -265,12 +265,13 @@ int runStudy(const StudyArgs& args) {
       m.coneSamples = gi.coneStats().coneSamples;
       const IndirectInputs in = renderer.resolvedIndirect();
       std::map<std::string, ImageF> parts;
-      parts["direct"] = readTexture(renderer.direct().id());
-      parts["indirect-diffuse"] = resampleNearest(readTexture(in.diffuse->id()), args.width, args.height);
-      parts["glossy"] = resampleNearest(readTexture(in.glossy->id()), args.width, args.height);
-      parts["ao"] = resampleNearest(readTexture(in.ao->id()), args.width, args.height);
-      parts["total"] = readTexture(renderer.linear().id());
-      const ImageF positions = readTexture(renderer.gbuffer().position.id());
+      parts["direct"] = readTexture(renderer.direct());
+      parts["indirect-diffuse"] =
+          resampleNearest(readTexture(*in.diffuse), args.width, args.height);
+      parts["glossy"] = resampleNearest(readTexture(*in.glossy), args.width, args.height);
+      parts["ao"] = resampleNearest(readTexture(*in.ao), args.width, args.height);
+      parts["total"] = readTexture(renderer.linear());
+      const ImageF positions = readTexture(renderer.gbuffer().position);
       // A geometric edge: the mesh changes, or the surface point jumps by more than 5% of the
       // camera's distance to the scene (a silhouette within one mesh).
       const float jump = args.edgeJump > 0.0f

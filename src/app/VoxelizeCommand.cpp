@@ -54,14 +54,15 @@ int runVoxelize(const VoxelizeArgs& args) {
   std::printf("distinct voxels  %zu (%.3f%% of %d^3)\n", voxels,
               100.0 * double(voxels) / std::pow(double(grid.resolution()), 3.0), grid.resolution());
   std::printf("octree nodes     %u tiles x 8 = %u nodes, node pool %.2f MiB, %.1f%% in use\n",
-              octree.tilesUsed, octree.tilesUsed * 8, double(octree.nodePoolBytes()) / 1048576.0,
-              100.0 * octree.nodePoolUtilization());
+              octree.tilesUsed(), octree.tilesUsed() * 8,
+              double(octree.nodePoolBytes()) / 1048576.0, 100.0 * octree.nodePoolUtilization());
   std::printf("bricks           %u in a %ux%ux%u grid, %.2f MiB in four textures, %.1f%% in use\n",
-              octree.bricks.used, octree.bricks.grid.x, octree.bricks.grid.y, octree.bricks.grid.z,
-              double(octree.bricks.albedoBytes() + octree.bricks.normalBytes() +
-                     octree.bricks.emissionBytes() + octree.bricks.opacityBytes()) /
+              octree.bricks().used, octree.bricks().grid.x, octree.bricks().grid.y,
+              octree.bricks().grid.z,
+              double(octree.bricks().albedoBytes() + octree.bricks().normalBytes() +
+                     octree.bricks().emissionBytes() + octree.bricks().opacityBytes()) /
                   1048576.0,
-              100.0 * octree.bricks.utilization());
+              100.0 * octree.bricks().utilization());
   std::printf("timings:\n%s", profiler.table().c_str());
   std::printf("fragments/s      %.3g (counting + writing pass)\n",
               double(list.count) / (gpuMs * 1e-3));
@@ -76,11 +77,11 @@ int runVoxelize(const VoxelizeArgs& args) {
                           {"fragments", list.count},
                           {"fragment_list_bytes", list.bytes()},
                           {"voxels", voxels},
-                          {"octree_tiles", octree.tilesUsed},
+                          {"octree_tiles", octree.tilesUsed()},
                           {"node_pool_bytes", octree.nodePoolBytes()},
                           {"node_pool_utilization", octree.nodePoolUtilization()},
-                          {"bricks", octree.bricks.used},
-                          {"brick_pool_utilization", octree.bricks.utilization()}};
+                          {"bricks", octree.bricks().used},
+                          {"brick_pool_utilization", octree.bricks().utilization()}};
   for (const PassTiming& p : profiler.passes()) stats["timings_ms"][p.name] = p.milliseconds;
 
   if (args.reference) {

@@ -101,12 +101,12 @@ std::vector<MemoryLine> DemoSession::memory() const {
   }
   const FragmentList& dyn = gi_.dynamicFragments();
   lines.push_back({"dynamic fragment list", dyn.buffer.size(), dyn.bytes()});
-  const BrickPool& b = gi_.voxels().octree.bricks;
+  const BrickPool& b = gi_.voxels().octree.bricks();
   const std::uint64_t staging =
       b.staging.albedo ? b.albedoBytes() + b.normalBytes() + b.emissionBytes() + b.opacityBytes()
                        : 0;
   lines.push_back({"brick staging (dynamic)", staging, staging});
-  const std::uint64_t acc = gi_.voxels().octree.leafAccumulators.size();
+  const std::uint64_t acc = gi_.voxels().octree.leafAccumulators().size();
   lines.push_back({"leaf accumulators (dynamic)", acc, acc});
   const RadiancePool& r = gi_.radiance();
   lines.push_back({"radiance pool (6 directions)", r.textureBytes(),

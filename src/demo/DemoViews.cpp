@@ -42,14 +42,15 @@ DemoViews::DemoViews(const gl::ShaderLibrary& shaders)
 
 int DemoViews::brickSlices(const GlobalIllumination& gi) {
   if (gi.store() == StoreKind::Dense) return gi.dense().resolution();
-  return int(gi.voxels().octree.bricks.texels().z);
+  return int(gi.voxels().octree.bricks().texels().z);
 }
 
 std::size_t DemoViews::bytes() const {
   return std::size_t(voxelSize_.x) * std::size_t(voxelSize_.y) * 4;
 }
 
-void DemoViews::blit(GLuint texture, int mode, const DemoControls& c, glm::ivec2 viewport) const {
+void DemoViews::blit(const gl::Texture& texture, int mode, const DemoControls& c,
+                     glm::ivec2 viewport) const {
   glViewport(0, 0, viewport.x, viewport.y);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_BLEND);
@@ -62,10 +63,10 @@ void DemoViews::blit(GLuint texture, int mode, const DemoControls& c, glm::ivec2
   glUniform1i(view_.uniform("sliceZ"), c.brickSlice);
   glUniform2f(view_.uniform("viewportSize"), float(viewport.x), float(viewport.y));
   if (mode >= kSlice) {
-    glBindTextureUnit(SVO_TEX_VIEW_VOLUME, texture);
+    glBindTextureUnit(SVO_TEX_VIEW_VOLUME, texture.id());
     glBindSampler(SVO_TEX_VIEW_VOLUME, 0);
   } else {
-    glBindTextureUnit(SVO_TEX_VIEW_SOURCE, texture);
+    glBindTextureUnit(SVO_TEX_VIEW_SOURCE, texture.id());
     glBindSampler(SVO_TEX_VIEW_SOURCE, linear_.id());
   }
   glBindVertexArray(vao_.id());
@@ -91,13 +92,13 @@ void DemoViews::voxels(const DemoControls& c, const Renderer& renderer,
   const glm::mat4 inverse = glm::inverse(g.projection * g.view);
   glUniformMatrix4fv(voxels_.uniform("inverseViewProjection"), 1, GL_FALSE, &inverse[0][0]);
   glUniform3fv(voxels_.uniform("cameraPosition"), 1, &g.cameraPosition[0]);
-  glUniform3fv(voxels_.uniform("gridOrigin"), 1, &octree.grid.origin[0]);
-  glUniform1f(voxels_.uniform("gridExtent"), octree.grid.extent);
+  glUniform3fv(voxels_.uniform("gridOrigin"), 1, &octree.grid().origin[0]);
+  glUniform1f(voxels_.uniform("gridExtent"), octree.grid().extent);
   glUniform1ui(voxels_.uniform("depth"), std::uint32_t(octree.depth()));
   glUniform1ui(voxels_.uniform("level"),
                std::uint32_t(std::clamp(c.voxelLevel, 1, octree.depth())));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-  glBindTextureUnit(SVO_TEX_VOXEL_ALBEDO, octree.bricks.textures.albedo.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+  glBindTextureUnit(SVO_TEX_VOXEL_ALBEDO, octree.bricks().textures.albedo.id());
   glBindImageTexture(SVO_IMG_DEMO_VOXELS, voxelImage_.id(), 0, GL_FALSE, 0, GL_WRITE_ONLY,
                      GL_RGBA8);
   glDispatchCompute(shared::svoTiles(std::uint32_t(w), SVO_IMAGE_TILE), shared::svoTiles(std::uint32_t(h), SVO_IMAGE_TILE), 1);
@@ -110,7 +111,7 @@ void DemoViews::boxes(const DemoControls& c, const Renderer& renderer, const Glo
   auto scope = profiler.scope("view.boxes");
   const Octree& octree = gi.voxels().octree;
   const int level = std::clamp(c.voxelLevel, 1, octree.depth());
-  if (std::size_t(level) >= octree.levelRanges.size() || !octree.nodePositions) return;
+  if (std::size_t(level) >= octree.levelRanges().size() || !octree.nodePositions()) return;
   const GBuffer& g = renderer.gbuffer();
   const glm::mat4 viewProjection = g.projection * g.view;
   glViewport(0, 0, viewport.x, viewport.y);
@@ -118,13 +119,13 @@ void DemoViews::boxes(const DemoControls& c, const Renderer& renderer, const Glo
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
   boxes_.use();
   glUniformMatrix4fv(boxes_.uniform("viewProjection"), 1, GL_FALSE, &viewProjection[0][0]);
-  glUniform3fv(boxes_.uniform("gridOrigin"), 1, &octree.grid.origin[0]);
-  glUniform1f(boxes_.uniform("gridExtent"), octree.grid.extent);
+  glUniform3fv(boxes_.uniform("gridOrigin"), 1, &octree.grid().origin[0]);
+  glUniform1f(boxes_.uniform("gridExtent"), octree.grid().extent);
   glUniform1ui(boxes_.uniform("level"), std::uint32_t(level));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions().id());
   glBindVertexArray(vao_.id());
-  for (const Octree::TileRange& r : octree.levelRanges[std::size_t(level)]) {
+  for (const Octree::TileRange& r : octree.levelRanges()[std::size_t(level)]) {
     glUniform1ui(boxes_.uniform("firstNode"), r.start * 8u);
     glDrawArrays(GL_LINES, 0, GLsizei(r.count * 8u * 24u));
   }
@@ -138,36 +139,36 @@ void DemoViews::show(const DemoControls& c, const Renderer& renderer, const Glob
   const IndirectInputs in = renderer.resolvedIndirect();
   switch (c.view) {
     case View::Final:
-      blit(renderer.display().id(), kAsIs, c, viewport);
+      blit(renderer.display(), kAsIs, c, viewport);
       break;
     case View::Direct:
-      blit(renderer.direct().id(), kRadiance, c, viewport);
+      blit(renderer.direct(), kRadiance, c, viewport);
       break;
     case View::IndirectDiffuse:
-      blit(in.diffuse->id(), kRadiance, c, viewport);
+      blit(*in.diffuse, kRadiance, c, viewport);
       break;
     case View::Glossy:
-      blit(in.glossy->id(), kRadiance, c, viewport);
+      blit(*in.glossy, kRadiance, c, viewport);
       break;
     case View::Ao:
-      blit(in.ao->id(), kGrey, c, viewport);
+      blit(*in.ao, kGrey, c, viewport);
       break;
     case View::Normal:
-      blit(renderer.gbuffer().normal.id(), kNormal, c, viewport);
+      blit(renderer.gbuffer().normal, kNormal, c, viewport);
       break;
     case View::Albedo:
-      blit(renderer.gbuffer().albedo.id(), kAlbedo, c, viewport);
+      blit(renderer.gbuffer().albedo, kAlbedo, c, viewport);
       break;
     case View::Voxels:
       if (gi.store() == StoreKind::Dense) {  // the octree's views; the dense store has slices
-        blit(renderer.display().id(), kAsIs, c, viewport);
+        blit(renderer.display(), kAsIs, c, viewport);
         break;
       }
       voxels(c, renderer, gi, profiler);
-      blit(voxelImage_.id(), kAsIs, c, viewport);
+      blit(voxelImage_, kAsIs, c, viewport);
       break;
     case View::NodeBoxes:
-      blit(renderer.display().id(), kAsIs, c, viewport);
+      blit(renderer.display(), kAsIs, c, viewport);
       if (gi.store() != StoreKind::Dense) boxes(c, renderer, gi, viewport, profiler);
       break;
     case View::BrickSlice: {
@@ -175,39 +176,39 @@ void DemoViews::show(const DemoControls& c, const Renderer& renderer, const Glob
         const DenseStore& d = gi.dense();
         switch (c.brickTexture) {
           case BrickTexture::Albedo:
-            blit(d.albedo.id(), kSlice, c, viewport);
+            blit(d.albedo, kSlice, c, viewport);
             break;
           case BrickTexture::Normal:
-            blit(d.normal.id(), kSliceRaw, c, viewport);
+            blit(d.normal, kSliceRaw, c, viewport);
             break;
           case BrickTexture::Emission:
-            blit(d.emission.id(), kSliceHdr, c, viewport);
+            blit(d.emission, kSliceHdr, c, viewport);
             break;
           case BrickTexture::Opacity:
-            blit(d.radiance[0].id(), kSliceRaw, c, viewport);
+            blit(d.radiance[0], kSliceRaw, c, viewport);
             break;
           case BrickTexture::RadianceXp:
-            blit(d.radiance[0].id(), kSliceHdr, c, viewport);
+            blit(d.radiance[0], kSliceHdr, c, viewport);
             break;
         }
         break;
       }
-      const BrickTextures& t = gi.voxels().octree.bricks.textures;
+      const BrickTextures& t = gi.voxels().octree.bricks().textures;
       switch (c.brickTexture) {
         case BrickTexture::Albedo:
-          blit(t.albedo.id(), kSlice, c, viewport);
+          blit(t.albedo, kSlice, c, viewport);
           break;
         case BrickTexture::Normal:
-          blit(t.normal.id(), kSliceRaw, c, viewport);
+          blit(t.normal, kSliceRaw, c, viewport);
           break;
         case BrickTexture::Emission:
-          blit(t.emission.id(), kSliceHdr, c, viewport);
+          blit(t.emission, kSliceHdr, c, viewport);
           break;
         case BrickTexture::Opacity:
-          blit(t.opacity.id(), kSliceRaw, c, viewport);
+          blit(t.opacity, kSliceRaw, c, viewport);
           break;
         case BrickTexture::RadianceXp:
-          blit(gi.radiance().directions[0].id(), kSliceHdr, c, viewport);
+          blit(gi.radiance().directions[0], kSliceHdr, c, viewport);
           break;
       }
       break;

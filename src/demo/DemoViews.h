@@ -32,7 +32,8 @@ class DemoViews {
   [[nodiscard]] std::size_t bytes() const;
 
  private:
-  void blit(GLuint texture, int mode, const DemoControls& controls, glm::ivec2 viewport) const;
+  void blit(const gl::Texture& texture, int mode, const DemoControls& controls,
+            glm::ivec2 viewport) const;
   void voxels(const DemoControls& controls, const Renderer& renderer, const GlobalIllumination& gi,
               Profiler& profiler);
   void boxes(const DemoControls& controls, const Renderer& renderer, const GlobalIllumination& gi,

@@ -130,12 +130,12 @@ ConeTracer::ConeTracer(const gl::ShaderLibrary& shaders)
 
 void ConeTracer::bind(const gl::Program& p, const Octree& octree, const RadiancePool& radiance,
                       const ConeSettings& s) {
-  bindCones(p, octree.grid, s);
+  bindCones(p, octree.grid(), s);
   const glm::vec3 texels(radiance.texels());
   glUniform3f(p.uniform("conePoolTexels"), texels.x, texels.y, texels.z);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
   radiance.bindSamplers(SVO_TEX_CONE_XP);
-  glBindTextureUnit(SVO_TEX_CONE_OPACITY, octree.bricks.textures.opacity.id());
+  glBindTextureUnit(SVO_TEX_CONE_OPACITY, octree.bricks().textures.opacity.id());
 }
 
 void ConeTracer::bind(const gl::Program& p, const DenseStore& dense, const ConeSettings& s) {

@@ -104,7 +104,7 @@ void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& p
 
 DynamicUpdateStats GlobalIllumination::updateDynamic(const Scene& scene, Profiler& profiler) {
   if (!dynamic()) throw std::logic_error("GlobalIllumination::updateDynamic before buildDynamic");
-  const Grid& grid = store_ == StoreKind::Dense ? dense_.grid : voxels_.octree.grid;
+  const Grid& grid = store_ == StoreKind::Dense ? dense_.grid : voxels_.octree.grid();
   const TriangleSoup soup = flatten(scene, MeshFilter::Dynamic);
   if (soup.size() > 0) {
     const GpuGeometry geometry(scene, soup);
@@ -171,7 +171,7 @@ void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const Gpu
   } else {
     in = traceCones(renderer, scene, settings, profiler, nullptr);
   }
-  renderer.setConeVisibility(settings.softShadows ? cones_.visibility().id() : 0);
+  renderer.setConeVisibility(settings.softShadows ? &cones_.visibility() : nullptr);
   renderer.renderDirect(profiler);
   renderer.setIndirect(in);
   renderer.composite(profiler);

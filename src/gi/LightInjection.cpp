@@ -35,13 +35,13 @@ InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,
     glUniform1ui(program.uniform("faces"), GLuint(view.faces));
     glUniform1ui(program.uniform("depth"), GLuint(octree.depth()));
     glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
-    const glm::uvec3 g = octree.bricks.grid;
+    const glm::uvec3 g = octree.bricks().grid;
     glUniform3ui(program.uniform("brickGrid"), g.x, g.y, g.z);
-    glUniform3f(program.uniform("gridOrigin"), octree.grid.origin.x, octree.grid.origin.y,
-                octree.grid.origin.z);
-    glUniform1f(program.uniform("gridScale"), octree.grid.scale());
+    glUniform3f(program.uniform("gridOrigin"), octree.grid().origin.x, octree.grid().origin.y,
+                octree.grid().origin.z);
+    glUniform1f(program.uniform("gridScale"), octree.grid().scale());
     glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, radiance.injection.id());
     const GLboolean layered = view.faces == 6 ? GL_TRUE : GL_FALSE;
     glBindImageTexture(SVO_IMG_LIGHT_POSITION, view.position.id(), 0, layered, 0, GL_READ_ONLY,
@@ -59,15 +59,16 @@ InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,
     const gl::Program& resolve = resolve_[type];
     resolve.use();
     glUniform3ui(resolve.uniform("brickGrid"), g.x, g.y, g.z);
-    glUniform3f(resolve.uniform("gridOrigin"), octree.grid.origin.x, octree.grid.origin.y,
-                octree.grid.origin.z);
-    glUniform1f(resolve.uniform("leafSize"), octree.grid.voxelSize());
+    glUniform3f(resolve.uniform("gridOrigin"), octree.grid().origin.x, octree.grid().origin.y,
+                octree.grid().origin.z);
+    glUniform1f(resolve.uniform("leafSize"), octree.grid().voxelSize());
     glUniform1i(resolve.uniform("gather"), 1);
     glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
+                     octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, radiance.injection.id());
-    glBindTextureUnit(SVO_TEX_VOXEL_NORMAL, octree.bricks.textures.normal.id());
+    glBindTextureUnit(SVO_TEX_VOXEL_NORMAL, octree.bricks().textures.normal.id());
     glBindTextureUnit(SVO_TEX_SHADOW_MAP, view.depth ? view.depth.id() : 0);
     dispatchLevelNodes(octree, octree.depth(), resolve);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

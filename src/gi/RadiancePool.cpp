@@ -33,7 +33,7 @@ RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
       mipmap_(shaders.build("radiance.mipmap", {"radiance_mipmap.comp"})) {}
 
 void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
-  const glm::uvec3 grid = octree.bricks.grid;
+  const glm::uvec3 grid = octree.bricks().grid;
   if (grid != pool.grid || !pool.directions[0]) {
     pool.grid = grid;
     const glm::uvec3 size = pool.texels();
@@ -52,7 +52,7 @@ void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
       glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
       pool.directions[std::size_t(d)] = std::move(t);
     }
-    pool.injection = gl::Buffer("radiance.injection", std::size_t(octree.bricks.capacity()) *
+    pool.injection = gl::Buffer("radiance.injection", std::size_t(octree.bricks().capacity()) *
                                                           SVO_INJECTION_WORDS * sizeof(int));
     gl::checkErrors("radiance.allocate");
   }
@@ -61,7 +61,7 @@ void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
 
 void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& profiler) {
   const int D = octree.depth();
-  const BrickPool& bricks = octree.bricks;
+  const BrickPool& bricks = octree.bricks();
   auto scope = profiler.scope("radiance");
   {
     // Resolve and border transfer at once (radiance_leaves.comp); interior levels need no
@@ -72,9 +72,11 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
     glUniform1ui(leaves_.uniform("level"), GLuint(D));
     glUniform1ui(leaves_.uniform("depth"), GLuint(D));
     glUniform1ui(leaves_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
+                     octree.neighbourPool().id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
+                     octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, pool.injection.id());
     glBindTextureUnit(SVO_TEX_VOXEL_ALBEDO, bricks.textures.albedo.id());
     glBindTextureUnit(SVO_TEX_VOXEL_EMISSION, bricks.textures.emission.id());
@@ -90,11 +92,11 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
       glUniform1ui(mipmap_.uniform("level"), GLuint(level));
       glUniform1ui(mipmap_.uniform("depth"), GLuint(D));
       glUniform1ui(mipmap_.uniform("nodeCount"), GLuint(octree.nodeCount()));
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
-                       octree.neighbourPool.id());
+                       octree.neighbourPool().id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
-                       octree.nodePositions.id());
+                       octree.nodePositions().id());
       pool.bindSamplers(SVO_TEX_RADIANCE_XP);
       glBindTextureUnit(SVO_TEX_RADIANCE_OPACITY, bricks.textures.opacity.id());
       pool.bindImages(SVO_IMG_RADIANCE_XP, GL_WRITE_ONLY);

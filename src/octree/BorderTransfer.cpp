@@ -14,14 +14,14 @@ BorderTransfer::BorderTransfer(const gl::ShaderLibrary& shaders)
                                  {{"SVO_NODE_LIST", "1"}})) {}
 
 void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level) {
-  const BrickPool& pool = octree.bricks;
+  const BrickPool& pool = octree.bricks();
   program.use();
   glUniform1ui(program.uniform("level"), GLuint(level));
   glUniform1ui(program.uniform("depth"), GLuint(octree.depth()));
   glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool().id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions().id());
   pool.staging.bindSamplers(SVO_TEX_VOXEL_ALBEDO);
   pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
 }

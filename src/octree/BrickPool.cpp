@@ -1,9 +1,9 @@
 #include "octree/BrickPool.h"
-#include "octree/OctreeInvariants.h"
 
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
@@ -140,15 +140,15 @@ bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
 
 void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes) {
   std::uint64_t count = 0;
-  for (std::size_t l = 1; l < octree.occupied.size(); ++l) count += octree.occupied[l];
-  const bool exact = octree.brickBound <= count;  // a dynamic update gives a bound instead
-  count = std::max(count, octree.brickBound);
+  for (std::size_t l = 1; l < octree.occupied().size(); ++l) count += octree.occupied()[l];
+  const bool exact = octree.brickBound() <= count;  // a dynamic update gives a bound instead
+  count = std::max(count, octree.brickBound());
   if (limitBytes > 0 && count * kBytesPerBrick > limitBytes) {
     // Shallower trees keep the same levels above, so their brick counts are partial sums.
     std::uint64_t partial = 0;
     int deepest = 0;
-    for (std::size_t l = 1; l < octree.occupied.size(); ++l) {
-      partial += octree.occupied[l];
+    for (std::size_t l = 1; l < octree.occupied().size(); ++l) {
+      partial += octree.occupied()[l];
       if (partial * kBytesPerBrick > limitBytes) break;
       deepest = int(l);
     }
@@ -170,7 +170,11 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
                                 "at most " +
                                 std::to_string(maxPerAxis) + "^3 bricks; use a smaller depth");
   }
-  BrickPool& pool = octree.bricks;
+  // The old pool (a rebuild's) goes before the new one is made.
+  if (octree.bricks().textures.albedo) {
+    octree.edit("the brick pool's release", [](Octree::Contents& c) { c.bricks = BrickPool{}; });
+  }
+  BrickPool pool;
   pool.grid = grid;
   pool.textures = makeTextures("bricks", pool.texels());
   pool.staging = makeTextures("bricks.staging", pool.texels());
@@ -186,12 +190,12 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
     auto scope = profiler.scope("brick.allocate");
     program_.use();
     // Only the tiles in use: above them lie stale tiles of an earlier dynamic update.
-    const std::uint64_t nodesInUse = std::uint64_t(octree.tilesUsed) * 8;
+    const std::uint64_t nodesInUse = std::uint64_t(octree.tilesUsed()) * 8;
     glUniform1ui(program_.uniform("nodeCount"), GLuint(nodesInUse));
     glUniform1ui(program_.uniform("firstNode"), 0u);
     glUniform1ui(program_.uniform("useTouched"), 0u);
     glUniform3ui(program_.uniform("brickGrid"), grid.x, grid.y, grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BRICK_COUNTER, counter.id());
     gl::dispatchThreads(nodesInUse);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -205,7 +209,7 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
                                 std::to_string(count));
   }
   pool.used = result[0];
-  checkOctree(octree, "the brick allocation");
+  octree.edit("the brick allocation", [&](Octree::Contents& c) { c.bricks = std::move(pool); });
 }
 
 }  // namespace svo

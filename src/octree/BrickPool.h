@@ -13,7 +13,7 @@
 
 namespace svo {
 
-struct Octree;
+class Octree;
 
 // One set of brick textures, all of the same size (3 texels per brick per axis).
 struct BrickTextures {

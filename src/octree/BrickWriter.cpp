@@ -1,5 +1,6 @@
 #include "octree/BrickWriter.h"
-#include "octree/OctreeInvariants.h"
+
+#include <utility>
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
@@ -16,7 +17,7 @@ BrickWriter::BrickWriter(const gl::ShaderLibrary& shaders)
 
 void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign) {
   if (list.count == 0) return;
-  const BrickPool& pool = octree.bricks;
+  const BrickPool& pool = octree.bricks();
   accumulate_.use();
   glUniform1ui(accumulate_.uniform("depth"), GLuint(octree.depth()));
   glUniform1ui(accumulate_.uniform("nodeCount"), GLuint(octree.nodeCount()));
@@ -24,45 +25,46 @@ void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign)
   glUniform3ui(accumulate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
   glUniform1ui(accumulate_.uniform("fragmentCount"), list.count);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
-                   octree.leafAccumulators.id());
+                   octree.leafAccumulators().id());
   gl::dispatchThreads(list.count);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
 
 void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& lists,
                       Profiler& profiler) {
-  const BrickPool& pool = octree.bricks;
-  octree.leafAccumulators = gl::Buffer(
-      "bricks.accumulators", std::size_t(pool.capacity()) * SVO_ACCUMULATOR_WORDS * sizeof(int));
-  octree.leafAccumulators.clearToZero();
+  const BrickPool& pool = octree.bricks();
+  gl::Buffer accumulators("bricks.accumulators",
+                          std::size_t(pool.capacity()) * SVO_ACCUMULATOR_WORDS * sizeof(int));
+  accumulators.clearToZero();
+  octree.edit("the leaf write",
+              [&](Octree::Contents& c) { c.leafAccumulators = std::move(accumulators); });
   {
     auto scope = profiler.scope("brick.write");
     for (const FragmentList* list : lists) accumulate(octree, *list, +1);
     const int D = octree.depth();
     resolve_.use();
     glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
-                     octree.leafAccumulators.id());
+                     octree.leafAccumulators().id());
     pool.staging.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
     dispatchLevelNodes(octree, D, resolve_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");
-  checkOctree(octree, "the leaf write");
 }
 
 void BrickWriter::resolveList(Octree& octree, const gl::Buffer& list, Profiler& profiler) {
-  const BrickPool& pool = octree.bricks;
+  const BrickPool& pool = octree.bricks();
   {
     auto scope = profiler.scope("brick.write");
     resolveList_.use();
     glUniform3ui(resolveList_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
-                     octree.leafAccumulators.id());
+                     octree.leafAccumulators().id());
     pool.staging.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
     dispatchWorkList(list);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);

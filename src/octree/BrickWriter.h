@@ -19,7 +19,7 @@ class BrickWriter {
  public:
   explicit BrickWriter(const gl::ShaderLibrary& shaders);
 
-  // Needs the node pool and the bricks allocated; fills octree.leafAccumulators
+  // Needs the node pool and the bricks allocated; fills octree.leafAccumulators()
   // (SVO_ACCUMULATOR_WORDS ints per brick) and the leaf bricks of the staging textures.
   // Every list's fragments go into the same accumulators (a static and a dynamic list, say).
   void run(Octree& octree, const std::vector<const FragmentList*>& lists, Profiler& profiler);

@@ -1,5 +1,4 @@
 #include "octree/DynamicValues.h"
-#include "octree/OctreeInvariants.h"
 
 #include <algorithm>
 #include <string>
@@ -42,7 +41,7 @@ DynamicValues::DynamicValues(const gl::ShaderLibrary& shaders)
 
 void DynamicValues::setStatic(const Octree& octree, std::uint32_t staticTiles) {
   staticTiles_ = staticTiles;
-  staticBricks_ = octree.bricks.used;
+  staticBricks_ = octree.bricks().used;
   marks_ = gl::Buffer("dynamic.marks", (octree.nodeCount() + 31) / 32 * 4);
   marks_.clearToZero();
   const int D = octree.depth();
@@ -58,9 +57,10 @@ void DynamicValues::setStatic(const Octree& octree, std::uint32_t staticTiles) {
 
 void DynamicValues::nodePoolGrew(Octree& octree) {
   gl::Buffer neighbours("octree.neighbours", octree.nodeCount() * 6 * sizeof(std::uint32_t));
-  glCopyNamedBufferSubData(octree.neighbourPool.id(), neighbours.id(), 0, 0,
-                           GLsizeiptr(std::min(octree.neighbourPool.size(), neighbours.size())));
-  octree.neighbourPool = std::move(neighbours);
+  glCopyNamedBufferSubData(octree.neighbourPool().id(), neighbours.id(), 0, 0,
+                           GLsizeiptr(std::min(octree.neighbourPool().size(), neighbours.size())));
+  octree.edit("the neighbour pool's growth",
+              [&](Octree::Contents& c) { c.neighbourPool = std::move(neighbours); });
   marks_ = gl::Buffer("dynamic.marks", (octree.nodeCount() + 31) / 32 * 4);
   marks_.clearToZero();
 }
@@ -78,7 +78,8 @@ void DynamicValues::beginUpdate(Octree& octree, Profiler& profiler) {
     neighbours_.use();
     glUniform1ui(neighbours_.uniform("mode"), SVO_DYNAMIC_NEIGHBOURS_RESET);
     glUniform1ui(neighbours_.uniform("threads"), header[0]);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
+                     octree.neighbourPool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_CHANGED, changed_.id());
     gl::dispatchThreads(header[0]);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -124,7 +125,7 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
   const int D = octree.depth();
   DynamicValueStats stats;
   auto scope = profiler.scope("dynamic.values");
-  const std::uint32_t newNodes = (octree.tilesUsed - staticTiles_) * 8;
+  const std::uint32_t newNodes = (octree.tilesUsed() - staticTiles_) * 8;
 
   // Neighbours of the new tiles, top-down.
   {
@@ -138,8 +139,9 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     changed_.upload(header, sizeof header);
     neighbours_.use();
     glUniform1ui(neighbours_.uniform("staticTiles"), staticTiles_);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
+                     octree.neighbourPool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TOUCHED_NODES, touched.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_CHANGED, changed_.id());
     for (int l = 2; l <= D; ++l) {
@@ -152,7 +154,7 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
         gl::dispatchThreads(std::uint64_t(range.count) * 8);
       }
       if (touchedCount > 0) {
-        const Octree::TileRange& parents = octree.levelRanges[std::size_t(l - 1)].front();
+        const Octree::TileRange& parents = octree.levelRanges()[std::size_t(l - 1)].front();
         glUniform1ui(neighbours_.uniform("mode"), SVO_DYNAMIC_NEIGHBOURS_TOUCHED);
         glUniform1ui(neighbours_.uniform("threads"), touchedCount);
         glUniform1ui(neighbours_.uniform("parentTileStart"), parents.start);
@@ -165,25 +167,25 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
   }
 
   // Bricks for the new content, above the static bricks.
-  BrickPool& pool = octree.bricks;
-  {
+  octree.edit("the dynamic brick allocation", [&](Octree::Contents& c) {
+    BrickPool& pool = c.bricks;
     auto s = profiler.scope("dynamic.bricks");
-    if (octree.brickBound > pool.capacity()) {
+    if (c.brickBound > pool.capacity()) {
       const std::uint32_t oldCapacity = pool.capacity();
-      growBrickPool(pool, std::max<std::uint64_t>(octree.brickBound, octree.brickBound * 5 / 4));
+      growBrickPool(pool, std::max<std::uint64_t>(c.brickBound, c.brickBound * 5 / 4));
       gl::Buffer accumulators("bricks.accumulators",
                               std::size_t(pool.capacity()) * SVO_ACCUMULATOR_WORDS * sizeof(int));
       accumulators.clearToZero();
-      glCopyNamedBufferSubData(octree.leafAccumulators.id(), accumulators.id(), 0, 0,
+      glCopyNamedBufferSubData(c.leafAccumulators.id(), accumulators.id(), 0, 0,
                                GLsizeiptr(std::size_t(oldCapacity) * SVO_ACCUMULATOR_WORDS * 4));
-      octree.leafAccumulators = std::move(accumulators);
+      c.leafAccumulators = std::move(accumulators);
       stats.brickPoolGrew = true;
     }
     const std::uint32_t counter[2] = {staticBricks_, 0};
     gl::Buffer brickCounter("dynamic.bricks.counter", sizeof counter, counter);
     allocate_.use();
     glUniform3ui(allocate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, c.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BRICK_COUNTER, brickCounter.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TOUCHED_NODES, touched.id());
     glUniform1ui(allocate_.uniform("useTouched"), 0u);
@@ -205,7 +207,7 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     pool.used = result[0];
     stats.bricksUsed = result[0];
     gl::checkErrors("dynamic.bricks");
-  }
+  });
 
   // This frame's fragments into the accumulators.
   {
@@ -217,7 +219,8 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
   stats.levelNodes.assign(std::size_t(D) + 1, 0);
   for (int l = 1; l <= D; ++l) {
     std::uint64_t n = 0;
-    for (const Octree::TileRange& r : octree.levelRanges[std::size_t(l)]) n += std::uint64_t(r.count) * 8;
+    for (const Octree::TileRange& r : octree.levelRanges()[std::size_t(l)])
+      n += std::uint64_t(r.count) * 8;
     stats.levelNodes[std::size_t(l)] = std::uint32_t(n);
   }
   const auto bindLists = [&] {
@@ -227,9 +230,11 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     glUniform1ui(lists_.uniform("staticNodeCount"), staticTiles_ * 8);
     glUniform1ui(lists_.uniform("fragmentCount"), dynamic.count);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, dynamic.buffer.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
+                     octree.neighbourPool().id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
+                     octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_MARKS, marks_.id());
   };
   for (int l = D; l >= 1; --l) {
@@ -319,7 +324,6 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
   previousList_.count = dynamic.count;
   previousList_.grid = dynamic.grid;
   havePrevious_ = true;
-  checkOctree(octree, "the dynamic values");
   return stats;
 }
 

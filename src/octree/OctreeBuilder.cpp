@@ -1,9 +1,8 @@
 #include "octree/OctreeBuilder.h"
 
-#include "octree/OctreeInvariants.h"
-
 #include <algorithm>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gl/Dispatch.h"
@@ -64,7 +63,7 @@ std::vector<std::uint32_t> OctreeBuilder::countCells(const FragmentList& list,
   return counts.read<std::uint32_t>(16);
 }
 
-void OctreeBuilder::bindLevelBuffers(const FragmentList& list, Octree& octree,
+void OctreeBuilder::bindLevelBuffers(const FragmentList& list, const Octree::Contents& octree,
                                      const gl::Buffer& state, const gl::Buffer& flagged,
                                      const gl::Buffer& touched) {
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_FRAGMENTS, list.buffer.id());
@@ -116,23 +115,23 @@ OctreeBuilder::OctreeBuilder(const gl::ShaderLibrary& shaders)
 Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
                             const OctreeBuildOptions& options) {
   const int D = list.grid.depth;
-  Octree octree;
-  octree.grid = list.grid;
-  octree.occupied.assign(std::size_t(D) + 1, 0);
-  octree.occupied[0] = list.count > 0 ? 1 : 0;
+  Octree::Contents c;
+  c.grid = list.grid;
+  c.occupied.assign(std::size_t(D) + 1, 0);
+  c.occupied[0] = list.count > 0 ? 1 : 0;
 
   // Counting step: occupied cells of levels 1..D-1, one bit per cell.
   {
     auto scope = profiler.scope("octree.count");
-    const std::vector<std::uint32_t> c = countCells(list, nullptr);
-    for (int l = 1; l < D; ++l) octree.occupied[std::size_t(l)] = c[std::size_t(l)];
+    const std::vector<std::uint32_t> counts = countCells(list, nullptr);
+    for (int l = 1; l < D; ++l) c.occupied[std::size_t(l)] = counts[std::size_t(l)];
   }
   gl::checkErrors("octree.count");
 
   // The pool, sized exactly: tile 0 for the root's children, one tile per occupied cell of
   // levels 1..D-1.
   std::uint64_t tiles = 1;
-  for (int l = 1; l < D; ++l) tiles += octree.occupied[std::size_t(l)];
+  for (int l = 1; l < D; ++l) tiles += c.occupied[std::size_t(l)];
   const std::uint64_t bytes = tiles * 8 * sizeof(shared::OctreeNode);
   GLint64 maxSsbo = 0;
   glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxSsbo);
@@ -146,7 +145,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
     for (int l = 1; l <= D; ++l) {
       if (t * 8 * sizeof(shared::OctreeNode) > limit) break;
       deepest = l;
-      if (l < D) t += octree.occupied[std::size_t(l)];
+      if (l < D) t += c.occupied[std::size_t(l)];
     }
     throw OctreeAllocationError("octree: the node pool needs " + std::to_string(bytes) +
                                 " bytes (" + std::to_string(tiles) + " tiles) but " +
@@ -159,7 +158,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   if (options.tileCapacityForTest > 0 && options.tileCapacityForTest < tiles) {
     tiles = options.tileCapacityForTest;
   }
-  octree.tileCapacity = std::uint32_t(tiles);
+  c.tileCapacity = std::uint32_t(tiles);
   // With a test capacity, guard tiles filled with a pattern follow the pool: after the build
   // they must still hold it (nothing was written past the pool).
   constexpr std::size_t kGuardTiles = 8;
@@ -167,21 +166,20 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   const std::size_t guardBytes = options.tileCapacityForTest > 0 ? kGuardTiles * tileBytes : 0;
   const std::vector<std::uint8_t> guardPattern(std::size_t(tiles) * tileBytes + guardBytes,
                                                std::uint8_t(0xA5));
-  octree.nodePool = gl::Buffer("octree.nodes", std::size_t(tiles) * tileBytes + guardBytes,
-                               guardBytes > 0 ? guardPattern.data() : nullptr);
+  c.nodePool = gl::Buffer("octree.nodes", std::size_t(tiles) * tileBytes + guardBytes,
+                          guardBytes > 0 ? guardPattern.data() : nullptr);
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory allocating the node pool of " +
                                 std::to_string(bytes) + " bytes");
   }
 
-  octree.nodePositions =
-      gl::Buffer("octree.positions", std::size_t(tiles) * 8 * sizeof(std::uint32_t));
+  c.nodePositions = gl::Buffer("octree.positions", std::size_t(tiles) * 8 * sizeof(std::uint32_t));
 
   std::uint32_t widest = 1;
-  for (int l = 1; l < D; ++l) widest = std::max(widest, octree.occupied[std::size_t(l)]);
+  for (int l = 1; l < D; ++l) widest = std::max(widest, c.occupied[std::size_t(l)]);
   shared::OctreeBuildState initial{};
   initial.tileCounter = 1;
-  initial.tileCapacity = octree.tileCapacity;
+  initial.tileCapacity = c.tileCapacity;
   initial.flaggedCapacity = widest;
   initial.levelStart[1] = 0;
   initial.levelEnd[1] = 1;
@@ -191,7 +189,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   {
     auto scope = profiler.scope("octree.build");
     // Tile 0 (the root's children) is cleared by the initialise step like any other.
-    bindLevelBuffers(list, octree, state, flagged, touched);
+    bindLevelBuffers(list, c, state, flagged, touched);
     setCommonUniforms(init_, list.count, D, 1);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
@@ -204,7 +202,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   state.download(&final, sizeof final);
   if (guardBytes > 0) {
     const std::vector<std::uint8_t> guard =
-        octree.nodePool.read<std::uint8_t>(guardBytes, std::size_t(tiles) * tileBytes);
+        c.nodePool.read<std::uint8_t>(guardBytes, std::size_t(tiles) * tileBytes);
     if (guard != std::vector<std::uint8_t>(guardBytes, std::uint8_t(0xA5))) {
       throw OctreeAllocationError("octree: the build wrote past the node pool of " +
                                   std::to_string(tiles) + " tiles");
@@ -213,24 +211,23 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   if (final.overflow != 0) {
     // The allocate step counts every request, also those past the pool, and writes none of
     // those: tileCounter is the number of tiles the build needed.
-    throw OctreeAllocationError(
-        "octree: the node pool of " + std::to_string(octree.tileCapacity) +
-        " tiles overflowed: the build asked for " + std::to_string(final.tileCounter) +
-        " tiles (the counting step found " + std::to_string(countedTiles) +
-        "); no node past the pool was written");
+    throw OctreeAllocationError("octree: the node pool of " + std::to_string(c.tileCapacity) +
+                                " tiles overflowed: the build asked for " +
+                                std::to_string(final.tileCounter) +
+                                " tiles (the counting step found " + std::to_string(countedTiles) +
+                                "); no node past the pool was written");
   }
-  octree.tilesUsed = final.tileCounter;
-  octree.occupied[std::size_t(D)] = final.leafCount;
-  octree.levelTiles.assign(std::size_t(D) + 1, 0);
-  octree.levelStart.assign(std::size_t(D) + 1, 0);
+  c.tilesUsed = final.tileCounter;
+  c.occupied[std::size_t(D)] = final.leafCount;
+  c.levelTiles.assign(std::size_t(D) + 1, 0);
+  c.levelStart.assign(std::size_t(D) + 1, 0);
   for (int l = 1; l <= D; ++l) {
-    octree.levelStart[std::size_t(l)] = final.levelStart[l];
-    octree.levelTiles[std::size_t(l)] = final.levelEnd[l] - final.levelStart[l];
-    octree.levelRanges.resize(std::size_t(D) + 1);
-    octree.levelRanges[std::size_t(l)] = {{final.levelStart[l], octree.levelTiles[std::size_t(l)]}};
+    c.levelStart[std::size_t(l)] = final.levelStart[l];
+    c.levelTiles[std::size_t(l)] = final.levelEnd[l] - final.levelStart[l];
+    c.levelRanges.resize(std::size_t(D) + 1);
+    c.levelRanges[std::size_t(l)] = {{final.levelStart[l], c.levelTiles[std::size_t(l)]}};
   }
-  checkOctree(octree, "the build");
-  return octree;
+  return Octree(std::move(c), "the build");
 }
 
 }  // namespace svo

@@ -47,8 +47,9 @@ class OctreeBuilder {
   // Occupied cells per level (index 1..D-1) of a fragment list. With `keepBits`, the bit
   // grid is kept between calls (and cleared again by the same fragments before returning).
   std::vector<std::uint32_t> countCells(const FragmentList& list, gl::Buffer* keepBits);
-  static void bindLevelBuffers(const FragmentList& list, Octree& octree, const gl::Buffer& state,
-                               const gl::Buffer& flagged, const gl::Buffer& touched);
+  static void bindLevelBuffers(const FragmentList& list, const Octree::Contents& octree,
+                               const gl::Buffer& state, const gl::Buffer& flagged,
+                               const gl::Buffer& touched);
   // The flag, allocate and initialise steps of levels 1..D, with the buffers bound.
   void runLevels(const FragmentList& list, int depth, std::uint32_t staticNodes,
                  Profiler& profiler);

@@ -21,39 +21,43 @@ std::string n(std::uint64_t v) {
 
 }  // namespace
 
+void Octree::check(const char* pass) const {
+  checkOctree(*this, pass);
+}
+
 void checkOctree(const Octree& o, const char* after) {
   const int D = o.depth();
   if (D < 1 || D > kMaxDepth)
     broken(after, "depth " + std::to_string(D) + " is outside 1.." + std::to_string(kMaxDepth));
-  if (o.tileCapacity == 0) broken(after, "the node pool holds no tile");
-  if (o.tilesUsed > o.tileCapacity) {
-    broken(after, n(o.tilesUsed) + " tiles used but the pool holds " + n(o.tileCapacity));
+  if (o.tileCapacity() == 0) broken(after, "the node pool holds no tile");
+  if (o.tilesUsed() > o.tileCapacity()) {
+    broken(after, n(o.tilesUsed()) + " tiles used but the pool holds " + n(o.tileCapacity()));
   }
-  if (o.nodePool.size() < o.nodePoolBytes()) {
-    broken(after, "the node pool buffer has " + n(o.nodePool.size()) + " bytes, " +
-                      n(o.nodePoolBytes()) + " needed for " + n(o.tileCapacity) + " tiles");
+  if (o.nodePool().size() < o.nodePoolBytes()) {
+    broken(after, "the node pool buffer has " + n(o.nodePool().size()) + " bytes, " +
+                      n(o.nodePoolBytes()) + " needed for " + n(o.tileCapacity()) + " tiles");
   }
   const std::size_t levels = std::size_t(D) + 1;
-  if (o.occupied.size() != levels || o.levelTiles.size() != levels ||
-      o.levelStart.size() != levels || o.levelRanges.size() != levels) {
-    broken(after, "per-level lists of " + n(o.occupied.size()) + "/" + n(o.levelTiles.size()) +
-                      "/" + n(o.levelStart.size()) + "/" + n(o.levelRanges.size()) +
+  if (o.occupied().size() != levels || o.levelTiles().size() != levels ||
+      o.levelStart().size() != levels || o.levelRanges().size() != levels) {
+    broken(after, "per-level lists of " + n(o.occupied().size()) + "/" + n(o.levelTiles().size()) +
+                      "/" + n(o.levelStart().size()) + "/" + n(o.levelRanges().size()) +
                       " entries (occupied/levelTiles/levelStart/levelRanges), " + n(levels) +
                       " expected");
   }
-  if (!o.levelRanges[0].empty()) broken(after, "level 0 (the root) has tile ranges");
+  if (!o.levelRanges()[0].empty()) broken(after, "level 0 (the root) has tile ranges");
   std::vector<std::pair<std::uint32_t, std::uint32_t>> ranges;  // [start, end)
   std::uint64_t covered = 0;
   for (std::size_t l = 1; l < levels; ++l) {
-    const std::vector<Octree::TileRange>& r = o.levelRanges[l];
-    if (r.empty() || r.front().start != o.levelStart[l] || r.front().count != o.levelTiles[l]) {
+    const std::vector<Octree::TileRange>& r = o.levelRanges()[l];
+    if (r.empty() || r.front().start != o.levelStart()[l] || r.front().count != o.levelTiles()[l]) {
       broken(after, "level " + n(l) + "'s first tile range is not the static build's (" +
-                        n(o.levelStart[l]) + ", " + n(o.levelTiles[l]) + " tiles)");
+                        n(o.levelStart()[l]) + ", " + n(o.levelTiles()[l]) + " tiles)");
     }
     for (const Octree::TileRange& t : r) {
-      if (std::uint64_t(t.start) + t.count > o.tilesUsed) {
+      if (std::uint64_t(t.start) + t.count > o.tilesUsed()) {
         broken(after, "level " + n(l) + " has tiles " + n(t.start) + ".." +
-                          n(std::uint64_t(t.start) + t.count) + " past the " + n(o.tilesUsed) +
+                          n(std::uint64_t(t.start) + t.count) + " past the " + n(o.tilesUsed()) +
                           " used");
       }
       if (t.count > 0) ranges.emplace_back(t.start, t.start + t.count);
@@ -66,26 +70,26 @@ void checkOctree(const Octree& o, const char* after) {
       broken(after, "tile " + n(ranges[i].first) + " belongs to two levels' ranges");
     }
   }
-  if (covered != o.tilesUsed) {
+  if (covered != o.tilesUsed()) {
     broken(after,
-           "the levels' ranges cover " + n(covered) + " tiles, " + n(o.tilesUsed) + " are used");
+           "the levels' ranges cover " + n(covered) + " tiles, " + n(o.tilesUsed()) + " are used");
   }
   const std::uint64_t nodes = o.nodeCount();
-  if (o.nodePositions && o.nodePositions.size() < nodes * 4) {
-    broken(after, "node positions for " + n(o.nodePositions.size() / 4) + " nodes, the pool has " +
-                      n(nodes));
-  }
-  if (o.neighbourPool && o.neighbourPool.size() < nodes * 6 * 4) {
-    broken(after, "neighbour pointers for " + n(o.neighbourPool.size() / 24) +
+  if (o.nodePositions() && o.nodePositions().size() < nodes * 4) {
+    broken(after, "node positions for " + n(o.nodePositions().size() / 4) +
                       " nodes, the pool has " + n(nodes));
   }
-  if (o.bricks.used > o.bricks.capacity()) {
-    broken(after,
-           n(o.bricks.used) + " bricks handed out, the brick grid holds " + n(o.bricks.capacity()));
+  if (o.neighbourPool() && o.neighbourPool().size() < nodes * 6 * 4) {
+    broken(after, "neighbour pointers for " + n(o.neighbourPool().size() / 24) +
+                      " nodes, the pool has " + n(nodes));
   }
-  if (o.leafAccumulators &&
-      o.leafAccumulators.size() < std::uint64_t(o.bricks.capacity()) * SVO_ACCUMULATOR_WORDS * 4) {
-    broken(after, "leaf accumulators for fewer bricks than the grid's " + n(o.bricks.capacity()));
+  if (o.bricks().used > o.bricks().capacity()) {
+    broken(after, n(o.bricks().used) + " bricks handed out, the brick grid holds " +
+                      n(o.bricks().capacity()));
+  }
+  if (o.leafAccumulators() && o.leafAccumulators().size() < std::uint64_t(o.bricks().capacity()) *
+                                                                SVO_ACCUMULATOR_WORDS * 4) {
+    broken(after, "leaf accumulators for fewer bricks than the grid's " + n(o.bricks().capacity()));
   }
 }
 

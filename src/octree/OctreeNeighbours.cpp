@@ -1,5 +1,4 @@
 #include "octree/OctreeNeighbours.h"
-#include "octree/OctreeInvariants.h"
 
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
@@ -12,12 +11,15 @@ OctreeNeighbours::OctreeNeighbours(const gl::ShaderLibrary& shaders)
 
 void OctreeNeighbours::run(Octree& octree, Profiler& profiler) {
   const int D = octree.depth();
-  octree.neighbourPool =
-      gl::Buffer("octree.neighbours", octree.nodeCount() * 6 * sizeof(std::uint32_t));
+  octree.edit("the neighbour pass", [&](Octree::Contents& c) {
+    c.neighbourPool =
+        gl::Buffer("octree.neighbours", octree.nodeCount() * 6 * sizeof(std::uint32_t));
+  });
   {
     auto scope = profiler.scope("octree.neighbours");
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
+                     octree.neighbourPool().id());
     program_.use();
     for (int l = 1; l <= D; ++l) {
       glUniform1ui(program_.uniform("level"), GLuint(l));
@@ -26,7 +28,7 @@ void OctreeNeighbours::run(Octree& octree, Profiler& profiler) {
         glUniform1ui(program_.uniform("parentNodes"), 1u);
         gl::dispatchThreads(1);
       } else {
-        for (const Octree::TileRange& r : octree.levelRanges[std::size_t(l - 1)]) {
+        for (const Octree::TileRange& r : octree.levelRanges()[std::size_t(l - 1)]) {
           glUniform1ui(program_.uniform("parentStart"), r.start);
           glUniform1ui(program_.uniform("parentNodes"), r.count * 8u);
           gl::dispatchThreads(std::uint64_t(r.count) * 8);
@@ -36,7 +38,6 @@ void OctreeNeighbours::run(Octree& octree, Profiler& profiler) {
     }
   }
   gl::checkErrors("octree.neighbours");
-  checkOctree(octree, "the neighbour pass");
 }
 
 }  // namespace svo

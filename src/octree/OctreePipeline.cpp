@@ -21,8 +21,10 @@ SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid
   buildValues(v.octree, {&v.fragments}, profiler, options);
   // Only the build needs these. The node positions stay: every border transfer needs them
   // (the radiance's after each light injection too).
-  v.octree.leafAccumulators.reset();
-  v.octree.bricks.releaseStaging();
+  v.octree.edit("the build's end", [](Octree::Contents& c) {
+    c.leafAccumulators.reset();
+    c.bricks.releaseStaging();
+  });
   return v;
 }
 
@@ -37,16 +39,16 @@ void OctreePipeline::buildValues(Octree& octree, const std::vector<const Fragmen
 
 std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   const Octree& o = v.octree;
-  const BrickPool& b = o.bricks;
+  const BrickPool& b = o.bricks();
   std::vector<PoolFigure> pools;
   // Allocated: the buffers' sizes and the textures' sizes as the driver reports them;
   // used: the fragments, tiles and bricks handed out.
   pools.push_back({"fragment list", v.fragments.buffer.size(), v.fragments.bytes()});
-  pools.push_back({"node pool", o.nodePool.size(), o.nodePoolUsedBytes()});
+  pools.push_back({"node pool", o.nodePool().size(), o.nodePoolUsedBytes()});
   pools.push_back({"neighbour pool", o.neighbourPoolBytes(),
-                   std::uint64_t(o.tilesUsed) * 8 * 6 * sizeof(std::uint32_t)});
-  pools.push_back({"node positions", o.nodePositions.size(),
-                   std::uint64_t(o.tilesUsed) * 8 * sizeof(std::uint32_t)});
+                   std::uint64_t(o.tilesUsed()) * 8 * 6 * sizeof(std::uint32_t)});
+  pools.push_back({"node positions", o.nodePositions().size(),
+                   std::uint64_t(o.tilesUsed()) * 8 * sizeof(std::uint32_t)});
   pools.push_back({"brick albedo", measuredTextureBytes(b.textures.albedo), b.usedTexels() * 4});
   pools.push_back({"brick normal", measuredTextureBytes(b.textures.normal), b.usedTexels() * 4});
   pools.push_back(

@@ -1,6 +1,10 @@
 #include "render/CompositePass.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
 #include "shared/bindings.h"
 #include "shared/dispatch.h"
 
@@ -34,12 +38,20 @@ void CompositePass::run(const CompositeInputs& in, const CompositeSettings& s,
                         const gl::Texture& linear, const gl::Texture& display, int width,
                         int height, Profiler& profiler) {
   auto scope = profiler.scope("composite");
-  glBindTextureUnit(SVO_TEX_COMPOSITE_DIRECT, in.direct);
-  glBindTextureUnit(SVO_TEX_COMPOSITE_EMISSION, in.emission);
-  glBindTextureUnit(SVO_TEX_COMPOSITE_ALBEDO, in.albedo);
-  const bool edgeAware = s.edgeAwareUpsample && in.position != 0 && in.normal != 0;
-  glBindTextureUnit(SVO_TEX_COMPOSITE_POSITION, edgeAware ? in.position : black_.id());
-  glBindTextureUnit(SVO_TEX_COMPOSITE_NORMAL, edgeAware ? in.normal : black_.id());
+  for (const auto& [texture, name] :
+       {std::pair{in.direct, "direct"}, std::pair{in.emission, "emission"},
+        std::pair{in.albedo, "albedo"}}) {
+    if (texture == nullptr || !*texture) {
+      throw std::invalid_argument(std::string("composite: no ") + name + " texture");
+    }
+  }
+  glBindTextureUnit(SVO_TEX_COMPOSITE_DIRECT, in.direct->id());
+  glBindTextureUnit(SVO_TEX_COMPOSITE_EMISSION, in.emission->id());
+  glBindTextureUnit(SVO_TEX_COMPOSITE_ALBEDO, in.albedo->id());
+  const bool edgeAware = s.edgeAwareUpsample && in.position != nullptr && *in.position &&
+                         in.normal != nullptr && *in.normal;
+  glBindTextureUnit(SVO_TEX_COMPOSITE_POSITION, edgeAware ? in.position->id() : black_.id());
+  glBindTextureUnit(SVO_TEX_COMPOSITE_NORMAL, edgeAware ? in.normal->id() : black_.id());
   glBindTextureUnit(SVO_TEX_COMPOSITE_DIFFUSE,
                     (in.indirect.diffuse != nullptr ? *in.indirect.diffuse : black_).id());
   glBindTextureUnit(SVO_TEX_COMPOSITE_GLOSSY,

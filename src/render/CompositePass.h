@@ -12,14 +12,15 @@
 namespace svo {
 
 struct CompositeInputs {
-  GLuint direct = 0;    // RGBA32F, the output size: direct radiance (DirectLightPass)
-  GLuint emission = 0;  // RGBA16F, the output size: the G-buffer's emission
-  GLuint albedo = 0;    // RGBA16F, the output size: the G-buffer's albedo
+  // Required (run throws std::invalid_argument naming the one missing):
+  const gl::Texture* direct = nullptr;    // RGBA32F, the output size: direct radiance
+  const gl::Texture* emission = nullptr;  // RGBA16F, the output size: the G-buffer's emission
+  const gl::Texture* albedo = nullptr;    // RGBA16F, the output size: the G-buffer's albedo
   // The G-buffer's position and normal (the output size): where an indirect input is smaller
   // than the frame, they weight its texels by how well each one's surface matches the
-  // pixel's (CompositeSettings::edgeAwareUpsample). 0: plain bilinear.
-  GLuint position = 0;
-  GLuint normal = 0;
+  // pixel's (CompositeSettings::edgeAwareUpsample). Null: plain bilinear.
+  const gl::Texture* position = nullptr;
+  const gl::Texture* normal = nullptr;
   IndirectInputs indirect;
 };
 

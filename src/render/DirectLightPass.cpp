@@ -25,7 +25,7 @@ DirectLightPass::DirectLightPass(const gl::ShaderLibrary& shaders)
 
 void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights,
                           const RenderSettings& settings, const gl::Texture& target,
-                          Profiler& profiler, GLuint coneVisibility) {
+                          Profiler& profiler, const gl::Texture* coneVisibility) {
   auto scope = profiler.scope("direct");
   glBindTextureUnit(SVO_TEX_G_POSITION, g.position.id());
   glBindTextureUnit(SVO_TEX_G_NORMAL, g.normal.id());
@@ -37,7 +37,8 @@ void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights
   glProgramUniform3fv(init_.id(), 0, 1, &ambient[0]);
   dispatchPixels(g.width, g.height);
 
-  glBindTextureUnit(SVO_TEX_CONE_VISIBILITY, coneVisibility);
+  const GLuint visibility = coneVisibility != nullptr ? coneVisibility->id() : 0;
+  glBindTextureUnit(SVO_TEX_CONE_VISIBILITY, visibility);
   int index = 0;
   for (const LightView& view : lights) {
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -46,7 +47,7 @@ void DirectLightPass::run(const GBuffer& g, const std::vector<LightView>& lights
     const gl::Program& program = perType_[p.type];
     program.use();
     glProgramUniform3fv(program.id(), 0, 1, &g.cameraPosition[0]);
-    glProgramUniform1i(program.id(), 1, coneVisibility != 0 && index < 4 ? index : -1);
+    glProgramUniform1i(program.id(), 1, visibility != 0 && index < 4 ? index : -1);
     ++index;
     glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
     // A view without maps (shadows off) is not looked up: p.shadows is 0.

@@ -22,7 +22,8 @@ class DirectLightPass {
   // With `coneVisibility` (ConeTracePass::visibility(), one channel per light for the first
   // four), those lights' visibility comes from it instead of their shadow maps.
   void run(const GBuffer& g, const std::vector<LightView>& lights, const RenderSettings& settings,
-           const gl::Texture& target, Profiler& profiler, GLuint coneVisibility = 0);
+           const gl::Texture& target, Profiler& profiler,
+           const gl::Texture* coneVisibility = nullptr);
 
  private:
   gl::Program init_;

@@ -34,7 +34,8 @@ void flipRows(std::vector<T>& data, int width, int height, int channels) {
 
 }  // namespace
 
-ImageF readTexture(GLuint texture) {
+ImageF readTexture(const gl::Texture& t) {
+  const GLuint texture = t.id();
   const glm::ivec2 size = textureSize(texture);
   ImageF image{size.x, size.y, {}};
   image.rgba.resize(std::size_t(size.x) * std::size_t(size.y) * 4);
@@ -45,7 +46,8 @@ ImageF readTexture(GLuint texture) {
   return image;
 }
 
-ImageRgb8 readTextureRgb8(GLuint texture) {
+ImageRgb8 readTextureRgb8(const gl::Texture& t) {
+  const GLuint texture = t.id();
   const glm::ivec2 size = textureSize(texture);
   ImageRgb8 image{size.x, size.y, {}};
   image.rgb.resize(std::size_t(size.x) * std::size_t(size.y) * 3);

@@ -6,8 +6,9 @@
 #include <filesystem>
 #include <vector>
 
-#include <glad/gl.h>
 #include <glm/glm.hpp>
+
+#include "gl/Handles.h"
 
 namespace svo {
 
@@ -31,9 +32,9 @@ struct ImageRgb8 {
 };
 
 // Level 0 of a 2D texture as RGBA floats (any size; GL's bottom-up rows flipped).
-ImageF readTexture(GLuint texture);
+ImageF readTexture(const gl::Texture& texture);
 // Level 0 of a 2D texture as 8-bit RGB, flipped to rows top to bottom.
-ImageRgb8 readTextureRgb8(GLuint texture);
+ImageRgb8 readTextureRgb8(const gl::Texture& texture);
 
 // Portable float map, colour ("PF"), little-endian (scale -1), rows bottom to top as the
 // format says; written atomically (writeFileAtomic). Throws OutputError naming the path.

@@ -86,11 +86,11 @@ IndirectInputs Renderer::resolvedIndirect() const {
 
 void Renderer::composite(Profiler& profiler) {
   CompositeInputs in;
-  in.direct = direct_.id();
-  in.emission = gbuffer_.emission.id();
-  in.albedo = gbuffer_.albedo.id();
-  in.position = gbuffer_.position.id();
-  in.normal = gbuffer_.normal.id();
+  in.direct = &direct_;
+  in.emission = &gbuffer_.emission;
+  in.albedo = &gbuffer_.albedo;
+  in.position = &gbuffer_.position;
+  in.normal = &gbuffer_.normal;
   in.indirect = indirect_;
   compositePass_.run(in, settings_.composite, linear_, display_, settings_.width, settings_.height,
                      profiler);

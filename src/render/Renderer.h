@@ -44,7 +44,7 @@ class Renderer {
   // 3. Ambient and the lights of step 1 into direct() (pass "direct").
   void renderDirect(Profiler& profiler);
   // Cone soft shadows for step 3: the visibility texture of ConeTracePass (0: shadow maps).
-  void setConeVisibility(GLuint texture) { coneVisibility_ = texture; }
+  void setConeVisibility(const gl::Texture* texture) { coneVisibility_ = texture; }
   // The cone tracer's results for step 4; zero ids fall back to the defaults (0, 0, 1).
   void setIndirect(const IndirectInputs& inputs) { indirect_ = inputs; }
   // 4. linear() and display() (pass "composite").
@@ -79,7 +79,7 @@ class Renderer {
   gl::Texture linear_;
   gl::Texture display_;
   IndirectInputs indirect_;
-  GLuint coneVisibility_ = 0;
+  const gl::Texture* coneVisibility_ = nullptr;
 };
 
 }  // namespace svo

@@ -39,7 +39,7 @@ OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
   for (const IndexedNode& n : nodes) out.levels[n.node.level].occupied.push_back(n.node.position);
   if (!attributes) return out;
 
-  const BrickPool& pool = octree.bricks;
+  const BrickPool& pool = octree.bricks();
   if (pool.used == 0 && !nodes.empty()) {
     throw VdbError("the GPU octree has no bricks to export (build its values first)");
   }
