@@ -1,29 +1,29 @@
-// Border transfer of the leaves. One thread per leaf with a brick reads the staged bricks
-// (each leaf's own values at all 27 samples) and writes the final brick: its centre sample
-// unchanged, and every boundary sample, which the bricks of neighbouring leaves duplicate,
-// set from the leaves sharing that point (2 on a face, 4 on an edge, 8 at a corner), leaves
-// without a brick counting as empty (0):
+// Border transfer of the leaves. One thread per leaf with a brick reads the own values of
+// itself and its 26 neighbours from the leaf write's accumulators (lib/brick_leaf.glsl: each
+// leaf's exact mean, rounded as an RGBA8 / RGBA16F texel would round it) and writes the final
+// brick: its centre sample that leaf's own value, and every boundary sample, which the bricks
+// of neighbouring leaves duplicate, set from the leaves sharing that point (2 on a face, 4 on
+// an edge, 8 at a corner), leaves without a brick counting as empty (0):
 //   - albedo, normal, emission and the isotropic opacity: the mean over the sharing leaves;
 //   - directional opacity along an axis on which the point lies on a face: the sample's slab
 //     straddles the face, half in the voxel on each side, so the two halves compose along
 //     the axis (shared/slab.h: the covers overlap, max), averaged over the pairs across the
 //     other shared axes; along an axis parallel to the face: the mean (a coverage).
 // The sharing leaves are found along the neighbour pointers and summed in one fixed order,
-// so every duplicate gets exactly the same value. Interior levels need no transfer: their
-// mipmap computes every sample, shared ones included, from the whole lattice (mipmap.comp).
+// so every duplicate gets exactly the same value. Reading the accumulators, not a staged copy
+// of each leaf's brick, the pass needs no second set of brick textures. Interior levels need
+// no transfer: their mipmap computes every sample, shared ones included, from the whole
+// lattice (mipmap.comp).
 #include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "lib/border_share.glsl"
+#include "lib/brick_leaf.glsl"
 #include "shared/slab.h"
 
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D albedoStaged;
-layout(binding = SVO_TEX_VOXEL_NORMAL) uniform sampler3D normalStaged;
-layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionStaged;
-layout(binding = SVO_TEX_VOXEL_OPACITY) uniform sampler3D opacityStaged;
 layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoOut;
 layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalOut;
 layout(rgba16f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
@@ -31,7 +31,36 @@ layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3
 
 uniform uint level;
 
-vec4 staged(sampler3D s, ivec3 t) { return t.x < 0 ? vec4(0.0) : texelFetch(s, t, 0); }
+// A leaf's own values as its brick would hold them before the transfer.
+struct OwnValue {
+  vec4 albedo;
+  vec4 normal;
+  vec4 emission;
+  vec4 opacity;
+};
+
+vec4 roundHalf(vec4 v) {
+  return vec4(unpackHalf2x16(packHalf2x16(v.xy)), unpackHalf2x16(packHalf2x16(v.zw)));
+}
+
+// The own values of the leaf whose brick starts at texel `origin` (0 without a brick).
+OwnValue ownValue(ivec3 origin) {
+  OwnValue o;
+  if (origin.x < 0) {
+    o.albedo = vec4(0.0);
+    o.normal = vec4(0.0);
+    o.emission = vec4(0.0);
+    o.opacity = vec4(0.0);
+    return o;
+  }
+  uint brick = svoBrickIndex(uvec3(origin) / SVO_BRICK_SIZE, brickGrid);
+  LeafValue v = leafMeanAt(brick * SVO_ACCUMULATOR_WORDS);
+  o.albedo = svoQuantizeUnorm8(v.albedo);
+  o.normal = svoQuantizeUnorm8(v.normal);
+  o.emission = roundHalf(v.emission);
+  o.opacity = svoQuantizeUnorm8(vec4(v.albedo.a));
+  return o;
+}
 
 void main() {
   uint node;
@@ -40,18 +69,25 @@ void main() {
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
   ivec3 around[27];
   gatherAround(node, level, around);
+  OwnValue own[27];
+  for (int n = 0; n < 27; ++n) own[n] = ownValue(around[n]);
   for (int s = 0; s < 27; ++s) {
-    ivec3 texels[8];
+    int member[8];
     ivec3 span;
-    int members = sharingGroup(s, around, texels, span);
+    int members = sharingMembers(s, around, member, span);
     vec4 albedo = vec4(0.0), normal = vec4(0.0), emission = vec4(0.0), opacity = vec4(0.0);
-    vec4 own[8];
+    vec4 cover[8];
     for (int g = 0; g < 8; ++g) {
-      own[g] = staged(opacityStaged, texels[g]);
-      albedo += staged(albedoStaged, texels[g]);
-      normal += staged(normalStaged, texels[g]);
-      emission += staged(emissionStaged, texels[g]);
-      opacity += own[g];
+      if (member[g] < 0) {
+        cover[g] = vec4(0.0);
+        continue;
+      }
+      OwnValue m = own[member[g]];
+      cover[g] = m.opacity;
+      albedo += m.albedo;
+      normal += m.normal;
+      emission += m.emission;
+      opacity += m.opacity;
     }
     float w = 1.0 / float(members);
     vec4 result = opacity * w;
@@ -61,7 +97,7 @@ void main() {
       float sum = 0.0;
       for (int g = 0; g < 8; ++g) {
         if ((g & bit) != 0 || any(greaterThan(ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1), span))) continue;
-        sum += svoSlabOpacity(own[g][axis], own[g | bit][axis]);
+        sum += svoSlabOpacity(cover[g][axis], cover[g | bit][axis]);
       }
       result[axis] = sum * 2.0 * w;
     }

@@ -16,7 +16,7 @@
 // unlit voxel shows each side's own radiance to the cone that comes from that side. Every
 // leaf sharing a point computes it from the same group in the same order, so the duplicates
 // are equal, and each thread writes only its own brick: no ownership, no read-back of the
-// radiance textures, no staging copy.
+// radiance textures, no second copy of the bricks.
 #include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"

@@ -40,11 +40,15 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/svo_vdb_labels.cmake
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/svo_vdb_labels.cmake)
 
 # The windowed (GLFW) context needs an X server: run it under Xvfb in its own process.
+# Every test that starts one holds the resource lock "xvfb": two `xvfb-run -a` started at once
+# can pick the same display number, and then one client talks to the other's server and fails
+# with "Failed to open display :99" when that one exits (seen under ctest -j2).
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME "window: GLFW context under Xvfb"
            COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo_tests> "[window]")
-  set_tests_properties("window: GLFW context under Xvfb" PROPERTIES LABELS "gl;window" TIMEOUT 300)
+  set_tests_properties("window: GLFW context under Xvfb" PROPERTIES LABELS "gl;window" TIMEOUT 300
+                                                                 RESOURCE_LOCK xvfb)
 endif()
 
 # The command-line program: a good run writes its outputs; bad flags and paths give clear
@@ -302,7 +306,7 @@ if(XVFB_RUN)
   add_test(NAME "demo: svo demo under Xvfb (scripted path, screenshot, views)"
            COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo_tests> "[demo-window]")
   set_tests_properties("demo: svo demo under Xvfb (scripted path, screenshot, views)" PROPERTIES
-    LABELS "gl;window;demo" TIMEOUT 600)
+    LABELS "gl;window;demo" TIMEOUT 600 RESOURCE_LOCK xvfb)
 endif()
 svo_cli_test("demo rejects a missing camera path file" "cpu;cli;demo" fail
   "--camera-path: .*no-such-path[.]txt: cannot open" --
@@ -466,12 +470,13 @@ if(XVFB_RUN)
     ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo> demo -d 4 --width 64 --height 48
     --shadow-res 64 --camera-path orbit --time-step 0.033 --frames 60 --no-ui)
   set_tests_properties("demo: soak on the scripted path, memory flat" PROPERTIES
-    LABELS "gl;window;demo;robust" TIMEOUT 300)
+    LABELS "gl;window;demo;robust" TIMEOUT 300 RESOURCE_LOCK xvfb)
   # The demo plans its starting depth like render: over the budget it stops before the build.
   svo_cli_test("demo refuses a depth over the budget" "gl;cli;window;demo" fail
     "demo: the octree at depth 8 .*the deepest depth that fits is 5" --
     ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo> demo -d 8 --budget-mib 16
     --width 64 --height 48 --frames 1 --no-ui)
+  set_tests_properties("cli: demo refuses a depth over the budget" PROPERTIES RESOURCE_LOCK xvfb)
 endif()
 
 # Where the indirect light's error comes from (svo cone-check): on a closed box of uniform
@@ -532,7 +537,8 @@ add_test(NAME "cli: gpu-bench.sh runs every benchmark at tiny sizes on an existi
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gpu-bench.sh --tiny --no-build
                  --build-dir $<TARGET_FILE_DIR:svo> --out ${SVO_CLI_OUT}/gpu-bench)
 set_tests_properties("cli: gpu-bench.sh runs every benchmark at tiny sizes on an existing build"
-                     PROPERTIES LABELS "gl;cli;bench" TIMEOUT 900)
+                     PROPERTIES LABELS "gl;cli;bench" TIMEOUT 900
+                     RESOURCE_LOCK xvfb)  # its demo step runs under xvfb-run
 
 # The svo program finds the shared scenes at run time: it carries no path of this tree's
 # scenes, and it says where it looked when they are missing.

@@ -47,7 +47,7 @@ void checkPlanAgainstBuild(const Scene& scene, int depth) {
     INFO("level " << l);
     CHECK(voxels.octree.occupied()[l] == counts.occupied[l]);
   }
-  CHECK(voxels.fragments.count == counts.fragments);
+  CHECK(voxels.fragmentCount == counts.fragments);
   REQUIRE(built.size() == plan.frame.size());
   for (const PoolFigure& p : plan.frame) {
     INFO("pool " << p.name);
@@ -60,7 +60,7 @@ void checkPlanAgainstBuild(const Scene& scene, int depth) {
   }
   CHECK(plan.bricks == voxels.octree.bricks().used);
   CHECK(plan.brickGrid == voxels.octree.bricks().grid);
-  // The peak holds at least a frame, and the build's staging copy with the brick textures.
+  // The peak holds at least a frame.
   CHECK(plan.peakBytes >= plan.frameBytes());
 }
 
@@ -100,8 +100,10 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
   const OctreePlan plan = planOctree(c, 1023, std::uint64_t(1) << 30);
   CHECK(plan.bricks == 4 + 16 + 64 + 256);
   const auto pool = [&](const std::string& name) {
-    for (const PoolFigure& f : plan.frame) {
-      if (f.name == name) return f;
+    for (const std::vector<PoolFigure>* part : {&plan.frame, &plan.buildOnly}) {
+      for (const PoolFigure& f : *part) {
+        if (f.name == name) return f;
+      }
     }
     FAIL("no pool " << name);
     return PoolFigure{};
@@ -109,6 +111,8 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
   CHECK(pool("node pool").allocatedBytes == 85u * 8 * 8);
   CHECK(pool("neighbour pool").allocatedBytes == 85u * 8 * 24);
   CHECK(pool("fragment list").allocatedBytes == c.fragments * 16);
+  // The fragment list lives for the build only: no frame keeps it.
+  for (const PoolFigure& f : plan.frame) CHECK(f.name != "fragment list");
   CHECK(pool("brick opacity").usedBytes == 340u * 27 * 4);
   CHECK(pool("radiance (6 directions)").usedBytes == 340u * 27 * 24);
   // A brick grid of 340 bricks wastes none: 17 x 5 x 4, or another exact shape.

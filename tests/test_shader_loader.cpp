@@ -126,8 +126,6 @@ std::vector<PassProgram> passPrograms() {
       {{"octree_restore.comp"}, {}},
       {{"brick_allocate.comp"}, {}},
       {{"brick_writer_accumulate.comp"}, {}},
-      {{"brick_writer_resolve.comp"}, {}},
-      {{"brick_writer_resolve.comp"}, list},
       {{"border_transfer.comp"}, {}},
       {{"border_transfer.comp"}, list},
       {{"mipmap.comp"}, {}},
@@ -319,7 +317,7 @@ TEST_CASE("binding points are names from shared/bindings.h, in shaders and in sr
     }
   }
   CHECK(shaderFiles >= 50);
-  CHECK(namedBindings >= 180);
+  CHECK(namedBindings >= 170);  // 173 today: the scan must find them, not an exact count
 
   // The binding point or unit argument of the GL calls and of the pools' bind helpers.
   const std::regex hostLiteral(

@@ -17,34 +17,22 @@ void gatherAround(uint node, uint level, out ivec3 around[27]) {
 // the sample lies on the node's face. Member g (0..7) of the group is the node on side
 // (g & 1, g >> 1 & 1, g >> 2 & 1) of the shared point (0 below it, 1 above it) on the spanned
 // axes; g with a bit set on an axis the group does not span is not a member. For each
-// member with a brick, texels[g] is the shared point's texel in its brick; for the others
-// (and non-members) texels[g].x < 0. Returns the number of members (1, 2, 4 or 8). Every
-// duplicate of a point sees the same group in the same order, so sums over g in order give
-// equal values in every duplicate.
-int sharingGroup(int s, ivec3 around[27], out ivec3 texels[8], out ivec3 span) {
+// member with a brick, member[g] is its index in `around` (0..26, as gatherAround orders
+// them); for the others (and non-members) -1. Returns the number of members (1, 2, 4 or 8).
+// Every duplicate of a point sees the same group in the same order, so sums over g in order
+// give equal values in every duplicate.
+int sharingMembers(int s, ivec3 around[27], out int member[8], out ivec3 span) {
   ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9) - 1;  // sample offset from the centre
   // This node's place in the group: 1 on axes where the other node is below (o < 0).
   ivec3 own = ivec3(lessThan(o, ivec3(0)));
   span = abs(o);
   for (int g = 0; g < 8; ++g) {
-    texels[g] = ivec3(-1);
+    member[g] = -1;
     ivec3 beta = ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1);
     if (any(greaterThan(beta, span))) continue;
     ivec3 delta = beta - own;
-    ivec3 other = around[(delta.x + 1) + 3 * (delta.y + 1) + 9 * (delta.z + 1)];
-    // The shared point seen from the other node: this node's sample o, moved by two per node.
-    if (other.x >= 0) texels[g] = other + o - 2 * delta + 1;
+    int n = (delta.x + 1) + 3 * (delta.y + 1) + 9 * (delta.z + 1);
+    if (around[n].x >= 0) member[g] = n;
   }
   return 1 << (span.x + span.y + span.z);
-}
-
-// The brick origin holding texel t of sample s's group member (the texel minus the point's
-// place in that brick), for reading the member's own centre sample.
-ivec3 memberCentre(ivec3 texel, int s, int g, ivec3 span) {
-  ivec3 o = ivec3(s % 3, (s / 3) % 3, s / 9) - 1;
-  ivec3 beta = ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1);
-  ivec3 own = ivec3(lessThan(o, ivec3(0)));
-  ivec3 delta = beta - own;
-  // texel = origin + o - 2 delta + 1, and the centre is origin + 1.
-  return texel - o + 2 * delta;
 }

@@ -92,12 +92,12 @@ int runBenchOctree(const BenchOctreeArgs& args) {
           if (p.name.rfind("octree.level", 0) != 0) total += p.milliseconds;
         }
         std::printf("== %s at %d^3: %u fragments, %u tiles, %u bricks; total %.1f ms\n%s",
-                    name.c_str(), 1 << depth, v.fragments.count, v.octree.tilesUsed(),
+                    name.c_str(), 1 << depth, v.fragmentCount, v.octree.tilesUsed(),
                     v.octree.bricks().used, total, profiler.table().c_str());
         std::fflush(stdout);
         results.push_back({{"scene", name},
                            {"depth", depth},
-                           {"fragments", v.fragments.count},
+                           {"fragments", v.fragmentCount},
                            {"tiles", v.octree.tilesUsed()},
                            {"bricks", v.octree.bricks().used},
                            {"total_ms", total},

@@ -235,15 +235,13 @@ int runRender(const RenderArgs& args) {
                     })});
   }
 
-  // The store's bytes: the octree's pools (not the fragment list, freed after the build) and
+  // The store's bytes: the octree's pools (the fragment list is freed after the build) and
   // the radiance pool, or every texture and buffer of the dense store.
   std::uint64_t octreeBytes = 0, denseBytes = 0;
   if (store == StoreKind::Dense) {
     denseBytes = totalAllocated(denseMeasuredFigures(gi.dense()));
   } else {
-    for (const PoolFigure& f : poolFigures(voxels)) {
-      if (f.name != "fragment list") octreeBytes += f.allocatedBytes;
-    }
+    octreeBytes = totalAllocated(poolFigures(voxels));
   }
   const std::uint64_t radianceBytes =
       store == StoreKind::Dense ? 0 : radiance.textureBytes() + radiance.injectionBytes();

@@ -198,7 +198,7 @@ int runExportVdb(const ExportVdbArgs& args) {
     writeVdb(octreeOut, levels, grid, args.level, args.provenance);
     const double writeMs = msSince(t3);
     std::printf("gpu octree       %u fragments (conservative), %zu leaves, %u bricks (%s)\n",
-                voxels.fragments.count, levels.levels.back().occupied.size(),
+                voxels.fragmentCount, levels.levels.back().occupied.size(),
                 voxels.octree.bricks().used, context->info().renderer.c_str());
     std::printf("time             %.1f ms to build%s, %.1f ms to download%s, %.1f ms to write\n",
                 buildMs, withRadiance ? " and inject the light" : "", downloadMs,

@@ -96,10 +96,11 @@ int main(int argc, char** argv) {
   memoryCmd->add_option("--out-dir", memory.outDir, "Folder for memory.json and memory.png")
       ->capture_default_str();
   memoryCmd
-      ->add_option("--budget-mib", memory.budgetMiB,
-                   "A row whose planned peak (every octree pool, the build's staging "
-                   "included) is larger is not built; dense grids larger are computed by "
-                   "formula only")
+      ->add_option(
+          "--budget-mib", memory.budgetMiB,
+          "A row whose planned peak (every octree pool, the build's "
+          "accumulators included) is larger is not built; dense grids larger are computed by "
+          "formula only")
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
 

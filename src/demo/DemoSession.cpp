@@ -96,19 +96,14 @@ std::vector<MemoryLine> DemoSession::memory() const {
     return lines;
   }
   for (const PoolFigure& f : poolFigures(gi_.voxels())) {
-    lines.push_back({f.name == "fragment list" ? "static fragment list" : f.name, f.allocatedBytes,
-                     f.usedBytes});
+    lines.push_back({f.name, f.allocatedBytes, f.usedBytes});
   }
   const FragmentList& dyn = gi_.dynamicFragments();
   lines.push_back({"dynamic fragment list", dyn.buffer.size(), dyn.bytes()});
-  const BrickPool& b = gi_.voxels().octree.bricks();
-  const std::uint64_t staging =
-      b.staging.albedo ? b.albedoBytes() + b.normalBytes() + b.emissionBytes() + b.opacityBytes()
-                       : 0;
-  lines.push_back({"brick staging (dynamic)", staging, staging});
   const std::uint64_t acc = gi_.voxels().octree.leafAccumulators().size();
   lines.push_back({"leaf accumulators (dynamic)", acc, acc});
   const RadiancePool& r = gi_.radiance();
+  const BrickPool& b = gi_.voxels().octree.bricks();
   lines.push_back({"radiance pool (6 directions)", r.textureBytes(),
                    r.textureBytes() * b.used / std::max<std::uint32_t>(1, b.capacity())});
   lines.push_back({"radiance injection sums", r.injectionBytes(), r.injectionBytes()});

@@ -87,15 +87,17 @@ void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& p
     dynamic_.reset();
     const Grid grid = makeGrid(scene, depth);
     voxels_ = SparseVoxels{};
+    FragmentList fragments;  // the static fragments; no update reads them again
     const TriangleSoup staticSoup = flatten(scene, MeshFilter::Static);
     if (staticSoup.size() > 0) {
       const GpuGeometry staticGeometry(scene, staticSoup);
-      voxels_.fragments = voxelize_->run(staticGeometry, grid, VoxelMode::Conservative, profiler);
+      fragments = voxelize_->run(staticGeometry, grid, VoxelMode::Conservative, profiler);
     } else {
-      voxels_.fragments.grid = grid;
+      fragments.grid = grid;
     }
-    voxels_.octree = builder_->build(voxels_.fragments, profiler);
-    pipeline_.buildValues(voxels_.octree, {&voxels_.fragments}, profiler);
+    voxels_.fragmentCount = fragments.count;
+    voxels_.octree = builder_->build(fragments, profiler);
+    pipeline_.buildValues(voxels_.octree, {&fragments}, profiler);
     dynamic_ = std::make_unique<DynamicOctree>(*shaders_, *builder_);
     dynamic_->setStatic(voxels_.octree);
   }

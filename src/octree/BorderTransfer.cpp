@@ -22,7 +22,9 @@ void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level)
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool().id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions().id());
-  pool.staging.bindSamplers(SVO_TEX_VOXEL_ALBEDO);
+  glUniform3ui(program.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
+                   octree.leafAccumulators().id());
   pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
 }
 

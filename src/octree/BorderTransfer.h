@@ -1,10 +1,10 @@
-// The border transfer of the leaves (shaders/border_transfer.comp): reads the staged bricks
-// (each leaf's own values) and writes the pool, where every boundary sample, which the
-// bricks of the leaves sharing that point duplicate, holds the average over those leaves
-// (2 on a face, 4 on an edge, 8 at a corner; leaves without a brick count as 0), except the
-// directional opacity across a face, which composes the two voxels' halves of the sample's
-// slab (shared/slab.h). The leaves are found along the neighbour pointers. Every duplicate
-// gets exactly the same value. Interior levels need no transfer (Mipmapper).
+// The border transfer of the leaves (shaders/border_transfer.comp): reads each leaf's own
+// values from the leaf write's accumulators and writes the pool, where every boundary sample, which
+// the bricks of the leaves sharing that point duplicate, holds the average over those leaves (2 on
+// a face, 4 on an edge, 8 at a corner; leaves without a brick count as 0), except the directional
+// opacity across a face, which composes the two voxels' halves of the sample's slab
+// (shared/slab.h). The leaves are found along the neighbour pointers. Every duplicate gets exactly
+// the same value. Interior levels need no transfer (Mipmapper).
 #pragma once
 
 #include "gl/ShaderLoader.h"
@@ -17,7 +17,7 @@ class BorderTransfer {
  public:
   explicit BorderTransfer(const gl::ShaderLibrary& shaders);
 
-  // Needs the neighbour pool, the node positions and the level's staged bricks.
+  // Needs the neighbour pool, the node positions and the leaf accumulators (BrickWriter).
   void run(Octree& octree, int level, Profiler& profiler);
   // The same over the nodes of a work list (shared/work_list.h; indirect dispatch), whose
   // count and dispatch arguments are on the GPU.

@@ -114,26 +114,23 @@ bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
   const std::uint64_t z = (capacity + plane - 1) / plane;
   const std::uint32_t maxPerAxis = maxBricksPerAxis();
   if (z > maxPerAxis) {
-    throw OctreeAllocationError(
-        "octree: the dynamic update needs a brick pool of " + std::to_string(capacity) +
-        " bricks (" + std::to_string(capacity * BrickAllocator::kBytesPerBrick) +
-        " bytes with staging) but a " + std::to_string(pool.grid.x) + "x" +
-        std::to_string(pool.grid.y) + " brick grid holds at most " +
-        std::to_string(plane * maxPerAxis) + "; use a smaller depth");
+    throw OctreeAllocationError("octree: the dynamic update needs a brick pool of " +
+                                std::to_string(capacity) + " bricks (" +
+                                std::to_string(capacity * BrickAllocator::kBytesPerBrick) +
+                                " bytes) but a " + std::to_string(pool.grid.x) + "x" +
+                                std::to_string(pool.grid.y) + " brick grid holds at most " +
+                                std::to_string(plane * maxPerAxis) + "; use a smaller depth");
   }
   const glm::uvec3 oldTexels = pool.texels();
   const glm::uvec3 grid(pool.grid.x, pool.grid.y, std::uint32_t(z));
   BrickTextures textures = makeTextures("bricks", grid * 3u);
-  BrickTextures staging = makeTextures("bricks.staging", grid * 3u);
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory growing the brick pool to " +
                                 std::to_string(capacity * BrickAllocator::kBytesPerBrick) +
-                                " bytes (pool and staging)");
+                                " bytes");
   }
   copyTextures(pool.textures, textures, oldTexels);
-  if (pool.staging.albedo) copyTextures(pool.staging, staging, oldTexels);
   pool.textures = std::move(textures);
-  pool.staging = std::move(staging);
   pool.grid = grid;
   return true;
 }
@@ -155,7 +152,7 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
     throw OctreeAllocationError(
         "octree: the brick pool needs " + std::to_string(count * kBytesPerBrick) + " bytes (" +
         std::to_string(count) +
-        " bricks, with the build's staging copy) "
+        " bricks) "
         "but the limit is " +
         std::to_string(limitBytes) + " bytes; the deepest level that fits is " +
         std::to_string(deepest));
@@ -177,12 +174,11 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
   BrickPool pool;
   pool.grid = grid;
   pool.textures = makeTextures("bricks", pool.texels());
-  pool.staging = makeTextures("bricks.staging", pool.texels());
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory allocating the brick pool of " +
-                                std::to_string(2 * (pool.albedoBytes() + pool.normalBytes() +
-                                                    pool.emissionBytes() + pool.opacityBytes())) +
-                                " bytes (pool and build-time staging)");
+                                std::to_string(pool.albedoBytes() + pool.normalBytes() +
+                                               pool.emissionBytes() + pool.opacityBytes()) +
+                                " bytes");
   }
   const std::uint32_t zero[2] = {0, 0};
   gl::Buffer counter("bricks.counter", sizeof zero, zero);

@@ -31,7 +31,6 @@ struct BrickPool {
   glm::uvec3 grid{0};      // bricks per axis
   std::uint32_t used = 0;  // bricks handed out
   BrickTextures textures;  // the pool the cone tracer samples
-  BrickTextures staging;   // build only: each level's own values before its border transfer
 
   [[nodiscard]] std::uint32_t capacity() const { return grid.x * grid.y * grid.z; }
   [[nodiscard]] glm::uvec3 texels() const { return grid * 3u; }
@@ -45,7 +44,6 @@ struct BrickPool {
   [[nodiscard]] double utilization() const {
     return capacity() == 0 ? 0.0 : double(used) / double(capacity());
   }
-  void releaseStaging() { staging = BrickTextures{}; }
 };
 
 // The smallest brick grid (each side at most `maxPerAxis`) that holds `count` bricks:
@@ -57,7 +55,7 @@ glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis);
 std::uint32_t maxBricksPerAxis();
 std::uint64_t maxStorageBufferBytes();
 
-// Grows `pool` (textures and staging) to hold at least `capacity` bricks while every brick
+// Grows `pool` to hold at least `capacity` bricks while every brick
 // keeps its coordinates and number: the grid gains z layers only, and the old texels are
 // copied. Returns false when the pool already holds that many. Throws OctreeAllocationError
 // naming the bytes when the grid would pass the 3D texture size.
@@ -72,8 +70,8 @@ class BrickAllocator {
   // naming the bytes when the pool does not fit the driver's 3D texture size.
   void run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes = 0);
 
-  // Bytes of one brick in all textures, pool and staging together.
-  static constexpr std::uint64_t kBytesPerBrick = 27 * (4 + 4 + 8 + 4) * 2;
+  // Bytes of one brick in its four textures.
+  static constexpr std::uint64_t kBytesPerBrick = 27 * (4 + 4 + 8 + 4);
 
  private:
   gl::Program program_;

@@ -10,10 +10,7 @@
 namespace svo {
 
 BrickWriter::BrickWriter(const gl::ShaderLibrary& shaders)
-    : accumulate_(shaders.build("brick.write.accumulate", {"brick_writer_accumulate.comp"})),
-      resolve_(shaders.build("brick.write.resolve", {"brick_writer_resolve.comp"})),
-      resolveList_(shaders.build("brick.write.resolve.list", {"brick_writer_resolve.comp"},
-                                 {{"SVO_NODE_LIST", "1"}})) {}
+    : accumulate_(shaders.build("brick.write.accumulate", {"brick_writer_accumulate.comp"})) {}
 
 void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign) {
   if (list.count == 0) return;
@@ -43,33 +40,8 @@ void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& li
   {
     auto scope = profiler.scope("brick.write");
     for (const FragmentList* list : lists) accumulate(octree, *list, +1);
-    const int D = octree.depth();
-    resolve_.use();
-    glUniform3ui(resolve_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
-                     octree.leafAccumulators().id());
-    pool.staging.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
-    dispatchLevelNodes(octree, D, resolve_);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("brick.write");
-}
-
-void BrickWriter::resolveList(Octree& octree, const gl::Buffer& list, Profiler& profiler) {
-  const BrickPool& pool = octree.bricks();
-  {
-    auto scope = profiler.scope("brick.write");
-    resolveList_.use();
-    glUniform3ui(resolveList_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
-                     octree.leafAccumulators().id());
-    pool.staging.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
-    dispatchWorkList(list);
-    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-  }
-  gl::checkErrors("brick.write.list");
 }
 
 }  // namespace svo

@@ -1,9 +1,8 @@
 // The leaf write (shaders/brick_writer_accumulate.comp): every voxel fragment adds its
 // albedo, opacity, normal and emission into its leaf's accumulator with integer atomics.
 // Fixed-point integer sums make the mean exact to the fragments' own encodings and
-// independent of fragment order. A second step (shaders/brick_writer_resolve.comp) writes
-// each leaf's mean into its brick in the staging textures; BorderTransfer then writes the
-// pool.
+// independent of fragment order. BorderTransfer then writes every leaf brick of the pool from
+// the means of the leaves around it, read from these accumulators.
 #pragma once
 
 #include <vector>
@@ -20,20 +19,16 @@ class BrickWriter {
   explicit BrickWriter(const gl::ShaderLibrary& shaders);
 
   // Needs the node pool and the bricks allocated; fills octree.leafAccumulators()
-  // (SVO_ACCUMULATOR_WORDS ints per brick) and the leaf bricks of the staging textures.
-  // Every list's fragments go into the same accumulators (a static and a dynamic list, say).
+  // (SVO_ACCUMULATOR_WORDS ints per brick). Every list's fragments go into the same
+  // accumulators (a static and a dynamic list, say).
   void run(Octree& octree, const std::vector<const FragmentList*>& lists, Profiler& profiler);
 
-  // A dynamic update's pieces: adds (sign +1) or takes out again (sign -1) one list's
-  // fragments in the existing accumulators, and resolves the leaves of a work list
-  // (shared/work_list.h; indirect dispatch) into the staging textures.
+  // A dynamic update's piece: adds (sign +1) or takes out again (sign -1) one list's
+  // fragments in the existing accumulators.
   void accumulate(Octree& octree, const FragmentList& list, int sign);
-  void resolveList(Octree& octree, const gl::Buffer& list, Profiler& profiler);
 
  private:
   gl::Program accumulate_;
-  gl::Program resolve_;
-  gl::Program resolveList_;
 };
 
 }  // namespace svo

@@ -21,7 +21,7 @@ void DynamicOctree::setStatic(const Octree& octree) {
   touchedCount_ = 0;
   staticRanges_ = octree.levelRanges();
   withValues_ = octree.bricks().used > 0 && octree.leafAccumulators() && octree.neighbourPool() &&
-                octree.nodePositions() && octree.bricks().staging.albedo;
+                octree.nodePositions();
   if (withValues_) values_.setStatic(octree, staticTiles_);
 }
 

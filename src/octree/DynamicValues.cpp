@@ -258,15 +258,12 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
       buildStep(kReaders, l, R, changedBelow);
     }
     buildStep(kPrepare, l, R, nullptr);
-    if (l == D) {
-      writer_.resolveList(octree, R.buffer, profiler);
-    } else {
-      mipmapper_.filterList(octree, l, R.buffer, profiler);
-    }
+    // Leaves need no pass of their own: the border transfer below reads their accumulators.
+    if (l < D) mipmapper_.filterList(octree, l, R.buffer, profiler);
     bindLists();
     buildStep(kClear, l, R, nullptr);
     if (l < D) continue;
-    // Leaves: a leaf's final samples depend on the staged values of its 26 neighbours.
+    // Leaves: a leaf's final samples depend on the own values of its 26 neighbours.
     resetList(B,
               clampTo(std::uint64_t(havePrevious_ ? keptB.count : 0) + 27ull * R.capacity,
                       levelNodes),

@@ -49,7 +49,7 @@ class DynamicValues {
   explicit DynamicValues(const gl::ShaderLibrary& shaders);
 
   // `octree` has its values built from its static fragments (OctreePipeline::buildValues,
-  // which keeps the node positions, the accumulators and the staging textures).
+  // which keeps the node positions and the accumulators).
   void setStatic(const Octree& octree, std::uint32_t staticTiles);
 
   // Before DynamicOctree restores the node pool: takes last frame's dynamic fragments out of

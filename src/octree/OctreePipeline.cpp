@@ -16,15 +16,15 @@ OctreePipeline::OctreePipeline(const gl::ShaderLibrary& shaders)
 SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode,
                                    Profiler& profiler, const OctreeBuildOptions& options) {
   SparseVoxels v;
-  v.fragments = voxelize_.run(geometry, grid, mode, profiler);
-  v.octree = builder_.build(v.fragments, profiler, options);
-  buildValues(v.octree, {&v.fragments}, profiler, options);
+  {
+    const FragmentList fragments = voxelize_.run(geometry, grid, mode, profiler);
+    v.fragmentCount = fragments.count;
+    v.octree = builder_.build(fragments, profiler, options);
+    buildValues(v.octree, {&fragments}, profiler, options);
+  }  // the fragment list goes here
   // Only the build needs these. The node positions stay: every border transfer needs them
   // (the radiance's after each light injection too).
-  v.octree.edit("the build's end", [](Octree::Contents& c) {
-    c.leafAccumulators.reset();
-    c.bricks.releaseStaging();
-  });
+  v.octree.edit("the build's end", [](Octree::Contents& c) { c.leafAccumulators.reset(); });
   return v;
 }
 
@@ -42,8 +42,7 @@ std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   const BrickPool& b = o.bricks();
   std::vector<PoolFigure> pools;
   // Allocated: the buffers' sizes and the textures' sizes as the driver reports them;
-  // used: the fragments, tiles and bricks handed out.
-  pools.push_back({"fragment list", v.fragments.buffer.size(), v.fragments.bytes()});
+  // used: the tiles and bricks handed out.
   pools.push_back({"node pool", o.nodePool().size(), o.nodePoolUsedBytes()});
   pools.push_back({"neighbour pool", o.neighbourPoolBytes(),
                    std::uint64_t(o.tilesUsed()) * 8 * 6 * sizeof(std::uint32_t)});

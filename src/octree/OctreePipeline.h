@@ -18,8 +18,10 @@
 
 namespace svo {
 
+// A built octree. The voxel fragment list it was built from is released when the build ends
+// (no frame reads it: the leaf values are in the bricks); its count stays for the reports.
 struct SparseVoxels {
-  FragmentList fragments;
+  std::uint32_t fragmentCount = 0;
   Octree octree;
 };
 

@@ -93,7 +93,6 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   // Named as poolFigures() (src/octree/OctreePipeline.cpp) and radiancePoolFigures()
   // (src/gi/RadiancePool.cpp) name the measured pools.
   plan.frame = {
-      {"fragment list", fragmentBytes, fragmentBytes},
       {"node pool", nodeBytes, nodeBytes},
       {"neighbour pool", nodes * 6 * 4, nodes * 6 * 4},
       {"node positions", nodes * 4, nodes * 4},
@@ -107,12 +106,11 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   std::uint64_t countBits = 0;
   for (int l = 1; l < D; ++l) countBits += std::uint64_t(1) << (3 * l);
   const std::uint64_t countBytes = (countBits + 31) / 32 * 4;
-  const std::uint64_t stagingBytes = texels * 20;
   const std::uint64_t accumulatorBytes = capacity * SVO_ACCUMULATOR_WORDS * 4;
   plan.buildOnly = {
+      {"fragment list", fragmentBytes, fragmentBytes},
       {"count step bits", countBytes, countBytes},
       {"flagged nodes", widest * 4, widest * 4},
-      {"brick staging", stagingBytes, usedTexels * 20},
       {"leaf accumulators", accumulatorBytes, bricks * SVO_ACCUMULATOR_WORDS * 4},
   };
   // The build's phases, in order; each holds what is allocated at once.
@@ -121,8 +119,8 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
       fragmentBytes + countBytes,                                        // count step
       fragmentBytes + nodeBytes + nodes * 4 + widest * 4,                // node levels
       fragmentBytes + nodeBytes + nodes * 4 + nodes * 24 + brickBytes +  // leaf values
-          stagingBytes + accumulatorBytes,
-      plan.frameBytes(),  // frames: the staging and accumulators gone, the radiance made
+          accumulatorBytes,
+      plan.frameBytes(),  // frames: the accumulators gone, the radiance made
   };
   plan.peakBytes = *std::max_element(std::begin(phases), std::end(phases));
   return plan;

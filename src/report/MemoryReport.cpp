@@ -204,10 +204,10 @@ std::string memoryTable(const std::vector<MemoryRow>& rows, std::uint64_t alloca
       "per texture: sum_{k=0}^{depth} 4*(R>>k)^3 bytes ~ 8/7 * 4 * R^3; "
       "(a)/alloc = dense (a) / sparse total allocated\n";
   out +=
-      "total: every octree pool a frame keeps (fragment list, nodes, neighbours, node "
+      "total: every octree pool a frame keeps (nodes, neighbours, node "
       "positions, the four brick textures, the six radiance directions and the injection "
-      "sums); peak: the most the build or a frame holds at once (the build's staging copy "
-      "and accumulators included), as planned before the build; plan: '=' when every pool "
+      "sums); peak: the most the build or a frame holds at once (the build's leaf "
+      "accumulators included), as planned before the build; plan: '=' when every pool "
       "as allocated equals the plan (src/octree/OctreePlan.h); B/voxel: total alloc per "
       "occupied leaf voxel\n";
   out +=
