@@ -88,12 +88,12 @@ TEST_CASE("the frame option table names every option once, with a sound range", 
     }
   }
   // Every row sets a field of its own, and every field has a row: the structured binding
-  // compiles only while FrameOptions has exactly 24 fields, so a new field stops this test's
+  // compiles only while FrameOptions has exactly 25 fields, so a new field stops this test's
   // build until the count (and a row for it) is added.
   [[maybe_unused]] const auto& [f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15,
-                                f16, f17, f18, f19, f20, f21, f22, f23, f24] = defaults;
+                                f16, f17, f18, f19, f20, f21, f22, f23, f24, f25] = defaults;
   CHECK(fields.size() == frameOptionTable().size());
-  CHECK(frameOptionTable().size() == 24);
+  CHECK(frameOptionTable().size() == 25);
   CHECK_THROWS_WITH(frameOption("--no-such-option"), Catch::Contains("--no-such-option"));
   CHECK(std::string(frameOption("aperture_degrees").flag) == "--aperture");
 }
@@ -156,7 +156,9 @@ TEST_CASE("the frame options reach the renderer and the cone tracer as every com
   o.indirectScale = 0;  // kept at least 1
   o.shadowResolution = 128;
   o.toneMap = ToneMap::Clamp;
+  o.fxaa = true;
   const RenderSettings r = renderSettingsOf(o, 320, 200);
+  CHECK(r.composite.fxaa);
   CHECK(r.width == 320);
   CHECK(r.height == 200);
   CHECK(r.composite.direct == 0.0f);

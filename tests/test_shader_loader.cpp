@@ -153,6 +153,7 @@ std::vector<PassProgram> passPrograms() {
       {{"render/scene.vert", "render/gbuffer.frag"}, {}},
       {{"render/direct_light_init.comp"}, {}},
       {{"render/composite.comp"}, {}},
+      {{"render/fxaa.comp"}, {}},
       {{"demo/view.vert", "demo/view.frag"}, {}},
       {{"demo/voxels.comp"}, {}},
       {{"demo/boxes.vert", "demo/boxes.frag"}, {}},

@@ -87,6 +87,8 @@
 #define SVO_TEX_COMPOSITE_AO 5
 #define SVO_TEX_COMPOSITE_POSITION 6  // the G-buffer's, for the edge-aware upsampling
 #define SVO_TEX_COMPOSITE_NORMAL 7
+// Anti-aliasing (render/fxaa.comp): the composite's display image.
+#define SVO_TEX_FXAA_SOURCE 0
 // Dense occupancy pyramid (dense_occupancy.comp): the level read.
 #define SVO_TEX_OCCUPANCY_PYRAMID 0
 // Demo view (demo/view.frag): a 2D image or a 3D texture's slice.
@@ -103,8 +105,10 @@
 // Composite's targets.
 #define SVO_IMG_COMPOSITE_LINEAR 0
 #define SVO_IMG_COMPOSITE_DISPLAY 1
-// The brick pool's textures (BrickPool::bindImages, four units from ALBEDO): brick writer
-// resolve, border transfer, mipmap.
+// Anti-aliasing's output (render/fxaa.comp).
+#define SVO_IMG_FXAA_OUTPUT 0
+// The brick pool's textures (BrickPool::bindImages, four units from ALBEDO): border transfer,
+// mipmap.
 #define SVO_IMG_BRICK_ALBEDO 0
 #define SVO_IMG_BRICK_NORMAL 1
 #define SVO_IMG_BRICK_EMISSION 2

@@ -24,6 +24,7 @@ RenderSettings renderSettingsOf(const FrameOptions& o, int width, int height) {
   s.composite.exposureEv = o.exposureEv;
   s.composite.toneMap = o.toneMap;
   s.composite.edgeAwareUpsample = o.edgeUpsample;
+  s.composite.fxaa = o.fxaa;
   return s;
 }
 
@@ -114,6 +115,10 @@ std::vector<FrameOption> makeTable() {
   add({"--tonemap", "tone_map", "image", kImage, "tone map",
        "Tone map: aces (Narkowicz fit), reinhard or clamp", &O::toneMap, 0, 0, nullptr,
        {"aces", "reinhard", "clamp"}, {"ACES (fitted)", "Reinhard", "clamp"}});
+  add({"--fxaa", "fxaa", "image", kImage, "anti-aliasing (FXAA-style)",
+       "Anti-alias the display image (PNG, window) with an FXAA-style edge blend; the linear "
+       "PFM is not changed",
+       &O::fxaa});
   return t;
 }
 

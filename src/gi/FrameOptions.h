@@ -43,6 +43,7 @@ struct FrameOptions {
   float ambientRadiance = 0.03f;  // W/(m^2 sr), grey, from every direction
   float exposureEv = 0.0f;
   ToneMap toneMap = ToneMap::AcesFitted;
+  bool fxaa = false;  // anti-alias the display image (the linear one is not changed)
 
   bool operator==(const FrameOptions&) const = default;
 };

@@ -40,6 +40,8 @@ struct CompositeSettings {
   // around a pixel by how well each one's surface (G-buffer normal and tangent plane) matches
   // the pixel's, instead of bilinear alone, so that light does not bleed across edges.
   bool edgeAwareUpsample = true;
+  // Anti-alias the display image (render/Fxaa.h); the linear image is not changed.
+  bool fxaa = false;
 };
 
 struct RenderSettings {

@@ -43,10 +43,12 @@ Renderer::Renderer(const gl::ShaderLibrary& shaders, const RenderSettings& setti
       gbufferPass_(shaders),
       directPass_(shaders),
       compositePass_(shaders),
+      fxaaPass_(shaders),
       gbuffer_(makeGBuffer(settings.width, settings.height)),
       direct_(makeImage("render.direct", GL_RGBA32F, settings.width, settings.height)),
       linear_(makeImage("render.linear", GL_RGBA32F, settings.width, settings.height)),
-      display_(makeImage("render.display", GL_RGBA8, settings.width, settings.height)) {
+      display_(makeImage("render.display", GL_RGBA8, settings.width, settings.height)),
+      composited_(makeImage("render.composited", GL_RGBA8, settings.width, settings.height)) {
   glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);  // PCF across cube-face edges
   gl::checkErrors("render.allocate");
 }
@@ -92,8 +94,10 @@ void Renderer::composite(Profiler& profiler) {
   in.position = &gbuffer_.position;
   in.normal = &gbuffer_.normal;
   in.indirect = indirect_;
-  compositePass_.run(in, settings_.composite, linear_, display_, settings_.width, settings_.height,
-                     profiler);
+  const bool fxaa = settings_.composite.fxaa;
+  compositePass_.run(in, settings_.composite, linear_, fxaa ? composited_ : display_,
+                     settings_.width, settings_.height, profiler);
+  if (fxaa) fxaaPass_.run(composited_, display_, settings_.width, settings_.height, profiler);
 }
 
 void Renderer::renderFrame(const GpuGeometry& geometry, const Camera& camera,
@@ -108,7 +112,7 @@ void Renderer::renderFrame(const GpuGeometry& geometry, const Camera& camera,
 
 std::size_t Renderer::targetBytes() const {
   const std::size_t pixels = std::size_t(settings_.width) * std::size_t(settings_.height);
-  return gbuffer_.bytes() + pixels * (16 + 16 + 4);
+  return gbuffer_.bytes() + pixels * (16 + 16 + 4 + 4);
 }
 
 std::size_t Renderer::lightViewBytes() const {

@@ -14,6 +14,7 @@
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
 #include "render/CompositePass.h"
+#include "render/Fxaa.h"
 #include "render/DirectLightPass.h"
 #include "render/GBufferPass.h"
 #include "render/RenderSettings.h"
@@ -47,7 +48,8 @@ class Renderer {
   void setConeVisibility(const gl::Texture* texture) { coneVisibility_ = texture; }
   // The cone tracer's results for step 4; zero ids fall back to the defaults (0, 0, 1).
   void setIndirect(const IndirectInputs& inputs) { indirect_ = inputs; }
-  // 4. linear() and display() (pass "composite").
+  // 4. linear() and display() (pass "composite"; with settings.composite.fxaa, the display
+  // image anti-aliased after it, pass "fxaa").
   void composite(Profiler& profiler);
 
   // Runs between renderDirect and composite and returns what it traced.
@@ -64,7 +66,7 @@ class Renderer {
   // The indirect textures composite() used, with the defaults filled in.
   [[nodiscard]] IndirectInputs resolvedIndirect() const;
 
-  [[nodiscard]] std::size_t targetBytes() const;     // G-buffer, direct, linear, display
+  [[nodiscard]] std::size_t targetBytes() const;     // G-buffer, direct, linear, display (2)
   [[nodiscard]] std::size_t lightViewBytes() const;  // all shadow and RSM maps
 
  private:
@@ -73,11 +75,13 @@ class Renderer {
   GBufferPass gbufferPass_;
   DirectLightPass directPass_;
   CompositePass compositePass_;
+  FxaaPass fxaaPass_;
   GBuffer gbuffer_;
   std::vector<LightView> lights_;
   gl::Texture direct_;
   gl::Texture linear_;
   gl::Texture display_;
+  gl::Texture composited_;  // the composite's display image before the anti-aliasing
   IndirectInputs indirect_;
   const gl::Texture* coneVisibility_ = nullptr;
 };
