@@ -8,6 +8,7 @@
 
 #include "GlTestContext.h"
 #include "OctreeTestUtil.h"
+#include "octree/BorderTransfer.h"
 #include "octree/OctreeInvariants.h"
 #include "scene/SceneLoader.h"
 
@@ -107,4 +108,14 @@ TEST_CASE("the octree's invariants hold after every pass and each broken one is 
                     Catch::Contains("tiles used but the pool holds"));
   o.edit("the test", [&](Octree::Contents& x) { x.tilesUsed = used; });
   CHECK_NOTHROW(checkOctree(o, "the test"));
+
+  // The border transfer reads the leaves' own values from the accumulators: without them
+  // (released after a static build) it refuses to run rather than write zeros.
+  static BorderTransfer border(test::shaderLibrary());
+  Profiler profiler(false);
+  gl::Buffer accumulators;
+  o.edit("the test", [&](Octree::Contents& x) { accumulators = std::move(x.leafAccumulators); });
+  CHECK_THROWS_WITH(border.run(o, o.depth(), profiler), Catch::Contains("no leaf accumulators"));
+  o.edit("the test", [&](Octree::Contents& x) { x.leafAccumulators = std::move(accumulators); });
+  CHECK_NOTHROW(border.run(o, o.depth(), profiler));
 }

@@ -80,6 +80,15 @@ int changedPixels(const ImageRgb8& a, const ImageRgb8& b) {
 TEST_CASE("render: the anti-aliasing leaves flat areas alone and blends a step by the worked-out amount",
           "[gl][render]") {
   test::glContext();
+  SECTION("a missing texture or one texture as both source and target is refused") {
+    const FxaaPass pass(test::shaderLibrary());
+    gl::Texture t("test.fxaa.one", GL_TEXTURE_2D);
+    glTextureStorage2D(t.id(), 1, GL_RGBA8, 4, 4);
+    const gl::Texture none;
+    Profiler profiler(false);
+    CHECK_THROWS_WITH(pass.run(t, t, 4, 4, profiler), Catch::Contains("one texture"));
+    CHECK_THROWS_WITH(pass.run(none, t, 4, 4, profiler), Catch::Contains("no source"));
+  }
   SECTION("a flat image and a gentle ramp are unchanged") {
     const ImageRgb8 flat = filled(16, 8, 137);
     CHECK(changedPixels(onGpu(flat), flat) == 0);

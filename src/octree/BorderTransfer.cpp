@@ -1,5 +1,6 @@
 #include "octree/BorderTransfer.h"
 
+#include <stdexcept>
 #include <string>
 
 #include "gl/Dispatch.h"
@@ -14,6 +15,12 @@ BorderTransfer::BorderTransfer(const gl::ShaderLibrary& shaders)
                                  {{"SVO_NODE_LIST", "1"}})) {}
 
 void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level) {
+  if (!octree.leafAccumulators()) {
+    // They hold every leaf's own values; a finished static build has released them.
+    throw std::logic_error(
+        "border transfer: the octree has no leaf accumulators (released "
+        "after its build); run the leaf write first");
+  }
   const BrickPool& pool = octree.bricks();
   program.use();
   glUniform1ui(program.uniform("level"), GLuint(level));
