@@ -1,6 +1,6 @@
 // Border transfer of the leaves. One thread per leaf with a brick reads the own values of
 // itself and its 26 neighbours from the leaf write's accumulators (lib/brick_leaf.glsl: each
-// leaf's exact mean, rounded as an RGBA8 / RGBA16F texel would round it) and writes the final
+// leaf's exact mean, rounded as an RGBA8 / R11G11B10F texel would round it) and writes the final
 // brick: its centre sample that leaf's own value, and every boundary sample, which the bricks
 // of neighbouring leaves duplicate, set from the leaves sharing that point (2 on a face, 4 on
 // an edge, 8 at a corner), leaves without a brick counting as empty (0):
@@ -26,7 +26,7 @@ layout(local_size_x = SVO_GROUP_SIZE) in;
 
 layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoOut;
 layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalOut;
-layout(rgba16f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
+layout(r11f_g11f_b10f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
 layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3D opacityOut;
 
 uniform uint level;
@@ -35,13 +35,9 @@ uniform uint level;
 struct OwnValue {
   vec4 albedo;
   vec4 normal;
-  vec4 emission;
+  vec4 emission;  // rgb only: the emission texture has no alpha (the opacity is albedo.a)
   vec4 opacity;
 };
-
-vec4 roundHalf(vec4 v) {
-  return vec4(unpackHalf2x16(packHalf2x16(v.xy)), unpackHalf2x16(packHalf2x16(v.zw)));
-}
 
 // The own values of the leaf whose brick starts at texel `origin` (0 without a brick).
 OwnValue ownValue(ivec3 origin) {
@@ -57,7 +53,7 @@ OwnValue ownValue(ivec3 origin) {
   LeafValue v = leafMeanAt(brick * SVO_ACCUMULATOR_WORDS);
   o.albedo = svoQuantizeUnorm8(v.albedo);
   o.normal = svoQuantizeUnorm8(v.normal);
-  o.emission = roundHalf(v.emission);
+  o.emission = vec4(svoQuantizeR11G11B10F(v.emission.rgb), 1.0);
   o.opacity = svoQuantizeUnorm8(vec4(v.albedo.a));
   return o;
 }
@@ -104,7 +100,7 @@ void main() {
     ivec3 t = origin + ivec3(s % 3, (s / 3) % 3, s / 9);
     imageStore(albedoOut, t, svoQuantizeUnorm8(albedo * w));
     imageStore(normalOut, t, svoQuantizeUnorm8(normal * w));
-    imageStore(emissionOut, t, emission * w);
+    imageStore(emissionOut, t, vec4(svoQuantizeR11G11B10F(emission.rgb * w), 1.0));
     imageStore(opacityOut, t, svoQuantizeUnorm8(result));
   }
 }

@@ -23,7 +23,7 @@ layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionPool;
 layout(binding = SVO_TEX_VOXEL_OPACITY) uniform sampler3D opacityPool;
 layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoOut;
 layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalOut;
-layout(rgba16f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
+layout(r11f_g11f_b10f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
 layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3D opacityOut;
 
 uniform uint level;
@@ -87,7 +87,7 @@ void main() {
       } else if (kind == 1) {
         imageStore(normalOut, t, svoQuantizeUnorm8(g));
       } else if (kind == 2) {
-        imageStore(emissionOut, t, g);
+        imageStore(emissionOut, t, vec4(svoQuantizeR11G11B10F(g.rgb), 1.0));
       } else {
         vec4 o = vec4(directional(centre, 0), directional(centre, 1), directional(centre, 2), g.w);
         imageStore(opacityOut, t, svoQuantizeUnorm8(o));

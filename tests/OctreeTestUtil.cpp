@@ -98,7 +98,7 @@ BrickComparison compareBricks(const Octree& octree, const ReferenceBricks& cpu) 
         for (int c = 0; c < 4; ++c) {
           const double g = double(got[a][c]);
           const double e = (*expected[a])[std::size_t(t)][c];
-          // RGBA8 values differ by whole units; emission (half float) relative to its size.
+          // RGBA8 values differ by whole units; emission (R11G11B10F) relative to its size.
           const double err =
               a == 2 ? std::abs(g - e) / std::max(1.0, std::abs(e)) : std::abs(g - e);
           r.maxErr[a] = std::max(r.maxErr[a], err);

@@ -29,7 +29,7 @@ struct BrickTextures {
   glm::uvec3 size{0};
   std::vector<std::uint8_t> albedo;  // RGBA8
   std::vector<std::uint8_t> normal;  // RGBA8
-  std::vector<float> emission;       // RGBA (from RGBA16F)
+  std::vector<float> emission;       // RGBA (from R11F_G11F_B10F: alpha reads 1)
 
   [[nodiscard]] std::size_t texel(glm::uvec3 t) const {
     return (std::size_t(t.z) * size.y + t.y) * size.x + t.x;
@@ -197,7 +197,8 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
   CHECK(mismatched == 0);
   CHECK(albedoErr <= 0.5 / 255.0 + 1e-6);   // one RGBA8 rounding of the exact mean
   CHECK(normalErr <= 0.02);                 // RGBA8 encoding of a unit vector
-  CHECK(emissionErr <= 1.0 / 64.0 + 1e-3);  // 1/64 fixed point, then half float
+  // 1/64 fixed point, then the R11F_G11F_B10F texel: at most 2^-6 of the value (blue's 5 bits).
+  CHECK(emissionErr <= 1.0 / 64.0 + 1.0 / 64.0);
   // The staged leaf mean is rounded to RGBA8, then the average is rounded again.
   CHECK(borderErr <= 1.0 / 255.0 + 1e-5);
   CHECK(duplicatesChecked > 100);

@@ -159,6 +159,7 @@ std::vector<PassProgram> passPrograms() {
       {{"demo/boxes.vert", "demo/boxes.frag"}, {}},
       {{"test/dispatch.comp"}, {}},
       {{"test/shared_layout.comp"}, {}},
+      {{"test/packed_float.comp"}, {}},
   };
   for (const char* type : {"0", "1", "2"}) {
     programs.push_back({{"light_injection_resolve.comp"}, {{"SVO_LIGHT_TYPE", type}}});

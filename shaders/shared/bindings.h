@@ -44,6 +44,8 @@
 #define SVO_BIND_TEST_RESULTS 1      // test/shared_layout.comp: their results
 #define SVO_BIND_TEST_COLOURS 2      // test/shared_layout.comp: colours to pack
 #define SVO_BIND_TEST_PACKED 3       // test/shared_layout.comp: packed fragments
+#define SVO_BIND_TEST_FLOATS 0       // test/packed_float.comp: values to quantize
+#define SVO_BIND_TEST_QUANTIZED 1    // test/packed_float.comp: the shader's quantized values
 
 // Texture units. The material's albedo texture (voxelize, G-buffer, shadow map passes).
 #define SVO_TEX_MATERIAL_ALBEDO 0
@@ -135,6 +137,8 @@
 #define SVO_IMG_OCCUPANCY_PYRAMID 0
 // Demo voxels view (demo/voxels.comp).
 #define SVO_IMG_DEMO_VOXELS 0
+// test/packed_float.comp: the R11F_G11F_B10F image its quantized values are stored in.
+#define SVO_IMG_TEST_PACKED_FLOAT 0
 
 #ifdef __cplusplus
 // The host binds these runs in loops or from a first unit.

@@ -35,6 +35,30 @@ SVO_INLINE vec4 svoQuantizeUnorm8(vec4 v) {
   return floor(clamp(v, vec4(0.0f), vec4(1.0f)) * 255.0f + vec4(0.5f)) / 255.0f;
 }
 
+// The nearest value of an unsigned float of `mantissaBits` explicit mantissa bits and 5
+// exponent bits (the channels of GL_R11F_G11F_B10F: 6 bits for red and green, 5 for blue), at
+// most `maxValue`; 0 for negative values and NaN. Quantizing before an image store makes the
+// store exact, so the GPU and the CPU references round alike (GL leaves the conversion's
+// rounding to the implementation).
+SVO_INLINE float svoQuantizeUfloat(float x, uint mantissaBits, float maxValue) {
+  if (!(x > 0.0f)) return 0.0f;
+  x = min(x, maxValue);
+  if (x < 6.103515625e-05f) {
+    // Below the smallest normal value, 2^-14, the format's step is fixed: 2^-(14 + bits).
+    float step = uintBitsToFloat((127u - 14u - mantissaBits) << 23u);
+    return floor(x / step + 0.5f) * step;
+  }
+  uint drop = 23u - mantissaBits;
+  uint bits = (floatBitsToUint(x) + (1u << (drop - 1u))) & ~((1u << drop) - 1u);
+  return min(uintBitsToFloat(bits), maxValue);
+}
+
+// An RGB value as a GL_R11F_G11F_B10F texel holds it (the emission bricks; the radiance pool).
+SVO_INLINE vec3 svoQuantizeR11G11B10F(vec3 v) {
+  return vec3(svoQuantizeUfloat(v.x, 6u, 65024.0f), svoQuantizeUfloat(v.y, 6u, 65024.0f),
+              svoQuantizeUfloat(v.z, 5u, 64512.0f));
+}
+
 SVO_NAMESPACE_END
 
 #endif

@@ -60,7 +60,7 @@ BrickTextures makeTextures(const std::string& prefix, glm::uvec3 size) {
   BrickTextures t;
   t.albedo = makePoolTexture((prefix + ".albedo").c_str(), GL_RGBA8, size);
   t.normal = makePoolTexture((prefix + ".normal").c_str(), GL_RGBA8, size);
-  t.emission = makePoolTexture((prefix + ".emission").c_str(), GL_RGBA16F, size);
+  t.emission = makePoolTexture((prefix + ".emission").c_str(), GL_R11F_G11F_B10F, size);
   t.opacity = makePoolTexture((prefix + ".opacity").c_str(), GL_RGBA8, size);
   return t;
 }
@@ -77,7 +77,7 @@ void BrickTextures::bindSamplers(GLuint firstUnit) const {
 void BrickTextures::bindImages(GLuint firstUnit, GLenum access) const {
   glBindImageTexture(firstUnit + 0, albedo.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
   glBindImageTexture(firstUnit + 1, normal.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
-  glBindImageTexture(firstUnit + 2, emission.id(), 0, GL_TRUE, 0, access, GL_RGBA16F);
+  glBindImageTexture(firstUnit + 2, emission.id(), 0, GL_TRUE, 0, access, GL_R11F_G11F_B10F);
   glBindImageTexture(firstUnit + 3, opacity.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
 }
 

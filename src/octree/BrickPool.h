@@ -19,7 +19,7 @@ class Octree;
 struct BrickTextures {
   gl::Texture albedo;    // RGBA8: albedo * opacity, opacity
   gl::Texture normal;    // RGBA8: (normal * 0.5 + 0.5) * opacity, opacity
-  gl::Texture emission;  // RGBA16F: emitted radiance * opacity, opacity
+  gl::Texture emission;  // R11F_G11F_B10F: emitted radiance * opacity (the opacity is albedo's alpha)
   gl::Texture opacity;   // RGBA8: directional opacity along x, y, z; isotropic opacity
   // Radiance (six directions at interior levels) joins with light injection.
 
@@ -38,7 +38,7 @@ struct BrickPool {
   // Bytes of each texture: allocated (whole grid) and used (bricks handed out).
   [[nodiscard]] std::uint64_t albedoBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t normalBytes() const { return texelCount() * 4; }
-  [[nodiscard]] std::uint64_t emissionBytes() const { return texelCount() * 8; }
+  [[nodiscard]] std::uint64_t emissionBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t opacityBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t usedTexels() const { return std::uint64_t(used) * 27; }
   [[nodiscard]] double utilization() const {
@@ -71,7 +71,7 @@ class BrickAllocator {
   void run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes = 0);
 
   // Bytes of one brick in its four textures.
-  static constexpr std::uint64_t kBytesPerBrick = 27 * (4 + 4 + 8 + 4);
+  static constexpr std::uint64_t kBytesPerBrick = 27 * (4 + 4 + 4 + 4);
 
  private:
   gl::Program program_;

@@ -51,7 +51,7 @@ std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   pools.push_back({"brick albedo", measuredTextureBytes(b.textures.albedo), b.usedTexels() * 4});
   pools.push_back({"brick normal", measuredTextureBytes(b.textures.normal), b.usedTexels() * 4});
   pools.push_back(
-      {"brick emission", measuredTextureBytes(b.textures.emission), b.usedTexels() * 8});
+      {"brick emission", measuredTextureBytes(b.textures.emission), b.usedTexels() * 4});
   pools.push_back({"brick opacity", measuredTextureBytes(b.textures.opacity), b.usedTexels() * 4});
   return pools;
 }

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include "shared/brick.h"
 #include "shared/slab.h"
 #include "shared/voxel_fragment.h"
 
@@ -13,8 +14,9 @@ using Map = std::unordered_map<std::uint32_t, ReferenceBrick>;
 glm::vec4 unorm8(glm::vec4 v) {
   return glm::round(glm::clamp(v, 0.0f, 1.0f) * 255.0f) / 255.0f;
 }
-glm::vec4 half(glm::vec4 v) {
-  return glm::unpackHalf4x16(glm::packHalf4x16(v));
+// The emission texture is GL_R11F_G11F_B10F: rgb only, read back with alpha 1.
+glm::vec4 packedFloat(glm::vec4 v) {
+  return glm::vec4(shared::svoQuantizeR11G11B10F(glm::vec3(v)), 1.0f);
 }
 int sampleIndex(glm::ivec3 s) {
   return s.x + 3 * s.y + 9 * s.z;
@@ -137,7 +139,7 @@ ReferenceBricks::ReferenceBricks(const ReferenceOctree& octree) {
     ReferenceBrick albedo, normal, emission, opacity;
     albedo.fill(unorm8(glm::vec4(leaf.albedo * a, a)));
     normal.fill(unorm8(glm::vec4((leaf.normal * 0.5f + 0.5f) * a, a)));
-    emission.fill(half(glm::vec4(leaf.emission * a, a)));
+    emission.fill(packedFloat(glm::vec4(leaf.emission * a, a)));
     opacity.fill(unorm8(glm::vec4(a)));
     own.albedo[leaf.position] = albedo;
     own.normal[leaf.position] = normal;
@@ -147,7 +149,7 @@ ReferenceBricks::ReferenceBricks(const ReferenceOctree& octree) {
   ReferenceBrickLevel& leaves = levels_[std::size_t(D)];
   leaves.albedo = transfer(own.albedo, unorm8, false);
   leaves.normal = transfer(own.normal, unorm8, false);
-  leaves.emission = transfer(own.emission, half, false);
+  leaves.emission = transfer(own.emission, packedFloat, false);
   leaves.opacity = transfer(own.opacity, unorm8, true);
   // Interior levels: the whole kernel from the level below, no transfer.
   for (int l = D - 1; l >= 1; --l) {
@@ -160,7 +162,7 @@ ReferenceBricks::ReferenceBricks(const ReferenceOctree& octree) {
         const glm::ivec3 centre = 2 * glm::ivec3(s % 3, (s / 3) % 3, s / 9);
         albedo[std::size_t(s)] = unorm8(gaussian(below.albedo, p, centre));
         normal[std::size_t(s)] = unorm8(gaussian(below.normal, p, centre));
-        emission[std::size_t(s)] = half(gaussian(below.emission, p, centre));
+        emission[std::size_t(s)] = packedFloat(gaussian(below.emission, p, centre));
         opacity[std::size_t(s)] = unorm8(glm::vec4(
             directional(below.opacity, p, centre, 0), directional(below.opacity, p, centre, 1),
             directional(below.opacity, p, centre, 2), gaussian(below.opacity, p, centre).w));

@@ -38,7 +38,7 @@ std::string vdbGridName(const std::string& channel, int level);
 struct BrickCentre {
   glm::vec4 albedo{0.0f};
   glm::vec4 normal{0.0f};
-  glm::vec4 emission{0.0f};
+  glm::vec4 emission{0.0f};  // rgb premultiplied by albedo.w; alpha unused (1 in the octree)
   glm::vec3 radiance{0.0f};  // premultiplied, the mean of the six radiance directions
 };
 

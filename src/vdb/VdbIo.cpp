@@ -88,7 +88,8 @@ void addLevel(openvdb::GridPtrVec& grids, const OctreeLevels::Level& cells, bool
     oAcc.setValueOn(xyz, b.albedo.w);
     const glm::vec3 n = b.normal.w > 0.0f ? unpremultiply(b.normal) * 2.0f - 1.0f : glm::vec3(0.0f);
     nAcc.setValueOn(xyz, toVdb(n));
-    eAcc.setValueOn(xyz, toVdb(unpremultiply(b.emission)));
+    // The octree's emission texture holds rgb only; every sample's opacity is albedo's alpha.
+    eAcc.setValueOn(xyz, toVdb(unpremultiply(glm::vec4(glm::vec3(b.emission), b.albedo.w))));
   }
   grids.push_back(albedo);
   grids.push_back(opacity);
