@@ -115,6 +115,8 @@ struct PassProgram {
 
 std::vector<PassProgram> passPrograms() {
   const std::vector<gl::ShaderDefine> dense{{"SVO_DENSE_STORE", "1"}}, list{{"SVO_NODE_LIST", "1"}};
+  const std::vector<gl::ShaderDefine> centres{{"SVO_BORDER_CENTRES", "1"}},
+      centresList{{"SVO_BORDER_CENTRES", "1"}, {"SVO_NODE_LIST", "1"}};
   std::vector<PassProgram> programs{
       {{"voxelize.vert", "voxelize.geom", "voxelize.frag"}, {}},
       {{"octree_count.comp"}, {}},
@@ -128,6 +130,8 @@ std::vector<PassProgram> passPrograms() {
       {{"brick_writer_accumulate.comp"}, {}},
       {{"border_transfer.comp"}, {}},
       {{"border_transfer.comp"}, list},
+      {{"border_transfer.comp"}, centres},
+      {{"border_transfer.comp"}, centresList},
       {{"mipmap.comp"}, {}},
       {{"mipmap.comp"}, list},
       {{"work_list.comp"}, {}},

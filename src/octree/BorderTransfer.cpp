@@ -10,7 +10,11 @@
 namespace svo {
 
 BorderTransfer::BorderTransfer(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("border.transfer", {"border_transfer.comp"})),
+    : centres_(shaders.build("border.transfer.centres", {"border_transfer.comp"},
+                             {{"SVO_BORDER_CENTRES", "1"}})),
+      centresList_(shaders.build("border.transfer.centres.list", {"border_transfer.comp"},
+                                 {{"SVO_BORDER_CENTRES", "1"}, {"SVO_NODE_LIST", "1"}})),
+      program_(shaders.build("border.transfer", {"border_transfer.comp"})),
       listProgram_(shaders.build("border.transfer.list", {"border_transfer.comp"},
                                  {{"SVO_NODE_LIST", "1"}})) {}
 
@@ -32,12 +36,16 @@ void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level)
   glUniform3ui(program.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
                    octree.leafAccumulators().id());
-  pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
+  // The second step reads the centre samples the first wrote.
+  pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_READ_WRITE);
 }
 
 void BorderTransfer::run(Octree& octree, int level, Profiler& profiler) {
   {
     auto scope = profiler.scope("border.transfer.level" + std::to_string(level));
+    bind(centres_, octree, level);
+    dispatchLevelNodes(octree, level, centres_);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     bind(program_, octree, level);
     dispatchLevelNodes(octree, level, program_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
@@ -50,6 +58,9 @@ void BorderTransfer::runList(Octree& octree, int level, const gl::Buffer& list,
                              Profiler& profiler) {
   {
     auto scope = profiler.scope("border.transfer.level" + std::to_string(level));
+    bind(centresList_, octree, level);
+    dispatchWorkList(list);
+    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     bind(listProgram_, octree, level);
     dispatchWorkList(list);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |

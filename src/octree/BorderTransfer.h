@@ -1,5 +1,6 @@
-// The border transfer of the leaves (shaders/border_transfer.comp): reads each leaf's own
-// values from the leaf write's accumulators and writes the pool, where every boundary sample, which
+// The border transfer of the leaves (shaders/border_transfer.comp), two dispatches: each leaf's
+// own values from the leaf write's accumulators into its brick's centre sample, then, from
+// those centres, the rest of the pool, where every boundary sample, which
 // the bricks of the leaves sharing that point duplicate, holds the average over those leaves (2 on
 // a face, 4 on an edge, 8 at a corner; leaves without a brick count as 0), except the directional
 // opacity across a face, which composes the two voxels' halves of the sample's slab
@@ -25,7 +26,10 @@ class BorderTransfer {
 
  private:
   void bind(const gl::Program& program, Octree& octree, int level);
-  gl::Program program_;
+  gl::Program centres_;      // step 1: each leaf's own values into its centre sample
+  gl::Program centresList_;
+  gl::Program program_;      // step 2: the shared samples from the centres
+
   gl::Program listProgram_;
 };
 
