@@ -1,7 +1,11 @@
 // The real-time frame (issue 16): timer queries come from a pool and are read back two
 // frames later; a frame without statistics and without checks waits for nothing and reads
-// nothing back, counted by hooking the GL entry points that do.
+// nothing back, counted by hooking the GL entry points that do; a frame in which nothing the
+// radiance is made from changed keeps the last radiance.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
 
 #include <glad/gl.h>
 
@@ -11,6 +15,7 @@
 #include "gl/Checks.h"
 #include "gl/GlError.h"
 #include "gl/Profiler.h"
+#include "render/Image.h"
 #include "scene/SceneLoader.h"
 #include "scene/TriangleSoup.h"
 
@@ -245,4 +250,69 @@ TEST_CASE("a program asks GL for each uniform location once", "[gl][profiler]") 
   CHECK(absent == -1);
   CHECK(lookups == 2);  // threadCount and noSuchUniform, once each
   CHECK(first == glGetUniformLocation(moved.id(), "threadCount"));
+}
+
+TEST_CASE("a frame keeps the radiance while nothing it is made from changed", "[gl][profiler]") {
+  Scene scene = loadDefaultScene();
+  REQUIRE(scene.camera);
+  REQUIRE_FALSE(scene.lights.empty());
+  GlobalIllumination gi(test::shaderLibrary());
+  const TriangleSoup soup = flatten(scene);
+  const GpuGeometry geometry(scene, soup);
+  Profiler build(false);
+  gi.buildDynamic(scene, 4, build);
+  Renderer renderer(test::shaderLibrary(), test::testSettings(32, 32));
+  const IndirectSettings cones;
+  using Update = GlobalIllumination::RadianceUpdate;
+  Camera camera = *scene.camera;
+  // Whether the frame ran the light injection and the radiance passes (their profiler scopes).
+  const auto updated = [&](Update update) {
+    Profiler p(false);
+    gi.frame(renderer, scene, geometry, camera, cones, p, update);
+    const bool inject = p.find("inject") != nullptr, radiance = p.find("radiance") != nullptr;
+    CHECK(inject == radiance);
+    CHECK(gi.radianceKept() == !radiance);
+    return radiance;
+  };
+  CHECK(updated(Update::WhenChanged));  // the first frame has no radiance to keep
+  const ImageF first = readTexture(renderer.linear());
+  CHECK_FALSE(updated(Update::WhenChanged));
+  // The same radiance, G-buffer and cones: the same image, bit for bit.
+  CHECK(readTexture(renderer.linear()).rgba == first.rgba);
+  // An update of the same inputs: the same image but for the order in which the injection's
+  // float atomics add (a few units in the last place of the half-float cone targets).
+  CHECK(updated(Update::EveryFrame));
+  const ImageF again = readTexture(renderer.linear());
+  double largest = 0.0;
+  for (std::size_t i = 0; i < first.rgba.size(); ++i) {
+    largest = std::max(largest, double(std::abs(again.rgba[i] - first.rgba[i])));
+  }
+  CHECK(largest < 2e-3);
+  CHECK_FALSE(updated(Update::WhenChanged));
+  // The camera and the composite are not inputs of the radiance.
+  camera.position += glm::vec3(0.02f, 0.0f, 0.0f);
+  CHECK_FALSE(updated(Update::WhenChanged));
+  RenderSettings settings = renderer.settings();
+  settings.composite.exposureEv = 1.0f;
+  renderer.setSettings(settings);
+  CHECK_FALSE(updated(Update::WhenChanged));
+  // The lights, the shadow settings, the store's contents and the programs are.
+  scene.lights[0].position.y -= 0.01f;
+  CHECK(updated(Update::WhenChanged));
+  CHECK_FALSE(updated(Update::WhenChanged));
+  scene.lights[0].intensity *= 0.5f;
+  CHECK(updated(Update::WhenChanged));
+  settings.shadows.resolution = 256;
+  renderer.setSettings(settings);
+  CHECK(updated(Update::WhenChanged));
+  CHECK_FALSE(updated(Update::WhenChanged));
+  (void)gi.updateDynamic(scene, build);
+  CHECK(updated(Update::WhenChanged));
+  gi.reloadShaders(test::shaderLibrary());
+  CHECK(updated(Update::WhenChanged));
+  gi.build(scene, geometry, 4, build);
+  CHECK(updated(Update::WhenChanged));
+  CHECK_FALSE(updated(Update::WhenChanged));
+  // A frame that updates on every frame never keeps.
+  CHECK(updated(Update::EveryFrame));
 }

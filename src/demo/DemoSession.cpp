@@ -58,7 +58,10 @@ void DemoSession::render(const DemoControls& controls, const Camera& camera, flo
       ++updates_;
     }
   }
-  gi_.frame(*renderer_, scene_.scene, *geometry_, camera, indirectSettings(controls), profiler);
+  // A frame in which nothing the radiance is made from changed (the camera moved, or
+  // nothing did) keeps the last radiance: the cone pass alone.
+  gi_.frame(*renderer_, scene_.scene, *geometry_, camera, indirectSettings(controls), profiler,
+            GlobalIllumination::RadianceUpdate::WhenChanged);
   gl::checkErrors("demo.render");
 }
 

@@ -24,6 +24,7 @@ void GlobalIllumination::makeDensePasses() {
 
 void GlobalIllumination::build(const Scene& scene, const GpuGeometry& geometry, int depth,
                                Profiler& profiler, StoreKind store) {
+  ++contents_;
   dynamic_.reset();
   denseDynamic_.reset();
   dynamicList_ = FragmentList{};
@@ -40,6 +41,7 @@ void GlobalIllumination::build(const Scene& scene, const GpuGeometry& geometry, 
 
 void GlobalIllumination::buildDense(const Scene& scene, const GpuGeometry* geometry, int depth,
                                     Profiler& profiler, bool dynamic) {
+  ++contents_;
   auto scope = profiler.scope("dense");
   makeDensePasses();
   voxels_ = SparseVoxels{};
@@ -71,6 +73,7 @@ void GlobalIllumination::buildDense(const Scene& scene, const GpuGeometry* geome
 
 void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& profiler,
                                       StoreKind store) {
+  ++contents_;
   if (store == StoreKind::Dense) {
     dynamic_.reset();
     buildDense(scene, nullptr, depth, profiler, true);
@@ -106,6 +109,7 @@ void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& p
 
 DynamicUpdateStats GlobalIllumination::updateDynamic(const Scene& scene, Profiler& profiler) {
   if (!dynamic()) throw std::logic_error("GlobalIllumination::updateDynamic before buildDynamic");
+  ++contents_;
   const Grid& grid = store_ == StoreKind::Dense ? dense_.grid : voxels_.octree.grid();
   const TriangleSoup soup = flatten(scene, MeshFilter::Dynamic);
   if (soup.size() > 0) {
@@ -152,15 +156,21 @@ IndirectInputs GlobalIllumination::traceCones(const Renderer& renderer, const Sc
 
 void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const GpuGeometry& geometry,
                                const Camera& camera, const IndirectSettings& settings,
-                               Profiler& profiler) {
+                               Profiler& profiler, RadianceUpdate update) {
   renderer.renderShadows(geometry, scene.lights, scene.worldBounds(), profiler);
-  if (store_ == StoreKind::Dense) {
-    denseRadiance_->inject(dense_, renderer.lightViews(), renderer.settings().shadows, profiler);
-    denseRadiance_->run(dense_, profiler);
-  } else {
-    injection_.run(voxels_.octree, radiance_, renderer.lightViews(), renderer.settings().shadows,
-                   profiler);
-    radianceBuilder_.run(voxels_.octree, radiance_, profiler);
+  RadianceInputs inputs{contents_, store_, scene.lights, renderer.settings().shadows};
+  radianceKept_ = update == RadianceUpdate::WhenChanged && radianceInputs_ == inputs;
+  if (!radianceKept_) {
+    radianceInputs_.reset();  // until this update has finished
+    if (store_ == StoreKind::Dense) {
+      denseRadiance_->inject(dense_, renderer.lightViews(), renderer.settings().shadows, profiler);
+      denseRadiance_->run(dense_, profiler);
+    } else {
+      injection_.run(voxels_.octree, radiance_, renderer.lightViews(),
+                     renderer.settings().shadows, profiler);
+      radianceBuilder_.run(voxels_.octree, radiance_, profiler);
+    }
+    radianceInputs_ = std::move(inputs);
   }
   renderer.renderGBuffer(geometry, camera, profiler);
   IndirectInputs in;
@@ -200,6 +210,7 @@ void GlobalIllumination::reloadShaders(const gl::ShaderLibrary& shaders) {
   cones_ = std::move(cones);
   if (denseRadiance) denseRadiance_ = std::move(denseRadiance);
   shaders_ = &shaders;
+  ++contents_;  // the new programs may compute another radiance
 }
 
 }  // namespace svo

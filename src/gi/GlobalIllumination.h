@@ -9,8 +9,11 @@
 // pass names; dynamic meshes are re-voxelized into it and its mips rebuilt (DenseDynamic).
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "dense/DenseBuilder.h"
 #include "dense/DenseDynamic.h"
@@ -65,9 +68,20 @@ class GlobalIllumination {
   // reads the list back.
   [[nodiscard]] Bounds dynamicFragmentBounds() const;
 
+  // Whether frame() updates the radiance (light injection and the radiance mipmap) on every
+  // frame, or only when what it is made from changed since the last update: the lights, the
+  // shadow settings, the store or its contents (build, buildDynamic, updateDynamic,
+  // reloadShaders). The shadow maps are drawn on every frame either way (the direct light
+  // reads them, and they follow the geometry passed in).
+  enum class RadianceUpdate { EveryFrame, WhenChanged };
+
   // Renders one frame into `renderer` (its display() and linear() hold the result).
   void frame(Renderer& renderer, const Scene& scene, const GpuGeometry& geometry,
-             const Camera& camera, const IndirectSettings& settings, Profiler& profiler);
+             const Camera& camera, const IndirectSettings& settings, Profiler& profiler,
+             RadianceUpdate update = RadianceUpdate::EveryFrame);
+  // Whether the last frame() kept the radiance of an earlier frame (RadianceUpdate::WhenChanged
+  // with nothing changed): no injection or radiance pass ran.
+  [[nodiscard]] bool radianceKept() const { return radianceKept_; }
 
   // The cone-tracing pass alone, on the G-buffer of the last frame (benchmarks): returns its
   // wall time in ms after glFinish; its statistics replace coneStats().
@@ -101,6 +115,18 @@ class GlobalIllumination {
   IndirectInputs traceCones(const Renderer& renderer, const Scene& scene,
                             const IndirectSettings& settings, Profiler& profiler,
                             IndirectStats* stats);
+  // What the radiance of the last update was made from (RadianceUpdate::WhenChanged).
+  struct RadianceInputs {
+    std::uint64_t contents = 0;  // contents_ at the update
+    StoreKind store = StoreKind::Octree;
+    std::vector<Light> lights;
+    ShadowSettings shadows;
+    bool operator==(const RadianceInputs&) const = default;
+  };
+  // Counts the changes of the store's contents and of the per-frame programs.
+  std::uint64_t contents_ = 0;
+  std::optional<RadianceInputs> radianceInputs_;
+  bool radianceKept_ = false;
   const gl::ShaderLibrary* shaders_;
   OctreePipeline pipeline_;
   RadianceBuilder radianceBuilder_;

@@ -23,6 +23,7 @@ struct ShadowSettings {
   float normalOffsetTexels = 1.5f;  // receiver moved along its normal by this many texels
   float slopeBias = 2.0f;           // glPolygonOffset factor while rendering the maps
   float constantBias = 2.0f;        // glPolygonOffset units
+  bool operator==(const ShadowSettings&) const = default;
 };
 
 // Blend factors of the compositing pass (docs/rendering.md, "Compositing"):

@@ -85,6 +85,7 @@ struct Light {
   glm::vec3 direction{0.0f, -1.0f, 0.0f};  // spot and directional: the way the light travels
   float innerAngleDegrees = 30.0f;         // spot: full intensity inside this half-angle
   float outerAngleDegrees = 45.0f;         // spot: no light outside this half-angle
+  bool operator==(const Light&) const = default;
 };
 
 struct VoxelSettings {
