@@ -74,9 +74,11 @@ void checkGpuBounds(const Scene& scene, int depth, const char* name) {
 // formats after every step, and a sum landing on a rounding tie may round one unit apart
 // (see test_mipmap_gpu.cpp); the GPU and the reference have the same fragments with the same
 // values (tests/test_voxelize_agree.cpp). Premultiplied by opacity, as the pool stores them:
-// one RGBA8 unit, 1/255, for albedo, opacity and normal; emission is RGBA16F with 11
-// significant bits, so radiance up to 17 (the light) is held to steps of 2^-7 .. 2^-6: one
-// step of the largest value, 1/64.
+// one RGBA8 unit, 1/255, for albedo, opacity and normal. Emission is R11F_G11F_B10F, which
+// both sides round with the same rule (svoQuantizeR11G11B10F) and which holds the light's 17
+// only to steps of 0.25 (red, green) and 0.5 (blue): 1/64 (what it was with RGBA16F, one step
+// of 17 there) asks that they agree exactly, which they do while their inputs are equal, as
+// this scene's uniform lamp makes them.
 constexpr double kStoredTolerance[4] = {1.0 / 255.0 + 1e-6, 1.0 / 255.0 + 1e-6,
                                         1.0 / 255.0 + 1e-6, 1.0 / 64.0};
 
@@ -124,13 +126,13 @@ std::vector<VdbComparison> compareExports(const Scene& scene, int depth, const c
 
 TEST_CASE("GPU octree export equals the reference export on every level: Cornell box 64^3",
           "[gl][vdb]") {
-  // Measured (llvmpipe, 64^3), premultiplied: albedo 0, opacity 0, normal 1/255 (level 4),
-  // emission 0.0078.
+  // Measured (llvmpipe, 64^3), premultiplied: albedo 0, opacity 0, normal 1/255 (level 3),
+  // emission 0 (0.0078 while emission was RGBA16F, up to commit 915cd5d).
   const std::vector<VdbComparison> rows = compareExports(loadDefaultScene(), 6, "cornell-box");
   // As exported (rgb / a), a unit of rgb becomes 1/(255 a): 4/255 for albedo allows it down to
   // a = 1/4; the normal's * 2 - 1 doubles that, 8/255; opacity and emission as above. These hold
   // for this scene only (a smaller a magnifies the unit further). Measured: albedo 0, opacity 0,
-  // normal 0.0213 (level 4: one unit at a = 94/255), emission 0.0078.
+  // normal 0.0244 (level 3, one unit of a small a), emission 0.
   const double tolerance[4] = {4.0 / 255.0, 1.0 / 255.0 + 1e-6, 8.0 / 255.0, 1.0 / 64.0};
   for (const VdbComparison& c : rows) {
     INFO("level " << c.level);

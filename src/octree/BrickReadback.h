@@ -13,7 +13,8 @@
 
 namespace svo {
 
-// Level 0 of one brick texture, RGBA as floats (RGBA8 as value / 255, RGBA16F exactly).
+// Level 0 of one brick texture, RGBA as floats (RGBA8 as value / 255, float formats exactly;
+// R11F_G11F_B10F reads alpha 1).
 class BrickTextureImage {
  public:
   BrickTextureImage() = default;
