@@ -60,12 +60,14 @@ TEST_CASE("demo session: the dynamic object moves, its voxels follow, every view
   const int updates = session.updates();
   session.render(c, camera, 1.0f, {64, 48}, profiler);
   CHECK(session.updates() == updates + 1);
+  CHECK_FALSE(session.gi().radianceKept());  // the object moved: the radiance is updated
   const Bounds moved = session.gi().dynamicFragmentBounds();
   CHECK(glm::length(session.dynamicOffset()) > 0.01f);
   CHECK(glm::length(moved.min - rest.min) > 0.5f * session.gi().voxels().octree.grid().voxelSize());
-  // The same time again: no update.
+  // The same time again: no update, and the radiance of the last frame is kept.
   session.render(c, camera, 1.0f, {64, 48}, profiler);
   CHECK(session.updates() == updates + 1);
+  CHECK(session.gi().radianceKept());
   const ImageRgb8 frame = readTextureRgb8(session.renderer().display());
   CHECK(distinctColours(frame) > 20);
 

@@ -53,7 +53,8 @@ SVO_INLINE float svoQuantizeUfloat(float x, uint mantissaBits, float maxValue) {
   return min(uintBitsToFloat(bits), maxValue);
 }
 
-// An RGB value as a GL_R11F_G11F_B10F texel holds it (the emission bricks; the radiance pool).
+// An RGB value as a GL_R11F_G11F_B10F texel holds it (the emission bricks; the radiance pool,
+// the same format, still leaves its rounding to the image store).
 SVO_INLINE vec3 svoQuantizeR11G11B10F(vec3 v) {
   return vec3(svoQuantizeUfloat(v.x, 6u, 65024.0f), svoQuantizeUfloat(v.y, 6u, 65024.0f),
               svoQuantizeUfloat(v.z, 5u, 64512.0f));
