@@ -1,45 +1,50 @@
 // Border transfer of the leaves, in two steps (BorderTransfer), one thread per leaf with a
 // brick in each:
 //   1. SVO_BORDER_CENTRES: the leaf's own values, its accumulator's exact mean (lib/
-//      brick_leaf.glsl) rounded as the RGBA8 / R11G11B10F texel rounds it, into its brick's
-//      centre sample, which is final: a group of one;
-//   2. (default) every boundary sample, which the bricks of neighbouring leaves duplicate, set
-//      from the centres of the leaves sharing that point (2 on a face, 4 on an edge, 8 at a
-//      corner), leaves without a brick counting as empty (0):
+//      brick_leaf.glsl) rounded as the RGBA8 / R11G11B10F texels round it, into the leaf
+//      values buffer (lib/leaf_values.glsl), which the octree keeps after its build;
+//   2. (default) every sample of the brick, from the own values of the leaves sharing its
+//      point (1 at the centre, 2 on a face, 4 on an edge, 8 at a corner), leaves without a
+//      brick counting as empty (0):
 //   - albedo, normal, emission and the isotropic opacity: the mean over the sharing leaves;
 //   - directional opacity along an axis on which the point lies on a face: the sample's slab
 //     straddles the face, half in the voxel on each side, so the two halves compose along
 //     the axis (shared/slab.h: the covers overlap, max), averaged over the pairs across the
 //     other shared axes; along an axis parallel to the face: the mean (a coverage).
+//   The opacity brick is always written; albedo, normal and emission (SVO_BRICK_ATTRIBUTES)
+//   only where the attribute bricks are asked for (OctreePipeline::attributes): no pass of a
+//   frame reads them.
 // The sharing leaves are found along the neighbour pointers and summed in one fixed order,
-// so every duplicate gets exactly the same value. Step 2 reads only centre samples, which it
+// so every duplicate gets exactly the same value. Step 2 reads only the leaf values, which it
 // never writes, so the pool needs no second (staging) set of textures; and each leaf's mean is
 // computed once, not once for each of the 27 bricks that read it.
 #include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
 #include "lib/border_share.glsl"
+#ifdef SVO_BORDER_CENTRES
+#define SVO_LEAF_VALUES_ACCESS
+#define SVO_LEAF_VALUES_WRITE 1
 #include "lib/brick_leaf.glsl"
+#else
+uniform uvec3 brickGrid;
+#endif
+#include "lib/leaf_values.glsl"
 #include "shared/slab.h"
 
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
-// Step 2 reads the centre samples that step 1 wrote and writes the others.
-layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) restrict uniform image3D albedoPool;
-layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) restrict uniform image3D normalPool;
-layout(r11f_g11f_b10f, binding = SVO_IMG_BRICK_EMISSION) restrict uniform image3D emissionPool;
-layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) restrict uniform image3D opacityPool;
+#ifndef SVO_BORDER_CENTRES
+#ifdef SVO_BRICK_ATTRIBUTES
+layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoPool;
+layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalPool;
+layout(r11f_g11f_b10f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionPool;
+#endif
+layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3D opacityPool;
+#endif
 
 uniform uint level;
-
-// A leaf's own values as its brick would hold them before the transfer.
-struct OwnValue {
-  vec4 albedo;
-  vec4 normal;
-  vec4 emission;  // rgb only: the emission texture has no alpha (the opacity is albedo.a)
-  vec4 opacity;
-};
 
 #ifdef SVO_BORDER_CENTRES
 void main() {
@@ -47,33 +52,13 @@ void main() {
   if (!workNode(node)) return;
   if (!hasBrick(node)) return;
   LeafValue v = leafMean(nodes[node].brick);
-  ivec3 centre = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE) + 1;
-  imageStore(albedoPool, centre, svoQuantizeUnorm8(v.albedo));
-  imageStore(normalPool, centre, svoQuantizeUnorm8(v.normal));
-  imageStore(emissionPool, centre, vec4(svoQuantizeR11G11B10F(v.emission.rgb), 1.0));
-  imageStore(opacityPool, centre, svoQuantizeUnorm8(vec4(v.albedo.a)));
+  storeLeafValue(brickNumber(nodes[node].brick), v.albedo, v.normal, v.emission.rgb);
 }
 #else
-// The own values of the leaf whose brick starts at texel `origin`: its centre sample (step 1);
-// 0 without a brick.
+// The own values of the leaf whose brick starts at texel `origin`; 0 without a brick.
 OwnValue ownValue(ivec3 origin) {
-  OwnValue o;
-  if (origin.x < 0) {
-    o.albedo = vec4(0.0);
-    o.normal = vec4(0.0);
-    o.emission = vec4(0.0);
-    o.opacity = vec4(0.0);
-    return o;
-  }
-  // Rounded again: a driver's unorm-to-float conversion need not give the float that
-  // svoQuantizeUnorm8 computes for the same value (k / 255 in the last bit), and the sums
-  // below must be those of the CPU reference.
-  ivec3 centre = origin + 1;
-  o.albedo = svoQuantizeUnorm8(imageLoad(albedoPool, centre));
-  o.normal = svoQuantizeUnorm8(imageLoad(normalPool, centre));
-  o.emission = imageLoad(emissionPool, centre);
-  o.opacity = svoQuantizeUnorm8(imageLoad(opacityPool, centre));
-  return o;
+  if (origin.x < 0) return emptyValue();
+  return loadLeafValue(svoBrickIndex(uvec3(origin) / SVO_BRICK_SIZE, brickGrid));
 }
 
 void main() {
@@ -86,7 +71,6 @@ void main() {
   OwnValue own[27];
   for (int n = 0; n < 27; ++n) own[n] = ownValue(around[n]);
   for (int s = 0; s < 27; ++s) {
-    if (s == 13) continue;  // the centre: step 1's
     int member[8];
     ivec3 span;
     int members = sharingMembers(s, around, member, span);
@@ -117,9 +101,11 @@ void main() {
       result[axis] = sum * 2.0 * w;
     }
     ivec3 t = origin + ivec3(s % 3, (s / 3) % 3, s / 9);
+#ifdef SVO_BRICK_ATTRIBUTES
     imageStore(albedoPool, t, svoQuantizeUnorm8(albedo * w));
     imageStore(normalPool, t, svoQuantizeUnorm8(normal * w));
     imageStore(emissionPool, t, vec4(svoQuantizeR11G11B10F(emission.rgb * w), 1.0));
+#endif
     imageStore(opacityPool, t, svoQuantizeUnorm8(result));
   }
 }

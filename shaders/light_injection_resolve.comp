@@ -34,7 +34,7 @@ layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
 layout(std430, binding = SVO_BIND_NODE_POSITIONS) readonly restrict buffer NodePositions {
   uint positions[];
 };
-layout(binding = SVO_TEX_VOXEL_NORMAL) uniform sampler3D normalPool;
+#include "lib/leaf_values.glsl"
 #endif
 #if SVO_LIGHT_TYPE == 0
 layout(binding = SVO_TEX_SHADOW_MAP) uniform samplerCubeShadow shadowMap;
@@ -108,7 +108,7 @@ void main() {
 #ifdef SVO_DENSE_STORE
     e = gatherLight(texelFetch(denseNormal, ivec3(p), 0), p);
 #else
-    e = gatherLight(texelFetch(normalPool, ivec3(brick * SVO_BRICK_SIZE) + 1, 0),
+    e = gatherLight(loadLeafValue(svoBrickIndex(brick, brickGrid)).normal,
                     svoUnpackPosition(positions[node]));
 #endif
   }

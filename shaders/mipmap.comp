@@ -8,6 +8,8 @@
 // their covers overlap), then takes the Gaussian across the rows. Every sample, shared ones too, sees its whole kernel, so every node
 // sharing a sample computes the same value from the same lattice points in the same order:
 // the duplicates agree with no border transfer, and the results go straight to the pool.
+// The opacity brick is always filtered; albedo, normal and emission (SVO_BRICK_ATTRIBUTES) only
+// where the attribute bricks are asked for (OctreePipeline::attributes): no frame reads them.
 #include "shared/bindings.h"
 #include "lib/work_nodes.glsl"
 #include "lib/octree_neighbours.glsl"
@@ -17,13 +19,18 @@
 #include "shared/dispatch.h"
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
+#ifdef SVO_BRICK_ATTRIBUTES
 layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D albedoPool;
 layout(binding = SVO_TEX_VOXEL_NORMAL) uniform sampler3D normalPool;
 layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionPool;
-layout(binding = SVO_TEX_VOXEL_OPACITY) uniform sampler3D opacityPool;
 layout(rgba8, binding = SVO_IMG_BRICK_ALBEDO) writeonly restrict uniform image3D albedoOut;
 layout(rgba8, binding = SVO_IMG_BRICK_NORMAL) writeonly restrict uniform image3D normalOut;
 layout(r11f_g11f_b10f, binding = SVO_IMG_BRICK_EMISSION) writeonly restrict uniform image3D emissionOut;
+#define SVO_FIRST_KIND 0
+#else
+#define SVO_FIRST_KIND 3
+#endif
+layout(binding = SVO_TEX_VOXEL_OPACITY) uniform sampler3D opacityPool;
 layout(rgba8, binding = SVO_IMG_BRICK_OPACITY) writeonly restrict uniform image3D opacityOut;
 
 uniform uint level;
@@ -33,10 +40,12 @@ vec4 value[SVO_LATTICE_POINTS];
 
 vec4 fetch(int kind, ivec3 t) {
   if (t.x < 0) return vec4(0.0);
-  return kind == 0   ? texelFetch(albedoPool, t, 0)
-         : kind == 1 ? texelFetch(normalPool, t, 0)
-         : kind == 2 ? texelFetch(emissionPool, t, 0)
-                          : texelFetch(opacityPool, t, 0);
+#ifdef SVO_BRICK_ATTRIBUTES
+  if (kind == 0) return texelFetch(albedoPool, t, 0);
+  if (kind == 1) return texelFetch(normalPool, t, 0);
+  if (kind == 2) return texelFetch(emissionPool, t, 0);
+#endif
+  return texelFetch(opacityPool, t, 0);
 }
 
 vec4 gaussian(ivec3 centre) {
@@ -76,22 +85,28 @@ void main() {
   for (int a = 0; a < SVO_LATTICE_POINTS; ++a) texel[a] = latticeTexel(latticePoint(a));
 
   // One kind at a time: every lattice point read once per node.
-  for (int kind = 0; kind < 4; ++kind) {
+  for (int kind = SVO_FIRST_KIND; kind < 4; ++kind) {
     for (int a = 0; a < SVO_LATTICE_POINTS; ++a) value[a] = fetch(kind, texel[a]);
     for (int s = 0; s < 27; ++s) {
       ivec3 centre = 2 * ivec3(s % 3, (s / 3) % 3, s / 9);
       ivec3 t = origin + centre / 2;
       vec4 g = gaussian(centre);
+#ifdef SVO_BRICK_ATTRIBUTES
       if (kind == 0) {
         imageStore(albedoOut, t, svoQuantizeUnorm8(g));
-      } else if (kind == 1) {
-        imageStore(normalOut, t, svoQuantizeUnorm8(g));
-      } else if (kind == 2) {
-        imageStore(emissionOut, t, vec4(svoQuantizeR11G11B10F(g.rgb), 1.0));
-      } else {
-        vec4 o = vec4(directional(centre, 0), directional(centre, 1), directional(centre, 2), g.w);
-        imageStore(opacityOut, t, svoQuantizeUnorm8(o));
+        continue;
       }
+      if (kind == 1) {
+        imageStore(normalOut, t, svoQuantizeUnorm8(g));
+        continue;
+      }
+      if (kind == 2) {
+        imageStore(emissionOut, t, vec4(svoQuantizeR11G11B10F(g.rgb), 1.0));
+        continue;
+      }
+#endif
+      vec4 o = vec4(directional(centre, 0), directional(centre, 1), directional(centre, 2), g.w);
+      imageStore(opacityOut, t, svoQuantizeUnorm8(o));
     }
   }
 }

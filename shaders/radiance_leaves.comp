@@ -2,7 +2,8 @@
 // in the six direction textures, each from the own radiance of the leaves sharing the sample.
 // A leaf's own radiance is its mean emission plus the light injection's irradiance
 // (light_injection_resolve.comp) reflected by its mean albedo (Lambert, albedo / pi), both
-// opacity-premultiplied like the brick pool; its own means are its brick's centre sample.
+// opacity-premultiplied like the brick pool; its own means are its leaf value (lib/
+// leaf_values.glsl) and its opacity its opacity brick's centre sample.
 // The thread computes it for itself and its 26 neighbours from those inputs (no pass writes
 // them), then applies the border transfer's rule to each sample's sharing group
 // (lib/border_share.glsl; the brick transfer's rule, border_transfer.comp), per direction d
@@ -31,8 +32,7 @@ layout(std430, binding = SVO_BIND_INJECTION) readonly restrict buffer Injection 
   uint injection[];
 };
 #include "lib/radiance_images.glsl"
-layout(binding = SVO_TEX_VOXEL_ALBEDO) uniform sampler3D albedoPool;
-layout(binding = SVO_TEX_VOXEL_EMISSION) uniform sampler3D emissionPool;
+#include "lib/leaf_values.glsl"
 layout(binding = SVO_TEX_RADIANCE_OPACITY) uniform sampler3D opacityPool;
 
 uniform uvec3 brickGrid;
@@ -42,9 +42,11 @@ const float kPi = 3.14159265358979;
 
 // The own radiance of the leaf whose brick starts at texel `origin`.
 vec3 leafRadiance(ivec3 origin) {
-  vec4 albedo = texelFetch(albedoPool, origin + 1, 0);
-  vec4 emission = texelFetch(emissionPool, origin + 1, 0);
-  uint base = svoBrickIndex(uvec3(origin / SVO_BRICK_SIZE), brickGrid) * SVO_INJECTION_WORDS;
+  uint brick = svoBrickIndex(uvec3(origin / SVO_BRICK_SIZE), brickGrid);
+  OwnValue own = loadLeafValue(brick);
+  vec4 albedo = own.albedo;
+  vec4 emission = own.emission;
+  uint base = brick * SVO_INJECTION_WORDS;
   vec3 irradiance = vec3(uintBitsToFloat(injection[base]), uintBitsToFloat(injection[base + 1u]),
                          uintBitsToFloat(injection[base + 2u]));
   // Both are premultiplied by the opacity already.

@@ -1,5 +1,7 @@
 #include "OctreeTestUtil.h"
 
+#include "octree/OctreePipeline.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -41,6 +43,13 @@ void buildBricksOnGpu(Built& b) {
   writer.run(b.octree, {&b.list}, profiler);
   border.run(b.octree, b.octree.depth(), profiler);
   mipmapper.run(b.octree, profiler);
+  makeBrickAttributes(b.octree);
+}
+
+void makeBrickAttributes(Octree& octree) {
+  static OctreePipeline pipeline(shaderLibrary());
+  Profiler profiler(false);
+  pipeline.attributes(octree, profiler);
 }
 
 std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {
@@ -64,7 +73,8 @@ std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {
   return where;
 }
 
-BrickComparison compareBricks(const Octree& octree, const ReferenceBricks& cpu) {
+BrickComparison compareBricks(Octree& octree, const ReferenceBricks& cpu) {
+  makeBrickAttributes(octree);
   BrickComparison r;
   const BrickPool& pool = octree.bricks();
   const glm::uvec3 size = pool.texels();

@@ -24,7 +24,10 @@ struct Built {
 Built buildOnGpu(const Scene& scene, int depth, const OctreeBuildOptions& options = {});
 
 // Then neighbours, bricks, the leaf write and the border transfer.
+// Neighbours, bricks, leaf write, border transfer and mipmap, then the attribute bricks.
 void buildBricksOnGpu(Built& built);
+// The albedo, normal and emission bricks (OctreePipeline::attributes) where they are missing.
+void makeBrickAttributes(Octree& octree);
 
 // Level and position of every node reached from the root tile, by node index (level -1 for
 // nodes not reached).
@@ -42,6 +45,7 @@ struct BrickComparison {
   std::size_t differing = 0;        // values off by more than half a unit
   std::size_t anisotropic = 0;      // interior samples whose x and y opacity differ
 };
-BrickComparison compareBricks(const Octree& octree, const ReferenceBricks& cpu);
+// Makes the attribute bricks first where they are missing.
+BrickComparison compareBricks(Octree& octree, const ReferenceBricks& cpu);
 
 }  // namespace svo::test

@@ -15,10 +15,13 @@
 #include "SharedScene.h"
 #include "OctreeTestUtil.h"
 #include "octree/BrickPool.h"
+#include "octree/OctreePipeline.h"
+#include "octree/ReferenceBricks.h"
 #include "octree/OctreeBuilder.h"
 #include "octree/OctreeNeighbours.h"
 #include "octree/ReferenceOctree.h"
 #include "scene/SceneLoader.h"
+#include "scene/TriangleSoup.h"
 #include "shared/brick.h"
 
 using namespace svo;
@@ -253,4 +256,59 @@ TEST_CASE("a brick pool over its limit names the bytes and the deepest level tha
                                                                      std::to_string(deepest)));
   }
   CHECK(b.octree.bricks().capacity() == 0);  // nothing was allocated
+}
+
+TEST_CASE("a frame's octree holds opacity bricks and leaf values only; attribute bricks on demand",
+          "[gl][bricks]") {
+  static OctreePipeline pipeline(test::shaderLibrary());
+  const Scene scene = loadDefaultScene();
+  const int depth = 5;
+  const TriangleSoup soup = flatten(scene);
+  const GpuGeometry geometry(scene, soup);
+  Profiler profiler(false);
+  SparseVoxels v = pipeline.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
+  const BrickPool& pool = v.octree.bricks();
+  REQUIRE(pool.used > 0);
+  // No albedo, normal or emission brick after a build: no frame reads them.
+  CHECK_FALSE(pool.textures.hasAttributes());
+  CHECK_FALSE(bool(pool.textures.albedo));
+  CHECK_FALSE(bool(pool.textures.normal));
+  CHECK_FALSE(bool(pool.textures.emission));
+  std::map<std::string, std::uint64_t> before;
+  for (const PoolFigure& f : poolFigures(v)) before[f.name] = f.allocatedBytes;
+  CHECK(before.count("brick albedo") == 0);
+  CHECK(before.at("leaf values") == std::uint64_t(pool.capacity()) * 16);
+  CHECK(before.at("brick opacity") == std::uint64_t(pool.capacity()) * 27 * 4);
+
+  const auto readOpacity = [&] {
+    std::vector<std::uint8_t> texels(std::size_t(pool.texelCount()) * 4);
+    glGetTextureImage(pool.textures.opacity.id(), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                      GLsizei(texels.size()), texels.data());
+    return texels;
+  };
+  const std::vector<std::uint8_t> opacity = readOpacity();
+  // Made on demand from the leaf values: the opacity bricks stay bit for bit what they were,
+  // and the attribute bricks are the CPU reference's (the [bricks] and [mipmap] checks).
+  pipeline.attributes(v.octree, profiler);
+  CHECK(pool.textures.hasAttributes());
+  CHECK(readOpacity() == opacity);
+  std::map<std::string, std::uint64_t> after;
+  for (const PoolFigure& f : poolFigures(v)) after[f.name] = f.allocatedBytes;
+  CHECK(after.count("brick albedo") == 1);
+  // Every level's attribute bricks, made from the leaf values, against the CPU reference of
+  // the same fragments, with the mipmap test's bounds (one RGBA8 unit where a sum lands on a
+  // rounding tie).
+  const test::Built fragments = test::buildOnGpu(scene, depth);
+  const ReferenceBricks cpu(ReferenceOctree(fragments.fragments, depth));
+  const test::BrickComparison c = test::compareBricks(v.octree, cpu);
+  INFO("albedo " << c.maxErr[0] << " normal " << c.maxErr[1] << " emission " << c.maxErr[2]
+                 << " opacity " << c.maxErr[3] << ", " << c.missing << " missing, " << c.differing
+                 << " differing of " << c.compared * 16);
+  CHECK(c.missing == 0);
+  CHECK(c.compared == 27 * std::size_t(pool.used));
+  CHECK(c.maxErr[0] <= 1.0 / 255.0 + 1e-6);
+  CHECK(c.maxErr[1] <= 1.0 / 255.0 + 1e-6);
+  CHECK(c.maxErr[2] <= 4e-3);
+  CHECK(c.maxErr[3] <= 1.0 / 255.0 + 1e-6);
+  CHECK(double(c.differing) <= 1e-3 * double(c.compared * 16));
 }

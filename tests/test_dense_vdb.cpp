@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "ConeTestUtil.h"
+#include "OctreeTestUtil.h"
 #include "GlTestContext.h"
 #include "TempDir.h"
 #include "gi/DenseRadiance.h"
@@ -24,7 +25,8 @@ TEST_CASE("the dense store's mip levels against the octree's levels, through Ope
   Scene scene = loadDefaultScene();
   const int depth = 5;
   scene.voxels.depth = depth;
-  const test::Traced octree = test::build(scene, StoreKind::Octree);
+  test::Traced octree = test::build(scene, StoreKind::Octree);
+  test::makeBrickAttributes(octree.voxels.octree);
   const test::Traced dense = test::build(scene, StoreKind::Dense);
   const Grid grid = makeGrid(scene, depth);
   test::TempDir dir("svo-dense-vdb");

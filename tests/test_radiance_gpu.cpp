@@ -149,6 +149,8 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   const GpuGeometry geometry(scene, soup);
   Profiler profiler(false);
   SparseVoxels v = pipeline.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
+  // The frame's passes need no attribute bricks; the check below reads emission's.
+  CHECK_FALSE(v.octree.bricks().textures.hasAttributes());
   RadiancePool radiance;
   RadianceBuilder::prepare(v.octree, radiance);
   builder.run(v.octree, radiance, profiler);
@@ -156,6 +158,7 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   const glm::uvec3 size = radiance.texels();
   Pools g;
   for (std::size_t d = 0; d < 6; ++d) g.dir[d] = download(radiance.directions[d], size);
+  pipeline.attributes(v.octree, profiler);
   const Volume emission = download(v.octree.bricks().textures.emission, size);
   g.opacity = download(v.octree.bricks().textures.opacity, size);
   g.nodes = v.octree.downloadNodes();

@@ -116,7 +116,8 @@ struct PassProgram {
 std::vector<PassProgram> passPrograms() {
   const std::vector<gl::ShaderDefine> dense{{"SVO_DENSE_STORE", "1"}}, list{{"SVO_NODE_LIST", "1"}};
   const std::vector<gl::ShaderDefine> centres{{"SVO_BORDER_CENTRES", "1"}},
-      centresList{{"SVO_BORDER_CENTRES", "1"}, {"SVO_NODE_LIST", "1"}};
+      centresList{{"SVO_BORDER_CENTRES", "1"}, {"SVO_NODE_LIST", "1"}},
+      attributes{{"SVO_BRICK_ATTRIBUTES", "1"}};
   std::vector<PassProgram> programs{
       {{"voxelize.vert", "voxelize.geom", "voxelize.frag"}, {}},
       {{"octree_count.comp"}, {}},
@@ -132,8 +133,10 @@ std::vector<PassProgram> passPrograms() {
       {{"border_transfer.comp"}, list},
       {{"border_transfer.comp"}, centres},
       {{"border_transfer.comp"}, centresList},
+      {{"border_transfer.comp"}, attributes},
       {{"mipmap.comp"}, {}},
       {{"mipmap.comp"}, list},
+      {{"mipmap.comp"}, attributes},
       {{"work_list.comp"}, {}},
       {{"dynamic_neighbours.comp"}, {}},
       {{"light_injection.comp"}, {}},

@@ -39,7 +39,9 @@ SparseVoxels buildPipeline(const Scene& scene, const TriangleSoup& soup, const G
   static OctreePipeline pipeline(test::shaderLibrary());
   Profiler profiler(test::glContext().info().timerQueries);
   const GpuGeometry geometry(scene, soup);
-  return pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
+  SparseVoxels v = pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
+  pipeline.attributes(v.octree, profiler);
+  return v;
 }
 
 // The GPU leaves of `scene` at `depth` against OpenVDB's distances: both bounds hold.
@@ -205,6 +207,14 @@ TEST_CASE("GPU octree export: occupancy only, one level, bad input", "[gl][vdb]"
                        nodes.data());
   CHECK_THROWS_WITH(gpuOctreeLevels(b.octree, false),
                     Catch::Contains("corrupt") && Catch::Contains("out of range"));
+
+  // Attributes asked of an octree whose attribute bricks were not made (a frame's octree has
+  // none): an error saying so, not a read of missing textures.
+  SparseVoxels v = buildPipeline(scene, soup, grid);
+  REQUIRE(v.octree.bricks().textures.hasAttributes());
+  v.octree.edit("the test", [](Octree::Contents& c) { dropAttributeTextures(c.bricks); });
+  CHECK_THROWS_WITH(gpuOctreeLevels(v.octree, true), Catch::Contains("were not made"));
+  CHECK(gpuOctreeLevels(v.octree, false).levels.size() == std::size_t(kDepth) + 1);
 }
 
 TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the GPU leaves", "[gl][vdb]") {

@@ -29,6 +29,7 @@
 #define SVO_BIND_MARKS 14             // Marks: work_list.comp's per-node marks
 #define SVO_BIND_CHANGED 15           // Changed: dynamic_neighbours.comp's changed flags
 #define SVO_BIND_INJECTION 16         // Injection: the radiance injection accumulators
+#define SVO_BIND_LEAF_VALUES 17       // LeafValues: each leaf's own values (shared/brick.h)
 
 // Buffers of single passes (their numbers overlap the octree's in other programs).
 #define SVO_BIND_VOXELIZE_PARAMS 0   // voxelize: uniform block VoxelizeParamsBlock

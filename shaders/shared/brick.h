@@ -19,6 +19,13 @@
 //   halved its emission (docs/octree.md, "Leaf values").
 #define SVO_ACCUMULATOR_WORDS 13u
 #define SVO_EMISSION_SCALE 64.0f
+// Per-brick leaf value (the leaf's own voxel, kept for the whole octree's life): what the
+// radiance passes and the attribute bricks are made from once the build's accumulators are
+// gone. Words: [0] albedo rgb * opacity, opacity (packUnorm4x8 of the RGBA8-rounded mean);
+// [1] (normal * 0.5 + 0.5) * opacity, opacity (the same); [2] emission r, g * opacity and
+// [3] emission b * opacity (packHalf2x16 of the R11G11B10F-rounded value, which a half float
+// holds exactly: the same 5 exponent bits, more mantissa bits). Interior bricks' words are 0.
+#define SVO_LEAF_VALUE_WORDS 4u
 
 SVO_NAMESPACE_BEGIN
 

@@ -171,7 +171,9 @@ int runExportVdb(const ExportVdbArgs& args) {
     const GpuGeometry geometry(scene, soup);
     const std::string& octreeOut = dense ? args.octreeOutput : args.output;
     OctreePipeline pipeline(shaders);
-    const SparseVoxels voxels = pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
+    SparseVoxels voxels = pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
+    // The exported albedo, normal and emission: bricks no frame needs, made for the export.
+    if (args.attributes) pipeline.attributes(voxels.octree, profiler);
     // Radiance: the scene's lights injected from their views (shadow maps of 256^2) and the
     // emission, filtered like the renderer's.
     RadiancePool radiance;

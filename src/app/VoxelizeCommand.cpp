@@ -56,12 +56,10 @@ int runVoxelize(const VoxelizeArgs& args) {
   std::printf("octree nodes     %u tiles x 8 = %u nodes, node pool %.2f MiB, %.1f%% in use\n",
               octree.tilesUsed(), octree.tilesUsed() * 8,
               double(octree.nodePoolBytes()) / 1048576.0, 100.0 * octree.nodePoolUtilization());
-  std::printf("bricks           %u in a %ux%ux%u grid, %.2f MiB in four textures, %.1f%% in use\n",
+  std::printf("bricks           %u in a %ux%ux%u grid, %.2f MiB (opacity and leaf values), %.1f%% in use\n",
               octree.bricks().used, octree.bricks().grid.x, octree.bricks().grid.y,
               octree.bricks().grid.z,
-              double(octree.bricks().albedoBytes() + octree.bricks().normalBytes() +
-                     octree.bricks().emissionBytes() + octree.bricks().opacityBytes()) /
-                  1048576.0,
+              double(octree.bricks().opacityBytes() + octree.bricks().leafValueBytes()) / 1048576.0,
               100.0 * octree.bricks().utilization());
   std::printf("timings:\n%s", profiler.table().c_str());
   std::printf("fragments/s      %.3g (counting + writing pass)\n",

@@ -67,6 +67,13 @@ void DemoSession::render(const DemoControls& controls, const Camera& camera, flo
 
 void DemoSession::show(const DemoControls& controls, glm::ivec2 viewport, Profiler& profiler) {
   auto scope = profiler.scope("view");
+  // The voxel view and the slices of albedo, normal and emission show attribute bricks, which
+  // the octree makes only when asked (a dynamic update drops them again).
+  const bool attributes =
+      controls.view == View::Voxels ||
+      (controls.view == View::BrickSlice && controls.brickTexture != BrickTexture::Opacity &&
+       controls.brickTexture != BrickTexture::RadianceXp);
+  if (attributes && gi_.voxels().octree.bricks().used > 0) gi_.brickAttributes(profiler);
   views_->show(controls, *renderer_, gi_, viewport, profiler);
 }
 

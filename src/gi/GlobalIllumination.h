@@ -96,6 +96,9 @@ class GlobalIllumination {
   [[nodiscard]] StoreKind store() const { return store_; }
   // The octree (empty while the dense store is built) and the dense store (empty otherwise).
   [[nodiscard]] const SparseVoxels& voxels() const { return voxels_; }
+  // Makes the octree's albedo, normal and emission bricks, which no frame reads
+  // (OctreePipeline::attributes), for a view that shows them; a no-op where they exist.
+  void brickAttributes(Profiler& profiler) { pipeline_.attributes(voxels_.octree, profiler); }
   [[nodiscard]] const DenseStore& dense() const { return dense_; }
   [[nodiscard]] const RadiancePool& radiance() const { return radiance_; }
   [[nodiscard]] const ConeTracePass& cones() const { return cones_; }

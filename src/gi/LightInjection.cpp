@@ -68,7 +68,8 @@ InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
                      octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, radiance.injection.id());
-    glBindTextureUnit(SVO_TEX_VOXEL_NORMAL, octree.bricks().textures.normal.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES,
+                     octree.bricks().leafValues.id());
     glBindTextureUnit(SVO_TEX_SHADOW_MAP, view.depth ? view.depth.id() : 0);
     dispatchLevelNodes(octree, octree.depth(), resolve);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

@@ -78,8 +78,7 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
                      octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, pool.injection.id());
-    glBindTextureUnit(SVO_TEX_VOXEL_ALBEDO, bricks.textures.albedo.id());
-    glBindTextureUnit(SVO_TEX_VOXEL_EMISSION, bricks.textures.emission.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES, bricks.leafValues.id());
     glBindTextureUnit(SVO_TEX_RADIANCE_OPACITY, bricks.textures.opacity.id());
     pool.bindImages(SVO_IMG_RADIANCE_XP, GL_WRITE_ONLY);
     dispatchLevelNodes(octree, D, leaves_);

@@ -16,10 +16,13 @@ BorderTransfer::BorderTransfer(const gl::ShaderLibrary& shaders)
                                  {{"SVO_BORDER_CENTRES", "1"}, {"SVO_NODE_LIST", "1"}})),
       program_(shaders.build("border.transfer", {"border_transfer.comp"})),
       listProgram_(shaders.build("border.transfer.list", {"border_transfer.comp"},
-                                 {{"SVO_NODE_LIST", "1"}})) {}
+                                 {{"SVO_NODE_LIST", "1"}})),
+      attributes_(shaders.build("border.transfer.attributes", {"border_transfer.comp"},
+                                {{"SVO_BRICK_ATTRIBUTES", "1"}})) {}
 
-void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level) {
-  if (!octree.leafAccumulators()) {
+void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level,
+                          bool accumulators) {
+  if (accumulators && !octree.leafAccumulators()) {
     // They hold every leaf's own values; a finished static build has released them.
     throw std::logic_error(
         "border transfer: the octree has no leaf accumulators (released "
@@ -34,19 +37,22 @@ void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level)
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool().id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions().id());
   glUniform3ui(program.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
-                   octree.leafAccumulators().id());
-  // The second step reads the centre samples the first wrote.
-  pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_READ_WRITE);
+  if (accumulators) {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
+                     octree.leafAccumulators().id());
+  }
+  // The first step writes the leaf values, the second reads them.
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES, pool.leafValues.id());
+  pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
 }
 
 void BorderTransfer::run(Octree& octree, int level, Profiler& profiler) {
   {
     auto scope = profiler.scope("border.transfer.level" + std::to_string(level));
-    bind(centres_, octree, level);
+    bind(centres_, octree, level, true);
     dispatchLevelNodes(octree, level, centres_);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    bind(program_, octree, level);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    bind(program_, octree, level, true);
     dispatchLevelNodes(octree, level, program_);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
@@ -58,15 +64,29 @@ void BorderTransfer::runList(Octree& octree, int level, const gl::Buffer& list,
                              Profiler& profiler) {
   {
     auto scope = profiler.scope("border.transfer.level" + std::to_string(level));
-    bind(centresList_, octree, level);
+    bind(centresList_, octree, level, true);
     dispatchWorkList(list);
-    glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-    bind(listProgram_, octree, level);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    bind(listProgram_, octree, level, true);
     dispatchWorkList(list);
     glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                     GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
   }
   gl::checkErrors("border.transfer.list");
+}
+
+void BorderTransfer::attributes(Octree& octree, int level, Profiler& profiler) {
+  if (!octree.bricks().textures.hasAttributes()) {
+    throw std::logic_error("border transfer: the attribute bricks were asked for but not made");
+  }
+  {
+    auto scope = profiler.scope("border.attributes.level" + std::to_string(level));
+    bind(attributes_, octree, level, false);
+    dispatchLevelNodes(octree, level, attributes_);
+    glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
+                    GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  }
+  gl::checkErrors("border.attributes");
 }
 
 }  // namespace svo

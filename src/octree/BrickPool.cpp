@@ -56,28 +56,59 @@ gl::Texture makePoolTexture(const char* label, GLenum format, glm::uvec3 size) {
   return t;
 }
 
-BrickTextures makeTextures(const std::string& prefix, glm::uvec3 size) {
-  BrickTextures t;
+void makeAttributes(BrickTextures& t, const std::string& prefix, glm::uvec3 size) {
   t.albedo = makePoolTexture((prefix + ".albedo").c_str(), GL_RGBA8, size);
   t.normal = makePoolTexture((prefix + ".normal").c_str(), GL_RGBA8, size);
   t.emission = makePoolTexture((prefix + ".emission").c_str(), GL_R11F_G11F_B10F, size);
+}
+
+BrickTextures makeTextures(const std::string& prefix, glm::uvec3 size) {
+  BrickTextures t;
   t.opacity = makePoolTexture((prefix + ".opacity").c_str(), GL_RGBA8, size);
   return t;
 }
 
+gl::Buffer makeLeafValues(std::uint64_t capacity) {
+  gl::Buffer b("bricks.leaf_values", std::size_t(std::max<std::uint64_t>(capacity, 1)) * 16);
+  b.clearToZero();
+  return b;
+}
+
 }  // namespace
 
+void makeAttributeTextures(BrickPool& pool) {
+  if (pool.textures.hasAttributes()) return;
+  makeAttributes(pool.textures, "bricks", pool.texels());
+  if (glGetError() == GL_OUT_OF_MEMORY) {
+    dropAttributeTextures(pool);
+    throw OctreeAllocationError("octree: out of GPU memory making the attribute bricks (" +
+                                std::to_string(pool.capacity() *
+                                               BrickAllocator::kAttributeBytesPerBrick) +
+                                " bytes)");
+  }
+}
+
+void dropAttributeTextures(BrickPool& pool) {
+  pool.textures.albedo = {};
+  pool.textures.normal = {};
+  pool.textures.emission = {};
+}
+
 void BrickTextures::bindSamplers(GLuint firstUnit) const {
-  glBindTextureUnit(firstUnit + 0, albedo.id());
-  glBindTextureUnit(firstUnit + 1, normal.id());
-  glBindTextureUnit(firstUnit + 2, emission.id());
+  if (hasAttributes()) {
+    glBindTextureUnit(firstUnit + 0, albedo.id());
+    glBindTextureUnit(firstUnit + 1, normal.id());
+    glBindTextureUnit(firstUnit + 2, emission.id());
+  }
   glBindTextureUnit(firstUnit + 3, opacity.id());
 }
 
 void BrickTextures::bindImages(GLuint firstUnit, GLenum access) const {
-  glBindImageTexture(firstUnit + 0, albedo.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
-  glBindImageTexture(firstUnit + 1, normal.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
-  glBindImageTexture(firstUnit + 2, emission.id(), 0, GL_TRUE, 0, access, GL_R11F_G11F_B10F);
+  if (hasAttributes()) {
+    glBindImageTexture(firstUnit + 0, albedo.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
+    glBindImageTexture(firstUnit + 1, normal.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
+    glBindImageTexture(firstUnit + 2, emission.id(), 0, GL_TRUE, 0, access, GL_R11F_G11F_B10F);
+  }
   glBindImageTexture(firstUnit + 3, opacity.id(), 0, GL_TRUE, 0, access, GL_RGBA8);
 }
 
@@ -100,9 +131,11 @@ void copyTextures(const BrickTextures& from, const BrickTextures& to, glm::uvec3
     glCopyImageSubData(a.id(), GL_TEXTURE_3D, 0, 0, 0, 0, b.id(), GL_TEXTURE_3D, 0, 0, 0, 0,
                        GLsizei(texels.x), GLsizei(texels.y), GLsizei(texels.z));
   };
-  copy(from.albedo, to.albedo);
-  copy(from.normal, to.normal);
-  copy(from.emission, to.emission);
+  if (from.hasAttributes() && to.hasAttributes()) {
+    copy(from.albedo, to.albedo);
+    copy(from.normal, to.normal);
+    copy(from.emission, to.emission);
+  }
   copy(from.opacity, to.opacity);
 }
 
@@ -124,13 +157,18 @@ bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
   const glm::uvec3 oldTexels = pool.texels();
   const glm::uvec3 grid(pool.grid.x, pool.grid.y, std::uint32_t(z));
   BrickTextures textures = makeTextures("bricks", grid * 3u);
+  // Attribute bricks are not grown: they would be stale after the update that grows the pool.
+  gl::Buffer leafValues = makeLeafValues(std::uint64_t(grid.x) * grid.y * grid.z);
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory growing the brick pool to " +
                                 std::to_string(capacity * BrickAllocator::kBytesPerBrick) +
                                 " bytes");
   }
   copyTextures(pool.textures, textures, oldTexels);
+  glCopyNamedBufferSubData(pool.leafValues.id(), leafValues.id(), 0, 0,
+                           GLsizeiptr(pool.leafValueBytes()));
   pool.textures = std::move(textures);
+  pool.leafValues = std::move(leafValues);
   pool.grid = grid;
   return true;
 }
@@ -162,22 +200,22 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
       count > 0xFFFFFFFFull ? glm::uvec3(0) : brickGridFor(std::uint32_t(count), maxPerAxis);
   if (grid.x == 0) {
     throw OctreeAllocationError("octree: the brick pool needs " + std::to_string(count) +
-                                " bricks (" + std::to_string(count * 27 * 20) +
-                                " bytes in its four textures) but a 3D texture holds "
+                                " bricks (" + std::to_string(count * kBytesPerBrick) +
+                                " bytes) but a 3D texture holds "
                                 "at most " +
                                 std::to_string(maxPerAxis) + "^3 bricks; use a smaller depth");
   }
   // The old pool (a rebuild's) goes before the new one is made.
-  if (octree.bricks().textures.albedo) {
+  if (octree.bricks().textures.opacity) {
     octree.edit("the brick pool's release", [](Octree::Contents& c) { c.bricks = BrickPool{}; });
   }
   BrickPool pool;
   pool.grid = grid;
   pool.textures = makeTextures("bricks", pool.texels());
+  pool.leafValues = makeLeafValues(pool.capacity());
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory allocating the brick pool of " +
-                                std::to_string(pool.albedoBytes() + pool.normalBytes() +
-                                               pool.emissionBytes() + pool.opacityBytes()) +
+                                std::to_string(pool.opacityBytes() + pool.leafValueBytes()) +
                                 " bytes");
   }
   const std::uint32_t zero[2] = {0, 0};

@@ -15,15 +15,22 @@ namespace svo {
 
 class Octree;
 
-// One set of brick textures, all of the same size (3 texels per brick per axis).
+// One set of brick textures, all of the same size (3 texels per brick per axis). A frame
+// reads only the opacity (the cone tracer, with the radiance pool's six directions); albedo,
+// normal and emission bricks exist only where something asks for them
+// (OctreePipeline::attributes: the VDB export, the demo's voxel view, the tests), made from
+// the pool's leaf values. Unmade ones are 0 (`hasAttributes()` false).
 struct BrickTextures {
-  gl::Texture albedo;    // RGBA8: albedo * opacity, opacity
-  gl::Texture normal;    // RGBA8: (normal * 0.5 + 0.5) * opacity, opacity
-  gl::Texture emission;  // R11F_G11F_B10F: emitted radiance * opacity (the opacity is albedo's alpha)
+  gl::Texture albedo;    // RGBA8: albedo * opacity, opacity (on demand)
+  gl::Texture normal;    // RGBA8: (normal * 0.5 + 0.5) * opacity, opacity (on demand)
+  gl::Texture emission;  // R11F_G11F_B10F: emitted radiance * opacity (on demand; the opacity is albedo's alpha)
   gl::Texture opacity;   // RGBA8: directional opacity along x, y, z; isotropic opacity
   // Radiance (six directions at interior levels) joins with light injection.
 
-  void bindSamplers(GLuint firstUnit) const;  // units firstUnit .. firstUnit + 3
+  [[nodiscard]] bool hasAttributes() const { return bool(albedo); }
+  // Units firstUnit .. firstUnit + 3 (albedo, normal, emission, opacity); the attributes'
+  // units only where they exist.
+  void bindSamplers(GLuint firstUnit) const;
   void bindImages(GLuint firstUnit, GLenum access) const;
 };
 
@@ -31,6 +38,9 @@ struct BrickPool {
   glm::uvec3 grid{0};      // bricks per axis
   std::uint32_t used = 0;  // bricks handed out
   BrickTextures textures;  // the pool the cone tracer samples
+  // Each leaf's own values, SVO_LEAF_VALUE_WORDS uints per brick (shared/brick.h): what the
+  // radiance passes and the attribute bricks are made from.
+  gl::Buffer leafValues;
 
   [[nodiscard]] std::uint32_t capacity() const { return grid.x * grid.y * grid.z; }
   [[nodiscard]] glm::uvec3 texels() const { return grid * 3u; }
@@ -40,6 +50,7 @@ struct BrickPool {
   [[nodiscard]] std::uint64_t normalBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t emissionBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t opacityBytes() const { return texelCount() * 4; }
+  [[nodiscard]] std::uint64_t leafValueBytes() const { return std::uint64_t(capacity()) * 16; }
   [[nodiscard]] std::uint64_t usedTexels() const { return std::uint64_t(used) * 27; }
   [[nodiscard]] double utilization() const {
     return capacity() == 0 ? 0.0 : double(used) / double(capacity());
@@ -54,6 +65,11 @@ glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis);
 // of a brick word), and the largest shader storage buffer, as the current context says.
 std::uint32_t maxBricksPerAxis();
 std::uint64_t maxStorageBufferBytes();
+
+// Makes the pool's albedo, normal and emission textures (zero) where it has none.
+void makeAttributeTextures(BrickPool& pool);
+// Releases them (a change of the leaf values makes them stale).
+void dropAttributeTextures(BrickPool& pool);
 
 // Grows `pool` to hold at least `capacity` bricks while every brick
 // keeps its coordinates and number: the grid gains z layers only, and the old texels are
@@ -70,8 +86,10 @@ class BrickAllocator {
   // naming the bytes when the pool does not fit the driver's 3D texture size.
   void run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes = 0);
 
-  // Bytes of one brick in its four textures.
-  static constexpr std::uint64_t kBytesPerBrick = 27 * (4 + 4 + 4 + 4);
+  // Bytes of one brick as a frame holds it: its opacity texture's 27 samples and its leaf
+  // value (the attribute textures, 27 * (4 + 4 + 4) more, only on demand).
+  static constexpr std::uint64_t kBytesPerBrick = 27 * 4 + 16;
+  static constexpr std::uint64_t kAttributeBytesPerBrick = 27 * (4 + 4 + 4);
 
  private:
   gl::Program program_;

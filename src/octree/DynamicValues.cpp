@@ -170,6 +170,8 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
   octree.edit("the dynamic brick allocation", [&](Octree::Contents& c) {
     BrickPool& pool = c.bricks;
     auto s = profiler.scope("dynamic.bricks");
+    // The update changes leaf values; attribute bricks made before would be stale.
+    dropAttributeTextures(pool);
     if (c.brickBound > pool.capacity()) {
       const std::uint32_t oldCapacity = pool.capacity();
       growBrickPool(pool, std::max<std::uint64_t>(c.brickBound, c.brickBound * 5 / 4));

@@ -1,5 +1,6 @@
 #include "octree/Mipmapper.h"
 
+#include <stdexcept>
 #include <string>
 
 #include "gl/Dispatch.h"
@@ -10,7 +11,9 @@ namespace svo {
 
 Mipmapper::Mipmapper(const gl::ShaderLibrary& shaders)
     : program_(shaders.build("mipmap", {"mipmap.comp"})),
-      listProgram_(shaders.build("mipmap.list", {"mipmap.comp"}, {{"SVO_NODE_LIST", "1"}})) {}
+      listProgram_(shaders.build("mipmap.list", {"mipmap.comp"}, {{"SVO_NODE_LIST", "1"}})),
+      attributes_(shaders.build("mipmap.attributes", {"mipmap.comp"},
+                                {{"SVO_BRICK_ATTRIBUTES", "1"}})) {}
 
 void Mipmapper::bind(const gl::Program& program, Octree& octree, int level) {
   const BrickPool& pool = octree.bricks();
@@ -26,12 +29,17 @@ void Mipmapper::bind(const gl::Program& program, Octree& octree, int level) {
   pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
 }
 
-void Mipmapper::run(Octree& octree, Profiler& profiler) {
+void Mipmapper::run(Octree& octree, Profiler& profiler, bool attributes) {
+  if (attributes && !octree.bricks().textures.hasAttributes()) {
+    throw std::logic_error("mipmap: the attribute bricks were asked for but not made");
+  }
+  const gl::Program& program = attributes ? attributes_ : program_;
   for (int level = octree.depth() - 1; level >= 1; --level) {
     {
-      auto scope = profiler.scope("mipmap.level" + std::to_string(level));
-      bind(program_, octree, level);
-      dispatchLevelNodes(octree, level, program_);
+      auto scope = profiler.scope((attributes ? "mipmap.attributes.level" : "mipmap.level") +
+                                  std::to_string(level));
+      bind(program, octree, level);
+      dispatchLevelNodes(octree, level, program);
       glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT |
                       GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
     }

@@ -16,8 +16,9 @@ class Mipmapper {
   explicit Mipmapper(const gl::ShaderLibrary& shaders);
 
   // Needs the leaf level's bricks final in the pool (leaf write, then its border transfer),
-  // the neighbour pool and the node positions.
-  void run(Octree& octree, Profiler& profiler);
+  // the neighbour pool and the node positions. Filters the opacity bricks; with `attributes`
+  // the albedo, normal and emission bricks too (they must exist: makeAttributeTextures).
+  void run(Octree& octree, Profiler& profiler, bool attributes = false);
   // Filters the nodes of a work list of `level` (shared/work_list.h; indirect dispatch); the
   // level below must be final.
   void filterList(Octree& octree, int level, const gl::Buffer& list, Profiler& profiler);
@@ -26,6 +27,7 @@ class Mipmapper {
   void bind(const gl::Program& program, Octree& octree, int level);
   gl::Program program_;
   gl::Program listProgram_;
+  gl::Program attributes_;  // all four kinds
 };
 
 }  // namespace svo

@@ -27,7 +27,7 @@ class OctreeAllocationError : public std::runtime_error {
 struct OctreeBuildOptions {
   // Bytes the node pool may take; 0 means the driver's shader storage limit.
   std::uint64_t nodePoolLimitBytes = 0;
-  // Bytes the four brick textures may take; 0: no limit
+  // Bytes the brick pool may take (BrickAllocator::kBytesPerBrick a brick); 0: no limit
   // beyond the driver's 3D texture size.
   std::uint64_t brickPoolLimitBytes = 0;
   // > 0: a node pool of at most this many tiles instead of the counted size, so that tests

@@ -37,6 +37,13 @@ void OctreePipeline::buildValues(Octree& octree, const std::vector<const Fragmen
   mipmapper_.run(octree, profiler);
 }
 
+void OctreePipeline::attributes(Octree& octree, Profiler& profiler) {
+  if (octree.bricks().textures.hasAttributes() || octree.bricks().used == 0) return;
+  octree.edit("the attribute bricks", [](Octree::Contents& c) { makeAttributeTextures(c.bricks); });
+  border_.attributes(octree, octree.depth(), profiler);
+  mipmapper_.run(octree, profiler, true);
+}
+
 std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   const Octree& o = v.octree;
   const BrickPool& b = o.bricks();
@@ -48,11 +55,17 @@ std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
                    std::uint64_t(o.tilesUsed()) * 8 * 6 * sizeof(std::uint32_t)});
   pools.push_back({"node positions", o.nodePositions().size(),
                    std::uint64_t(o.tilesUsed()) * 8 * sizeof(std::uint32_t)});
-  pools.push_back({"brick albedo", measuredTextureBytes(b.textures.albedo), b.usedTexels() * 4});
-  pools.push_back({"brick normal", measuredTextureBytes(b.textures.normal), b.usedTexels() * 4});
-  pools.push_back(
-      {"brick emission", measuredTextureBytes(b.textures.emission), b.usedTexels() * 4});
   pools.push_back({"brick opacity", measuredTextureBytes(b.textures.opacity), b.usedTexels() * 4});
+  pools.push_back({"leaf values", b.leafValues.size(), std::uint64_t(b.used) * 16});
+  if (b.textures.hasAttributes()) {
+    // Made on demand (OctreePipeline::attributes); no frame needs them.
+    pools.push_back(
+        {"brick albedo", measuredTextureBytes(b.textures.albedo), b.usedTexels() * 4});
+    pools.push_back(
+        {"brick normal", measuredTextureBytes(b.textures.normal), b.usedTexels() * 4});
+    pools.push_back(
+        {"brick emission", measuredTextureBytes(b.textures.emission), b.usedTexels() * 4});
+  }
   return pools;
 }
 

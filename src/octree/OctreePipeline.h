@@ -38,6 +38,12 @@ class OctreePipeline {
   void buildValues(Octree& octree, const std::vector<const FragmentList*>& lists,
                    Profiler& profiler, const OctreeBuildOptions& options = {});
 
+  // Makes the albedo, normal and emission bricks of every level, which no frame reads (the
+  // VDB export, the demo's voxel view and the tests do), from the leaf values the octree
+  // keeps: the leaves' border transfer and the mipmap with those kinds. A no-op where they
+  // exist; a change of the octree's contents (a dynamic update, a rebuild) drops them.
+  void attributes(Octree& octree, Profiler& profiler);
+
  private:
   VoxelizePass voxelize_;
   OctreeBuilder builder_;

@@ -96,10 +96,8 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
       {"node pool", nodeBytes, nodeBytes},
       {"neighbour pool", nodes * 6 * 4, nodes * 6 * 4},
       {"node positions", nodes * 4, nodes * 4},
-      {"brick albedo", texels * 4, usedTexels * 4},
-      {"brick normal", texels * 4, usedTexels * 4},
-      {"brick emission", texels * 4, usedTexels * 4},
       {"brick opacity", texels * 4, usedTexels * 4},
+      {"leaf values", capacity * 16, bricks * 16},
       {"radiance (6 directions)", texels * 6 * 4, usedTexels * 6 * 4},
       {"radiance injection", capacity * SVO_INJECTION_WORDS * 4, bricks * SVO_INJECTION_WORDS * 4},
   };
@@ -114,7 +112,8 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
       {"leaf accumulators", accumulatorBytes, bricks * SVO_ACCUMULATOR_WORDS * 4},
   };
   // The build's phases, in order; each holds what is allocated at once.
-  const std::uint64_t brickBytes = texels * 20;
+  // The opacity bricks and the leaf values (the attribute bricks are made only on demand).
+  const std::uint64_t brickBytes = texels * 4 + capacity * 16;
   const std::uint64_t phases[] = {
       fragmentBytes + countBytes,                                        // count step
       fragmentBytes + nodeBytes + nodes * 4 + widest * 4,                // node levels

@@ -205,7 +205,7 @@ std::string memoryTable(const std::vector<MemoryRow>& rows, std::uint64_t alloca
       "(a)/alloc = dense (a) / sparse total allocated\n";
   out +=
       "total: every octree pool a frame keeps (nodes, neighbours, node "
-      "positions, the four brick textures, the six radiance directions and the injection "
+      "positions, the opacity bricks, the leaf values, the six radiance directions and the injection "
       "sums); peak: the most the build or a frame holds at once (the build's leaf "
       "accumulators included), as planned before the build; plan: '=' when every pool "
       "as allocated equals the plan (src/octree/OctreePlan.h); B/voxel: total alloc per "

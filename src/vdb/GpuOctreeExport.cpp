@@ -43,6 +43,11 @@ OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
   if (pool.used == 0 && !nodes.empty()) {
     throw VdbError("the GPU octree has no bricks to export (build its values first)");
   }
+  if (!pool.textures.hasAttributes() && !nodes.empty()) {
+    throw VdbError(
+        "the GPU octree's albedo, normal and emission bricks were not made "
+        "(OctreePipeline::attributes makes them for an export)");
+  }
   for (const IndexedNode& n : nodes) {
     const glm::uvec3 b = shared::svoUnpackBrick(n.brick);
     if (b.x >= pool.grid.x || b.y >= pool.grid.y || b.z >= pool.grid.z) {

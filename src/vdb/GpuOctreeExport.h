@@ -20,6 +20,7 @@ namespace svo {
 // or `attributes` is asked of an octree without bricks.
 // With `radiance` (its light injected and filtered), the centres also carry the mean of its six
 // directions.
+// With `attributes` the octree must have its attribute bricks (OctreePipeline::attributes).
 OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
                              const RadiancePool* radiance = nullptr);
 
