@@ -58,7 +58,7 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
                       std::uint64_t maxBufferBytes);
 
 
-// "the octree at 512^3 needs a peak of N MiB (the largest pool: brick emission, M MiB) but
+// "the octree at 512^3 needs a peak of N MiB (the largest pool: radiance (6 directions), M MiB) but
 // the budget is B MiB".
 std::string overBudget(const OctreePlan& plan, std::uint64_t budgetBytes);
 
