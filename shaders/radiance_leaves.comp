@@ -1,7 +1,8 @@
 // Radiance, leaf level, in one pass: one thread per leaf writes all 27 samples of its brick
 // in the six direction textures, each from the own radiance of the leaves sharing the sample.
 // A leaf's own radiance is its mean emission plus the light injection's irradiance
-// (light_injection_resolve.comp) reflected by its mean albedo (Lambert, albedo / pi), both
+// (light_injection_resolve.comp) and a bounce's gathered irradiance (radiance_bounce.comp, 0
+// without one) reflected by its mean albedo (Lambert, albedo / pi), both
 // opacity-premultiplied like the brick pool; its own means are its leaf value (lib/
 // leaf_values.glsl) and its opacity its opacity brick's centre sample.
 // The thread computes it for itself and its 26 neighbours from those inputs (no pass writes
@@ -47,8 +48,11 @@ vec3 leafRadiance(ivec3 origin) {
   vec4 albedo = own.albedo;
   vec4 emission = own.emission;
   uint base = brick * SVO_INJECTION_WORDS;
+  // The lights' irradiance, and what a bounce gathered (0 without one: radiance_bounce.comp).
   vec3 irradiance = vec3(uintBitsToFloat(injection[base]), uintBitsToFloat(injection[base + 1u]),
-                         uintBitsToFloat(injection[base + 2u]));
+                         uintBitsToFloat(injection[base + 2u])) +
+                    vec3(uintBitsToFloat(injection[base + 3u]), uintBitsToFloat(injection[base + 4u]),
+                         uintBitsToFloat(injection[base + 5u]));
   // Both are premultiplied by the opacity already.
   return emission.rgb + albedo.rgb / kPi * irradiance;
 }

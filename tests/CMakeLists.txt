@@ -252,6 +252,16 @@ svo_cli_test("render --store dense --dense-plain" "gl;cli;render;dense" ok
   "plain trilinear lookup" --
   $<TARGET_FILE:svo> render --store dense --dense-plain -d 4 --width 32 --height 32
   --shadow-res 64 --no-skip -o ${SVO_CLI_OUT}/render-dense-plain.png)
+svo_cli_test("render --bounces 2 gathers a second bounce into the radiance" "gl;cli;render" ok
+  "radiance[.]bounce +[0-9.]+ ms" --
+  $<TARGET_FILE:svo> render -d 4 --width 32 --height 32 --shadow-res 64 --bounces 2
+  -o ${SVO_CLI_OUT}/render-bounces.png)
+svo_cli_test("render refuses more than one bounce with the dense store" "gl;cli;render;dense" fail
+  "--bounces 2: more than one bounce needs the octree store" --
+  $<TARGET_FILE:svo> render --store dense -d 4 --bounces 2 -o ${SVO_CLI_OUT}/render-dense-b2.png)
+svo_cli_test("render rejects a bounce count out of range" "cpu;cli;render" fail
+  "--bounces: Value 0 not in range 1 to 8" --
+  $<TARGET_FILE:svo> render --bounces 0 -o ${SVO_CLI_OUT}/render-b0.png)
 svo_cli_test("render rejects an unknown store" "cpu;cli;render;dense" fail "--store: fuzzy not in" --
   $<TARGET_FILE:svo> render --store fuzzy)
 svo_cli_test("bench-cones times both stores in one run, with ratios" "gl;cli;render;dense" ok
@@ -289,6 +299,11 @@ set_tests_properties("cli: memory JSON: the dense store's measurement agrees wit
   PROPERTIES DEPENDS "cli: memory reports the dense store measured and by formula")
 svo_cli_test("study rejects an unknown store" "cpu;cli;study;dense" fail "--store: sparse not in" --
   $<TARGET_FILE:svo> study --store sparse)
+svo_cli_test("study refuses more than one bounce with the dense store" "gl;cli;study;dense" fail
+  "--bounces 2: more than one bounce needs the octree store"
+  --absent ${SVO_CLI_OUT}/study-dense-b2 --
+  $<TARGET_FILE:svo> study --store dense --bounces 2 --out-dir ${SVO_CLI_OUT}/study-dense-b2
+  --cache-dir ${SVO_CLI_OUT}/study-dense-b2-cache)
 # Every depth of a sweep is planned before the reference is made: one over the budget stops
 # the study at once, naming the store, the depth and the deepest that fits (no reference run,
 # no output folder).

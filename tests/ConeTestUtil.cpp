@@ -35,7 +35,7 @@ PlaneScene::PlaneScene(int depth, glm::vec3 albedo, glm::vec3 emission) {
   scene.voxels.bounds = b;
 }
 
-void PlaneScene::plane(int axis, float c, glm::vec2 lo, glm::vec2 hi) {
+void PlaneScene::plane(int axis, float c, glm::vec2 lo, glm::vec2 hi, bool flip) {
   Mesh& mesh = scene.meshes.back();
   const int u = (axis + 1) % 3, v = (axis + 2) % 3;
   const auto corner = [&](float a, float b) {
@@ -50,7 +50,8 @@ void PlaneScene::plane(int axis, float c, glm::vec2 lo, glm::vec2 hi) {
   mesh.positions.push_back(corner(hi.x, lo.y));
   mesh.positions.push_back(corner(hi.x, hi.y));
   mesh.positions.push_back(corner(lo.x, hi.y));
-  for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
+  const std::uint32_t order[2][6] = {{0u, 1u, 2u, 0u, 2u, 3u}, {0u, 2u, 1u, 0u, 3u, 2u}};
+  for (std::uint32_t i : order[flip ? 1 : 0]) mesh.indices.push_back(base + i);
   mesh.materials.push_back(0);
   mesh.materials.push_back(0);
 }

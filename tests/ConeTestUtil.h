@@ -22,8 +22,9 @@ namespace svo::test {
 struct PlaneScene {
   Scene scene;
   PlaneScene(int depth, glm::vec3 albedo, glm::vec3 emission);
-  // The plane at coordinate c of `axis`, over [lo, hi] on the other two axes.
-  void plane(int axis, float c, glm::vec2 lo, glm::vec2 hi);
+  // The plane at coordinate c of `axis`, over [lo, hi] on the other two axes, facing +axis
+  // (its winding's normal), or -axis when `flip`.
+  void plane(int axis, float c, glm::vec2 lo, glm::vec2 hi, bool flip = false);
   // Solid slab [from, to) of `axis`: a plane through the middle of every voxel layer.
   void slab(int axis, int from, int to, glm::vec2 lo, glm::vec2 hi);
 };

@@ -27,23 +27,34 @@ constexpr double SVO_ACCURACY_INDIRECT_MEAN = 0.38;
 constexpr double SVO_ACCURACY_INDIRECT_MRE = 0.61;
 constexpr double SVO_ACCURACY_AO_MEAN = 0.065;
 constexpr double SVO_ACCURACY_AO_MRE = 0.145;
+// Two bounces against the reference's two, as measured when the bounce came in (the worse of
+// depths 6 and 7: indirect-diffuse rel. mean -33.7%, MRE 47.4%; depth 6: -25.6%, 43.1%), plus
+// the same 3 points. As dark as one bounce on the mean: the second bounce gathers with the
+// same cones, which see about 0.7 of a closed box's light (the furnace test).
+constexpr double SVO_ACCURACY_TWO_BOUNCE_MEAN = 0.37;
+constexpr double SVO_ACCURACY_TWO_BOUNCE_MRE = 0.505;
 
-const svo::CachedReference& cornellReference() {
-  static const svo::CachedReference ref = [] {
-    const svo::Scene scene = svo::loadDefaultScene();
-    svo::ReferenceSettings rs;
-    rs.width = 64;
-    rs.height = 64;
-    rs.targetRse = 0.02;  // per pixel; the image mean's is about 60 times smaller
-    return svo::cachedReference(scene, *scene.camera, rs, SVO_TEST_CACHE_DIR);
-  }();
-  return ref;
+svo::CachedReference makeReference(int bounces) {
+  const svo::Scene scene = svo::loadDefaultScene();
+  svo::ReferenceSettings rs;
+  rs.width = 64;
+  rs.height = 64;
+  rs.bounces = bounces;
+  rs.targetRse = 0.02;  // per pixel; the image mean's is about 60 times smaller
+  return svo::cachedReference(scene, *scene.camera, rs, SVO_TEST_CACHE_DIR);
 }
 
-svo::PartComparison renderAndCompare(int depth) {
+const svo::CachedReference& cornellReference(int bounces = 1) {
+  static const svo::CachedReference one = makeReference(1);
+  if (bounces == 1) return one;
+  static const svo::CachedReference two = makeReference(2);
+  return two;
+}
+
+svo::PartComparison renderAndCompare(int depth, int bounces = 1) {
   (void)svo::test::glContext();
   const svo::Scene scene = svo::loadDefaultScene();
-  const svo::CachedReference& ref = cornellReference();
+  const svo::CachedReference& ref = cornellReference(bounces);
   const svo::TriangleSoup soup = svo::flatten(scene);
   const svo::GpuGeometry geometry(scene, soup);
   const svo::gl::ShaderLibrary& shaders = svo::test::shaderLibrary();
@@ -56,7 +67,8 @@ svo::PartComparison renderAndCompare(int depth) {
   settings.ambient = false;
   settings.composite.ao = 0.0f;
   svo::Renderer renderer(shaders, settings);
-  const svo::IndirectSettings cones;
+  svo::IndirectSettings cones;
+  cones.bounces = bounces;
   gi.frame(renderer, scene, geometry, *scene.camera, cones, profiler);
   const svo::IndirectInputs in = renderer.resolvedIndirect();
   std::map<std::string, svo::ImageF> parts;
@@ -68,7 +80,8 @@ svo::PartComparison renderAndCompare(int depth) {
   const float jump = 0.05f * glm::length(scene.worldBounds().center() - scene.camera->position);
   svo::PartComparison cmp = svo::compareToReference(parts, ref.images, positions, jump);
   for (const auto& [name, s] : cmp.parts)
-    std::printf("[accuracy depth %d] %-16s %s\n", depth, name.c_str(), svo::describe(s).c_str());
+    std::printf("[accuracy depth %d, %d bounce%s] %-16s %s\n", depth, bounces,
+                bounces == 1 ? "" : "s", name.c_str(), svo::describe(s).c_str());
   for (const auto& [name, s] : cmp.surfaces)
     std::printf("[accuracy depth %d]   indirect on %-12s rel. mean %+.1f%%\n", depth, name.c_str(),
                 100.0 * s.relativeErrorOfMean);
@@ -100,5 +113,18 @@ TEST_CASE("accuracy: the Cornell box against the reference path tracer", "[gl][a
     const svo::ErrorStats& ao = cmp.parts.at("ao");
     CHECK(std::abs(ao.relativeErrorOfMean) < SVO_ACCURACY_AO_MEAN);
     CHECK(ao.meanRelativeError < SVO_ACCURACY_AO_MRE);
+  }
+}
+
+// Two bounces (RadianceBounce) against the reference's two (`svo reference --bounces 2`).
+TEST_CASE("accuracy: two bounces on the Cornell box against the reference's two",
+          "[gl][accuracy][bounces]") {
+  for (int depth : {6, 7}) {
+    INFO("depth " << depth);
+    const svo::PartComparison cmp = renderAndCompare(depth, 2);
+    REQUIRE(cmp.parts.count("indirect-diffuse"));
+    const svo::ErrorStats& id = cmp.parts.at("indirect-diffuse");
+    CHECK(std::abs(id.relativeErrorOfMean) < SVO_ACCURACY_TWO_BOUNCE_MEAN);
+    CHECK(id.meanRelativeError < SVO_ACCURACY_TWO_BOUNCE_MRE);
   }
 }

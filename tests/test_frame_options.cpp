@@ -88,12 +88,12 @@ TEST_CASE("the frame option table names every option once, with a sound range", 
     }
   }
   // Every row sets a field of its own, and every field has a row: the structured binding
-  // compiles only while FrameOptions has exactly 25 fields, so a new field stops this test's
+  // compiles only while FrameOptions has exactly 26 fields, so a new field stops this test's
   // build until the count (and a row for it) is added.
   [[maybe_unused]] const auto& [f1, f2, f3, f4, f5, f6, f7, f8, f9, f10, f11, f12, f13, f14, f15,
-                                f16, f17, f18, f19, f20, f21, f22, f23, f24, f25] = defaults;
+                                f16, f17, f18, f19, f20, f21, f22, f23, f24, f25, f26] = defaults;
   CHECK(fields.size() == frameOptionTable().size());
-  CHECK(frameOptionTable().size() == 25);
+  CHECK(frameOptionTable().size() == 26);
   CHECK_THROWS_WITH(frameOption("--no-such-option"), Catch::Contains("--no-such-option"));
   CHECK(std::string(frameOption("aperture_degrees").flag) == "--aperture");
 }

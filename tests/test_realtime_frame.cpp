@@ -262,7 +262,7 @@ TEST_CASE("a frame keeps the radiance while nothing it is made from changed", "[
   Profiler build(false);
   gi.buildDynamic(scene, 4, build);
   Renderer renderer(test::shaderLibrary(), test::testSettings(32, 32));
-  const IndirectSettings cones;
+  IndirectSettings cones;
   using Update = GlobalIllumination::RadianceUpdate;
   Camera camera = *scene.camera;
   // Whether the frame ran the light injection and the radiance passes (their profiler scopes).
@@ -313,6 +313,26 @@ TEST_CASE("a frame keeps the radiance while nothing it is made from changed", "[
   gi.build(scene, geometry, 4, build);
   CHECK(updated(Update::WhenChanged));
   CHECK_FALSE(updated(Update::WhenChanged));
+  // The bounce count, and with more than one bounce the cones the bounces gather with.
+  cones.bounces = 2;
+  CHECK(updated(Update::WhenChanged));
+  CHECK_FALSE(updated(Update::WhenChanged));
+  cones.cones.apertureDegrees = 45.0f;
+  CHECK(updated(Update::WhenChanged));
+  {
+    Profiler p(false);
+    gi.frame(renderer, scene, geometry, camera, cones, p, Update::EveryFrame);
+    CHECK(p.find("radiance.bounce") != nullptr);
+  }
+  cones.bounces = 1;
+  CHECK(updated(Update::WhenChanged));
+  cones.cones.apertureDegrees = 60.0f;  // one bounce: the cones are no input of the radiance
+  CHECK_FALSE(updated(Update::WhenChanged));
+  {
+    Profiler p(false);
+    gi.frame(renderer, scene, geometry, camera, cones, p, Update::EveryFrame);
+    CHECK(p.find("radiance.bounce") == nullptr);
+  }
   // A frame that updates on every frame never keeps.
   CHECK(updated(Update::EveryFrame));
 }

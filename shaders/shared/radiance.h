@@ -14,7 +14,9 @@
 //   compare-and-swap loop: a texel next to a point light can see 10^5 W/m^2, more than fixed
 //   point in 32 bits holds summed). After each light, the resolve adds the mean over its
 //   texels to [0..2] (or, where no texel landed, the light evaluated at the leaf with a
-//   shadow-map test) and clears [3..6].
+//   shadow-map test) and clears [3..6]. After the last light, a bounce
+//   (radiance_bounce.comp) writes the irradiance the leaf gathered with the diffuse cones into
+//   [3..5], which the leaf radiance pass adds to [0..2]; the next injection clears them.
 #ifndef SVO_RADIANCE_H
 #define SVO_RADIANCE_H
 #include "shared/common.h"

@@ -150,6 +150,11 @@ int runRender(const RenderArgs& args) {
   IndirectSettings cones = indirectSettingsOf(wanted);
   cones.cones.densePlain = args.densePlain;
   const StoreKind store = parseStoreKind(args.store);
+  if (store == StoreKind::Dense && cones.bounces > 1) {
+    throw std::invalid_argument("--bounces " + std::to_string(cones.bounces) +
+                                ": more than one bounce needs the octree store (--store dense "
+                                "has one)");
+  }
   if (!wanted.shadows && !scene.lights.empty()) {
     std::fprintf(stderr,
                  "warning: --no-shadows: without light views no light is injected into "

@@ -141,8 +141,10 @@ CLI::App* addStudyCommand(CLI::App& cli, StudyArgs& args) {
   cmd->add_option("--height", args.height, "Image height")
       ->check(CLI::Range(16, 2048))
       ->capture_default_str();
-  cmd->add_option("--bounces", args.bounces, "Bounces of the reference's indirect light")
-      ->check(CLI::Range(1, 64))
+  cmd->add_option("--bounces", args.bounces,
+                  "Bounces of indirect light, the renderer's (render's --bounces) and the "
+                  "reference's alike")
+      ->check(CLI::Range(1, 8))
       ->capture_default_str();
   cmd->add_option("--reference-rse", args.referenceRse,
                   "The reference's target relative standard error per part")
@@ -169,6 +171,15 @@ int runStudy(const StudyArgs& args) {
   if (args.defaultLight) {
     if (const auto note = addDefaultLight(scene))
       std::fprintf(stderr, "light: %s\n", note->c_str());
+  }
+  if (args.bounces > 1) {
+    for (const std::string& storeName : args.grid.stores) {
+      if (parseStoreKind(storeName) == StoreKind::Dense) {
+        throw std::invalid_argument("--bounces " + std::to_string(args.bounces) +
+                                    ": more than one bounce needs the octree store (--store "
+                                    "dense has one)");
+      }
+    }
   }
   // Every depth of the sweep in every store, planned before the reference and any GPU work:
   // one that does not fit stops the study here, naming it.
@@ -251,7 +262,8 @@ int runStudy(const StudyArgs& args) {
       settings.ambient = false;      // the reference's escaping rays see black
       settings.composite.ao = 0.0f;  // the reference's total has no AO; AO is its own part
       Renderer renderer(shaders, settings);
-      const IndirectSettings cones = c.indirect();
+      IndirectSettings cones = c.indirect();
+      cones.bounces = args.bounces;  // the renderer's bounces are the reference's
       Profiler warm(context.info().timerQueries);
       gi.frame(renderer, scene, geometry, camera, cones, warm);  // allocates the light views
       Profiler profiler(context.info().timerQueries);

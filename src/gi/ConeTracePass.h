@@ -28,6 +28,10 @@ struct IndirectSettings {
   float shadowApertureDegrees = 6.0f;  // full angle of a shadow cone
   int scale = 1;                       // the indirect targets are the frame / scale per axis
   float glossyRoughness = -1.0f;       // >= 0: this roughness for every glossy cone (benchmarks)
+  // Bounces of indirect light the frame's cones see: 1, the radiance pool holds the lights'
+  // reflected light and the emission; N, N - 1 gathers into the pool first
+  // (RadianceBounce, with `cones`). The octree store only.
+  int bounces = 1;
 };
 
 struct IndirectStats {

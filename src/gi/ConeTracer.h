@@ -40,6 +40,7 @@ struct ConeSettings {
   // neighbouring texels into empty cells, instead of empty cells reading 0 as the octree's
   // empty nodes do (docs/dense.md).
   bool densePlain = false;
+  bool operator==(const ConeSettings&) const = default;
 };
 
 struct Cone {

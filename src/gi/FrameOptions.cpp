@@ -40,6 +40,7 @@ IndirectSettings indirectSettingsOf(const FrameOptions& o) {
   s.softShadows = o.softShadows;
   s.shadowApertureDegrees = o.shadowApertureDegrees;
   s.scale = std::max(1, o.indirectScale);
+  s.bounces = std::max(1, o.bounces);
   return s;
 }
 
@@ -69,6 +70,11 @@ std::vector<FrameOption> makeTable() {
        "%.1f"});
   add({"--indirect-scale", "indirect_scale", "cones", kCones, "cone targets 1/N",
        "Trace the cones at the image size / this", &O::indirectScale, 1, 8});
+  add({"--bounces", "bounces", "cones", kCones, "bounces",
+       "Bounces of indirect light: 1 gathers the lights' reflected light and the emission; N "
+       "gathers N - 1 bounces into the radiance pool first (octree store only; the dense store "
+       "has one)",
+       &O::bounces, 1, 8});
   add({"!--no-edge-upsample", "edge_upsample", "cones", kCones, "edge-aware upsampling",
        "Upsample cones traced at --indirect-scale N > 1 bilinearly only, not weighted by how "
        "well each texel's surface matches the pixel's",

@@ -23,6 +23,7 @@ struct FrameOptions {
   bool skipEmpty = true;          // empty-space skipping
   float aoFalloff = 2.0f;         // occlusion weight 1 / (1 + k d), d in grid units
   int indirectScale = 1;          // the cone targets are the image / this per axis
+  int bounces = 1;                // bounces of indirect light (IndirectSettings::bounces)
   bool edgeUpsample = true;       // upsample those targets edge-aware (else bilinear)
   // Effects and their blend factors (docs/rendering.md, "Compositing").
   bool direct = true;

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string>
 
 #include "scene/TriangleSoup.h"
 
@@ -11,6 +12,7 @@ GlobalIllumination::GlobalIllumination(const gl::ShaderLibrary& shaders)
     : shaders_(&shaders),
       pipeline_(shaders),
       radianceBuilder_(shaders),
+      bounce_(shaders),
       injection_(shaders),
       cones_(shaders) {}
 
@@ -158,7 +160,14 @@ void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const Gpu
                                const Camera& camera, const IndirectSettings& settings,
                                Profiler& profiler, RadianceUpdate update) {
   renderer.renderShadows(geometry, scene.lights, scene.worldBounds(), profiler);
-  RadianceInputs inputs{contents_, store_, scene.lights, renderer.settings().shadows};
+  if (settings.bounces < 1) {
+    throw std::invalid_argument("indirect light: " + std::to_string(settings.bounces) +
+                                " bounces, expected at least 1");
+  }
+  // The dense store has one bounce (its own radiance pass; the commands refuse more for it).
+  const int bounces = store_ == StoreKind::Dense ? 1 : settings.bounces;
+  RadianceInputs inputs{contents_, store_, scene.lights, renderer.settings().shadows, bounces,
+                        bounces > 1 ? settings.cones : ConeSettings{}};
   radianceKept_ = update == RadianceUpdate::WhenChanged && radianceInputs_ == inputs;
   if (!radianceKept_) {
     radianceInputs_.reset();  // until this update has finished
@@ -169,6 +178,10 @@ void GlobalIllumination::frame(Renderer& renderer, const Scene& scene, const Gpu
       injection_.run(voxels_.octree, radiance_, renderer.lightViews(),
                      renderer.settings().shadows, profiler);
       radianceBuilder_.run(voxels_.octree, radiance_, profiler);
+      for (int b = 1; b < bounces; ++b) {
+        bounce_.gather(voxels_.octree, radiance_, settings.cones, profiler);
+        radianceBuilder_.run(voxels_.octree, radiance_, profiler);
+      }
     }
     radianceInputs_ = std::move(inputs);
   }
@@ -201,11 +214,13 @@ double GlobalIllumination::traceOnly(const Renderer& renderer, const Scene& scen
 void GlobalIllumination::reloadShaders(const gl::ShaderLibrary& shaders) {
   // Compile everything first; assign only when all succeeded.
   RadianceBuilder radianceBuilder(shaders);
+  RadianceBounce bounce(shaders);
   LightInjection injection(shaders);
   ConeTracePass cones(shaders);
   std::unique_ptr<DenseRadiance> denseRadiance =
       denseRadiance_ ? std::make_unique<DenseRadiance>(shaders) : nullptr;
   radianceBuilder_ = std::move(radianceBuilder);
+  bounce_ = std::move(bounce);
   injection_ = std::move(injection);
   cones_ = std::move(cones);
   if (denseRadiance) denseRadiance_ = std::move(denseRadiance);

@@ -22,6 +22,7 @@
 #include "gi/ConeTracePass.h"
 #include "gi/StoreKind.h"
 #include "gi/LightInjection.h"
+#include "gi/RadianceBounce.h"
 #include "gi/RadiancePool.h"
 #include "gl/ShaderLoader.h"
 #include "octree/DynamicOctree.h"
@@ -70,8 +71,8 @@ class GlobalIllumination {
 
   // Whether frame() updates the radiance (light injection and the radiance mipmap) on every
   // frame, or only when what it is made from changed since the last update: the lights, the
-  // shadow settings, the store or its contents (build, buildDynamic, updateDynamic,
-  // reloadShaders). The shadow maps are drawn on every frame either way (the direct light
+  // shadow settings, the bounce count (and the cones of the bounces), the store or its
+  // contents (build, buildDynamic, updateDynamic, reloadShaders). The shadow maps are drawn on every frame either way (the direct light
   // reads them, and they follow the geometry passed in).
   enum class RadianceUpdate { EveryFrame, WhenChanged };
 
@@ -124,6 +125,8 @@ class GlobalIllumination {
     StoreKind store = StoreKind::Octree;
     std::vector<Light> lights;
     ShadowSettings shadows;
+    int bounces = 1;
+    ConeSettings bounceCones;  // the bounces' cones (default with one bounce)
     bool operator==(const RadianceInputs&) const = default;
   };
   // Counts the changes of the store's contents and of the per-frame programs.
@@ -133,6 +136,7 @@ class GlobalIllumination {
   const gl::ShaderLibrary* shaders_;
   OctreePipeline pipeline_;
   RadianceBuilder radianceBuilder_;
+  RadianceBounce bounce_;
   LightInjection injection_;
   ConeTracePass cones_;
   SparseVoxels voxels_;
