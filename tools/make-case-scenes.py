@@ -8,6 +8,9 @@
                        from above: self-occlusion and glowing edges along the corner;
   case-furnace.json    energy: a closed box whose walls emit radiance 1 and reflect nothing,
                        the camera inside; every surface's one-bounce E/pi is exactly 1.
+  case-thin-fence.json  objects thinner than a voxel: a fence of eight poles a quarter of a
+                       voxel thick (4 mm) between a lit floor and a back wall; conservative
+                       voxelization makes each a whole voxel column, four times its width.
 
 Both at depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-case-scenes.py [DIR]
 """
@@ -75,7 +78,30 @@ furnace = {
     "voxels": voxels,
 }
 
-for name, scene in (("case-open-box.json", open_box), ("case-corner-step.json", step), ("case-furnace.json", furnace)):
+# A fence of thin poles (a quarter of a voxel square, 0.4 m tall) in front of a back wall.
+def pole(name, x, z, w, h):
+    x0, x1, z0, z1 = x - w / 2, x + w / 2, z - w / 2, z + w / 2
+    return {"name": name, "material": "white", "quads": [
+        [[x0, 0.0, z0], [x1, 0.0, z0], [x1, h, z0], [x0, h, z0]],
+        [[x1, 0.0, z0], [x1, 0.0, z1], [x1, h, z1], [x1, h, z0]],
+        [[x1, 0.0, z1], [x0, 0.0, z1], [x0, h, z1], [x1, h, z1]],
+        [[x0, 0.0, z1], [x0, 0.0, z0], [x0, h, z0], [x0, h, z1]],
+    ]}
+voxel = (hi - lo) / 2 ** depth
+fence = {
+    "description": "Stability case (thin objects): eight poles a quarter of a voxel thick between a lit floor and a back wall; conservative voxelization makes each a whole voxel column. Written by tools/make-case-scenes.py.",
+    "materials": white,
+    "meshes": [quad("floor", [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 0.0, 1.0], [0.0, 0.0, 1.0]]),
+               quad("back_wall", [[0.0, 0.0, 0.8], [1.0, 0.0, 0.8], [1.0, 1.0, 0.8], [0.0, 1.0, 0.8]])]
+              + [{"name": "fence", "material": "white",
+                  "quads": [q for i in range(8) for q in pole("fence", 0.15 + 0.1 * i, 0.55, voxel / 4, 0.4)["quads"]]}],
+    "lights": [{"type": "point", "position": [0.5, 0.9, 0.2], "color": [1, 1, 1], "intensity": 0.2}],
+    "camera": {"position": [0.5, 0.45, -0.5], "target": [0.5, 0.25, 0.7], "up": [0, 1, 0], "fov_y_degrees": 50},
+    "voxels": voxels,
+}
+
+for name, scene in (("case-open-box.json", open_box), ("case-corner-step.json", step), ("case-furnace.json", furnace),
+                    ("case-thin-fence.json", fence)):
     with open(os.path.join(out_dir, name), "w") as f:
         json.dump(scene, f, indent=1)
         f.write("\n")
