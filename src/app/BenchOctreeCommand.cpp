@@ -82,7 +82,7 @@ int runBenchOctree(const BenchOctreeArgs& args) {
     for (int depth : args.depths) {
       batch.attempt(name + " at depth " + std::to_string(depth), [&] {
         Profiler profiler(context.info().timerQueries);
-        const SparseVoxels v =
+        SparseVoxels v =
             pipeline.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
         double total = 0.0;
         nlohmann::json passes = nlohmann::json::object();
@@ -94,6 +94,14 @@ int runBenchOctree(const BenchOctreeArgs& args) {
         std::printf("== %s at %d^3: %u fragments, %u tiles, %u bricks; total %.1f ms\n%s",
                     name.c_str(), 1 << depth, v.fragmentCount, v.octree.tilesUsed(),
                     v.octree.bricks().used, total, profiler.table().c_str());
+        // The albedo, normal and emission bricks that no frame reads, made as the VDB export and
+        // the demo's voxel views make them: the same two passes with all four kinds, so this
+        // is also what the build's border transfer and mipmap cost while they made them.
+        Profiler attributes(context.info().timerQueries);
+        pipeline.attributes(v.octree, attributes);
+        double attributeMs = 0.0;
+        for (const PassTiming& p : attributes.passes()) attributeMs += p.milliseconds;
+        std::printf("   attribute bricks on demand (not in the build): %.1f ms\n", attributeMs);
         std::fflush(stdout);
         results.push_back({{"scene", name},
                            {"depth", depth},
@@ -101,7 +109,8 @@ int runBenchOctree(const BenchOctreeArgs& args) {
                            {"tiles", v.octree.tilesUsed()},
                            {"bricks", v.octree.bricks().used},
                            {"total_ms", total},
-                           {"passes_ms", passes}});
+                           {"passes_ms", passes},
+                           {"attributes_on_demand_ms", attributeMs}});
       });
     }
   }
