@@ -1,16 +1,16 @@
 // Border transfer of the leaves, in two steps (BorderTransfer), one thread per leaf with a
-// brick in each:
-//   1. SVO_BORDER_CENTRES: the leaf's own values, its accumulator's exact mean (lib/
-//      brick_leaf.glsl) rounded as the RGBA8 / R11G11B10F texels round it, into the leaf
-//      values buffer (lib/leaf_values.glsl), which the octree keeps after its build;
-//   2. (default) every sample of the brick, from the own values of the leaves sharing its
-//      point (1 at the centre, 2 on a face, 4 on an edge, 8 at a corner), leaves without a
-//      brick counting as empty (0):
-//   - albedo, normal, emission and the isotropic opacity: the mean over the sharing leaves;
-//   - directional opacity along an axis on which the point lies on a face: the sample's slab
-//     straddles the face, half in the voxel on each side, so the two halves compose along
-//     the axis (shared/slab.h: the covers overlap, max), averaged over the pairs across the
-//     other shared axes; along an axis parallel to the face: the mean (a coverage).
+// brick in each (a leaf holds 2x2x2 voxels, shared/brick.h):
+//   1. SVO_BORDER_CENTRES: each of the leaf's 8 voxels' own values, its accumulator's exact
+//      mean (lib/brick_leaf.glsl) rounded as the RGBA8 / R11G11B10F texels round it, into the
+//      leaf values buffer (lib/leaf_values.glsl), which the octree keeps after its build;
+//   2. (default) every sample of the brick: a sample lies on a corner of voxels, and holds the
+//      composition of the 2x2x2 voxels around it (in this leaf and its neighbours; voxels of
+//      leaves without a brick and voxels without fragments counting as empty, 0), as a parent
+//      sample of the mipmap holds its children's:
+//   - albedo, normal, emission and the isotropic opacity: the mean over the 8 voxels;
+//   - directional opacity along an axis: the sample's slab, one voxel on each side of the
+//     point, so each of the four columns of two voxels along the axis composes (shared/slab.h:
+//     the covers overlap, max), and the mean over the four columns.
 //   The opacity brick is always written; albedo, normal and emission (SVO_BRICK_ATTRIBUTES)
 //   only where the attribute bricks are asked for (OctreePipeline::attributes): no pass of a
 //   frame reads them.
@@ -51,16 +51,13 @@ void main() {
   uint node;
   if (!workNode(node)) return;
   if (!hasBrick(node)) return;
-  LeafValue v = leafMean(nodes[node].brick);
-  storeLeafValue(brickNumber(nodes[node].brick), v.albedo, v.normal, v.emission.rgb);
+  uint brick = brickNumber(nodes[node].brick);
+  for (uint slot = 0u; slot < SVO_VOXELS_PER_LEAF; ++slot) {
+    LeafValue v = leafMean(nodes[node].brick, slot);
+    storeLeafValue(brick * SVO_VOXELS_PER_LEAF + slot, v.albedo, v.normal, v.emission.rgb);
+  }
 }
 #else
-// The own values of the leaf whose brick starts at texel `origin`; 0 without a brick.
-OwnValue ownValue(ivec3 origin) {
-  if (origin.x < 0) return emptyValue();
-  return loadLeafValue(svoBrickIndex(uvec3(origin) / SVO_BRICK_SIZE, brickGrid));
-}
-
 void main() {
   uint node;
   if (!workNode(node)) return;
@@ -68,39 +65,39 @@ void main() {
   ivec3 origin = ivec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE);
   ivec3 around[27];
   gatherAround(node, level, around);
-  OwnValue own[27];
-  for (int n = 0; n < 27; ++n) own[n] = ownValue(around[n]);
+  // The own values of the 4x4x4 voxels around the leaf (its 8 and the 56 of its neighbours
+  // that touch its brick's points); 0 where a leaf has no brick or a voxel no fragment.
+  OwnValue own[64];
+  for (int i = 0; i < 64; ++i) {
+    int voxel = voxelAround(around, ivec3(i % 4, (i / 4) % 4, i / 16) - 1, brickGrid);
+    own[i] = voxel < 0 ? emptyValue() : loadLeafValue(uint(voxel));
+  }
   for (int s = 0; s < 27; ++s) {
-    int member[8];
-    ivec3 span;
-    int members = sharingMembers(s, around, member, span);
+    ivec3 p = ivec3(s % 3, (s / 3) % 3, s / 9);
+    // The 2x2x2 voxels around the point, g = x | y << 1 | z << 2 from the lower one; summed in
+    // this order by every brick holding the point, so the duplicates are equal.
     vec4 albedo = vec4(0.0), normal = vec4(0.0), emission = vec4(0.0), opacity = vec4(0.0);
     vec4 cover[8];
     for (int g = 0; g < 8; ++g) {
-      if (member[g] < 0) {
-        cover[g] = vec4(0.0);
-        continue;
-      }
-      OwnValue m = own[member[g]];
+      OwnValue m = own[around64(p - 1 + ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1))];
       cover[g] = m.opacity;
       albedo += m.albedo;
       normal += m.normal;
       emission += m.emission;
       opacity += m.opacity;
     }
-    float w = 1.0 / float(members);
+    const float w = 1.0 / 8.0;
     vec4 result = opacity * w;
     for (int axis = 0; axis < 3; ++axis) {
-      if (span[axis] == 0) continue;
       int bit = 1 << axis;
       float sum = 0.0;
       for (int g = 0; g < 8; ++g) {
-        if ((g & bit) != 0 || any(greaterThan(ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1), span))) continue;
+        if ((g & bit) != 0) continue;
         sum += svoSlabOpacity(cover[g][axis], cover[g | bit][axis]);
       }
-      result[axis] = sum * 2.0 * w;
+      result[axis] = sum * 0.25;  // the mean over the four columns along the axis
     }
-    ivec3 t = origin + ivec3(s % 3, (s / 3) % 3, s / 9);
+    ivec3 t = origin + p;
 #ifdef SVO_BRICK_ATTRIBUTES
     imageStore(albedoPool, t, svoQuantizeUnorm8(albedo * w));
     imageStore(normalPool, t, svoQuantizeUnorm8(normal * w));

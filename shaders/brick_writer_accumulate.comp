@@ -1,5 +1,5 @@
 // Leaf write, step 1: one thread per voxel fragment adds its values into its leaf's
-// accumulator with integer atomics. Integer sums are exact, so the result does not depend
+// voxel's accumulator (one per voxel of a leaf) with integer atomics. Integer sums are exact, so the result does not depend
 // on the order the fragments arrive in (unlike the RGBA8 moving average of Crassin & Green
 // 2012, which depends on it).
 #include "shared/bindings.h"
@@ -16,6 +16,10 @@ layout(std430, binding = SVO_BIND_NODE_POOL) readonly restrict buffer NodePool {
   OctreeNode nodes[];
 };
 
+// The occupied voxels: a voxel counts when its first fragment arrives (and stops when its
+// last is taken out).
+layout(std430, binding = SVO_BIND_LEVEL_COUNTS) restrict buffer VoxelCount { uint voxelCount; };
+
 uniform uint fragmentCount;
 uniform uint depth;
 uniform uint nodeCount;
@@ -26,7 +30,8 @@ void main() {
   uint i = svoThreadIndex();
   if (i >= fragmentCount) return;
   VoxelFragment f = fragments[i];
-  uvec3 p = svoUnpackPosition(f.position);
+  uvec3 v = svoUnpackPosition(f.position);
+  uvec3 p = v >> SVO_LEAF_VOXEL_SHIFT;  // its leaf; the voxel's slot in it below
   uint node = svoChildIndex(p, depth, 0u);
   for (uint l = 1u; l < depth; ++l) {
     uint tile = nodes[node].child & SVO_NODE_CHILD_MASK;
@@ -34,5 +39,9 @@ void main() {
     node = tile * 8u + svoChildIndex(p, depth, l);
   }
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
-  leafAccumulate(brickNumber(nodes[node].brick) * SVO_ACCUMULATOR_WORDS, f, weightSign);
+  int before = leafAccumulate(
+      (brickNumber(nodes[node].brick) * SVO_VOXELS_PER_LEAF + svoVoxelSlot(v)) * SVO_ACCUMULATOR_WORDS, f,
+      weightSign);
+  if (weightSign > 0 && before == 0) atomicAdd(voxelCount, 1u);
+  if (weightSign < 0 && before == 1) atomicAdd(voxelCount, 0xFFFFFFFFu);
 }

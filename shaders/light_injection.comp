@@ -1,7 +1,7 @@
 // Light injection (Crassin et al. 2011): one thread per texel of a light's view (its
 // reflective shadow map: the world position and normal of the surface each texel sees)
 // computes the light's irradiance at that point, finds the octree leaf holding it, and adds
-// the irradiance to the leaf's sums of this light with atomics. The resolve
+// the irradiance to the sums of this light of the leaf's voxel there with atomics. The resolve
 // (light_injection_resolve.comp) then takes the mean over a leaf's texels, so texels that
 // share a voxel are averaged, not added: a voxel's irradiance does not depend on how many
 // texels see it; the lights' means add up.
@@ -39,7 +39,7 @@ uniform uint depth;
 uniform uint nodeCount;
 uniform uvec3 brickGrid;
 uniform vec3 gridOrigin;
-uniform float gridScale;  // leaves per world unit
+uniform float gridScale;  // voxels per world unit
 
 // Adds v to the float stored as bits in injection[i].
 void addFloat(uint i, float v) {
@@ -85,7 +85,11 @@ void main() {
   irradiance *= max(dot(n, l), 0.0);
   // The leaf at p.
   vec3 g = (p - gridOrigin) * gridScale;
+#ifdef SVO_DENSE_STORE
   float R = float(1u << depth);
+#else
+  float R = float(1u << (depth + SVO_LEAF_VOXEL_SHIFT));  // voxels per axis; depth is the leaf level
+#endif
   if (any(lessThan(g, vec3(0.0))) || any(greaterThanEqual(g, vec3(R)))) return;
   uvec3 q = uvec3(g);
 #ifdef SVO_DENSE_STORE
@@ -93,15 +97,18 @@ void main() {
   if (slot == 0u || slot > slotCount) return;
   uint base = (slot - 1u) * SVO_INJECTION_WORDS;
 #else
-  uint node = svoChildIndex(q, depth, 0u);
+  uvec3 leaf = q >> SVO_LEAF_VOXEL_SHIFT;
+  uint node = svoChildIndex(leaf, depth, 0u);
   for (uint l2 = 1u; l2 < depth; ++l2) {
     uint word = nodes[node].child;
     uint tile = word & SVO_NODE_CHILD_MASK;
     if ((word & SVO_NODE_SUBDIVIDE) == 0u || tile * 8u >= nodeCount) return;
-    node = tile * 8u + svoChildIndex(q, depth, l2);
+    node = tile * 8u + svoChildIndex(leaf, depth, l2);
   }
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
-  uint base = svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid) * SVO_INJECTION_WORDS;
+  // The sums are per voxel of the leaf.
+  uint base = (svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid) * SVO_VOXELS_PER_LEAF +
+               svoVoxelSlot(q)) * SVO_INJECTION_WORDS;
 #endif  // SVO_DENSE_STORE
   addFloat(base + 3u, irradiance.r);
   addFloat(base + 4u, irradiance.g);

@@ -1,6 +1,6 @@
 // Light injection, step 2, one dispatch per light after its texels were added
-// (light_injection.comp): one thread per leaf adds this light's irradiance to the leaf's
-// total and clears the light's sums. Where texels landed, the irradiance is their mean.
+// (light_injection.comp): one thread per leaf adds this light's irradiance to each of its
+// voxels' totals and clears the light's sums. Where texels landed, the irradiance is their mean.
 // Where none did, the light view's texels were too sparse for the leaf (grazing angles, a
 // wide spot's perspective, fine octrees), or the light does not see it: the light is then
 // evaluated at the leaf's centre with its normal, E = I spot |n.l| / d^2 (or E0 |n.l|), times
@@ -44,7 +44,7 @@ layout(binding = SVO_TEX_SHADOW_MAP) uniform sampler2DShadow shadowMap;
 
 uniform uvec3 brickGrid;
 uniform vec3 gridOrigin;
-uniform float leafSize;  // world units
+uniform float leafSize;  // a voxel's size in world units
 uniform int gather;      // evaluate the light at leaves without texels (1) or not (0)
 
 #include "render/shadow_lookup.glsl"
@@ -85,36 +85,44 @@ vec3 gatherLight(vec4 n4, uvec3 p) {
   return v >= 0.999 ? irradiance * cosine : vec3(0.0);
 }
 
-void main() {
-#ifdef SVO_DENSE_STORE
-  uint slot = svoThreadIndex();
-  if (slot >= min(voxelCount, slotCapacity)) return;
-  uvec3 p = svoUnpackPosition(voxels[slot]);
-  if (!insideGrid(p)) return;
-  uint base = slot * SVO_INJECTION_WORDS;
-#else
-  uint node;
-  if (!workNode(node)) return;
-  if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
-  uvec3 brick = svoUnpackBrick(nodes[node].brick);
-  uint base = svoBrickIndex(brick, brickGrid) * SVO_INJECTION_WORDS;
-#endif
+// Adds this light's mean over the texels of the voxel whose sums start at injection[base] to
+// the voxel's total (or, where none landed and `gather` is on, the light at the voxel with
+// normal n4, position p) and clears the light's sums.
+void resolveVoxel(uint base, vec4 n4, uvec3 p, bool canGather) {
   uint texels = injection[base + 6u];
   vec3 e = vec3(0.0);
   if (texels > 0u) {
     e = vec3(uintBitsToFloat(injection[base + 3u]), uintBitsToFloat(injection[base + 4u]),
              uintBitsToFloat(injection[base + 5u])) / float(texels);
-  } else if (gather != 0) {
-#ifdef SVO_DENSE_STORE
-    e = gatherLight(texelFetch(denseNormal, ivec3(p), 0), p);
-#else
-    e = gatherLight(loadLeafValue(svoBrickIndex(brick, brickGrid)).normal,
-                    svoUnpackPosition(positions[node]));
-#endif
+  } else if (gather != 0 && canGather) {
+    e = gatherLight(n4, p);
   }
   for (uint c = 0u; c < 3u; ++c) {
     injection[base + c] = floatBitsToUint(uintBitsToFloat(injection[base + c]) + e[c]);
     injection[base + 3u + c] = 0u;
   }
   injection[base + 6u] = 0u;
+}
+
+void main() {
+#ifdef SVO_DENSE_STORE
+  uint slot = svoThreadIndex();
+  if (slot >= min(voxelCount, slotCapacity)) return;
+  uvec3 p = svoUnpackPosition(voxels[slot]);
+  if (!insideGrid(p)) return;
+  resolveVoxel(slot * SVO_INJECTION_WORDS, texelFetch(denseNormal, ivec3(p), 0), p, true);
+#else
+  uint node;
+  if (!workNode(node)) return;
+  if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
+  uint brick = svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid);
+  uvec3 first = svoUnpackPosition(positions[node]) << SVO_LEAF_VOXEL_SHIFT;
+  // Each of the leaf's voxels (empty ones gather nothing: no normal, no opacity).
+  for (uint slot = 0u; slot < SVO_VOXELS_PER_LEAF; ++slot) {
+    uint voxel = brick * SVO_VOXELS_PER_LEAF + slot;
+    uvec3 p = first + uvec3(slot & 1u, (slot >> 1u) & 1u, (slot >> 2u) & 1u);
+    OwnValue own = loadLeafValue(voxel);
+    resolveVoxel(voxel * SVO_INJECTION_WORDS, own.normal, p, own.albedo.a > 0.0);
+  }
+#endif
 }

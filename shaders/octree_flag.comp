@@ -1,6 +1,6 @@
 // Octree build, flag step (Crassin & Green 2012): one thread per voxel fragment descends to
 // the current level and marks the node that holds it: SVO_NODE_SUBDIVIDE above the leaves,
-// SVO_NODE_LEAF at level D. A node newly marked for subdivision that has no child tile yet
+// SVO_NODE_LEAF at level L (the uniform depth; a leaf holds 2x2x2 voxels). A node newly marked for subdivision that has no child tile yet
 // joins the allocate step's work list, so allocation costs what was flagged, not the level.
 // In a dynamic update, a static node (below the watermark) that changes is also recorded,
 // so that the next update can restore it.
@@ -22,7 +22,7 @@ void recordTouched(uint node) {
 void main() {
   uint i = svoThreadIndex();
   if (i >= fragmentCount) return;
-  uvec3 p = svoUnpackPosition(fragments[i].position);
+  uvec3 p = svoUnpackPosition(fragments[i].position) >> SVO_LEAF_VOXEL_SHIFT;  // its leaf
   uint node = descend(p, level);
   if (node == 0xFFFFFFFFu) return;
   positions[node] = svoPackPosition(p >> (depth - level));  // every writer stores the same value

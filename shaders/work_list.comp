@@ -64,7 +64,7 @@ void main() {
   }
   if (mode == SVO_WORK_LIST_LEAVES) {
     if (i >= fragmentCount) return;
-    uint node = findNode(depth, ivec3(svoUnpackPosition(fragments[i].position)));
+    uint node = findNode(depth, ivec3(svoUnpackPosition(fragments[i].position) >> SVO_LEAF_VOXEL_SHIFT));
     if (node != SVO_NO_NEIGHBOUR && (nodes[node].child & SVO_NODE_LEAF) != 0u) add(node);
     return;
   }

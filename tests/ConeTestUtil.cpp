@@ -126,7 +126,7 @@ Injected fromSums(const std::vector<std::uint32_t>& sums, std::size_t b) {
 }  // namespace
 
 std::vector<Injected> injectedPerLeaf(const Traced& t) {
-  const int depth = t.store == StoreKind::Dense ? t.dense.depth() : t.voxels.octree.depth();
+  const int depth = t.store == StoreKind::Dense ? t.dense.depth() : t.voxels.octree.voxelDepth();
   const int R = 1 << depth;
   std::vector<Injected> out(std::size_t(R) * R * R);
   const auto at = [&](glm::ivec3 p) -> Injected& {
@@ -147,11 +147,16 @@ std::vector<Injected> injectedPerLeaf(const Traced& t) {
   const glm::uvec3 grid = t.voxels.octree.bricks().grid;
   const std::vector<std::uint32_t> sums =
       t.radiance.injection.read<std::uint32_t>(t.radiance.injection.size() / sizeof(std::uint32_t));
+  // Each leaf's 2x2x2 voxels, by voxel position.
+  const int L = t.voxels.octree.depth();
   for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (where[n].level != depth || (nodes[n].child & SVO_NODE_LEAF) == 0u) continue;
-    const std::size_t b =
-        shared::svoBrickIndex(shared::svoUnpackBrick(nodes[n].brick), grid) * SVO_INJECTION_WORDS;
-    at(where[n].position) = fromSums(sums, b);
+    if (where[n].level != L || (nodes[n].child & SVO_NODE_LEAF) == 0u) continue;
+    const std::size_t brick = shared::svoBrickIndex(shared::svoUnpackBrick(nodes[n].brick), grid);
+    for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
+      const glm::ivec3 v = 2 * where[n].position +
+                           glm::ivec3(int(slot & 1u), int((slot >> 1u) & 1u), int((slot >> 2u) & 1u));
+      at(v) = fromSums(sums, (brick * SVO_VOXELS_PER_LEAF + slot) * SVO_INJECTION_WORDS);
+    }
   }
   return out;
 }

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <map>
 #include <random>
+#include <set>
 
 #include <glm/gtc/packing.hpp>
 
@@ -56,32 +57,29 @@ BrickTextures readBricks(const BrickPool& pool) {
   return t;
 }
 
-// The value the border transfer must give sample `o` (offsets -1..1) of the leaf at p: the
-// average over the 2^k leaves sharing that point, absent ones counting 0.
+// The value the border transfer must give sample s (0..2 per axis) of the leaf at cell p: the
+// point 2p + s (in voxels) is a corner of 2x2x2 voxels, and the sample their average, empty
+// voxels counting 0 (computed here from the exact voxel means, not the pool's rounding).
 struct Expected {
   glm::vec4 albedo{0.0f};
   glm::vec4 emission{0.0f};
 };
-Expected expectedSample(const ReferenceOctree& ref, glm::ivec3 p, glm::ivec3 o) {
+Expected expectedSample(const ReferenceOctree& ref, glm::ivec3 p, glm::ivec3 s) {
   Expected e;
-  int members = 0;
-  const int side = 1 << ref.depth();
+  const int side = int(ref.resolution());
   for (int g = 0; g < 8; ++g) {
-    const glm::ivec3 beta(g & 1, (g >> 1) & 1, (g >> 2) & 1);
-    if (glm::any(glm::greaterThan(beta, glm::abs(o)))) continue;
-    ++members;
-    const glm::ivec3 q = p + beta * o;
+    const glm::ivec3 q = 2 * p + s - 1 + glm::ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1);
     if (glm::any(glm::lessThan(q, glm::ivec3(0))) ||
         glm::any(glm::greaterThanEqual(q, glm::ivec3(side)))) {
       continue;
     }
-    const auto* leaf = ref.findLeaf(shared::svoPackPosition(glm::uvec3(q)));
-    if (leaf == nullptr) continue;
-    e.albedo += glm::vec4(leaf->albedo * leaf->opacity, leaf->opacity);
-    e.emission += glm::vec4(leaf->emission * leaf->opacity, leaf->opacity);
+    const auto* voxel = ref.findVoxel(shared::svoPackPosition(glm::uvec3(q)));
+    if (voxel == nullptr) continue;
+    e.albedo += glm::vec4(voxel->albedo * voxel->opacity, voxel->opacity);
+    e.emission += glm::vec4(voxel->emission * voxel->opacity, voxel->opacity);
   }
-  e.albedo /= float(members);
-  e.emission /= float(members);
+  e.albedo /= 8.0f;
+  e.emission /= 8.0f;
   return e;
 }
 
@@ -104,49 +102,65 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
   const BrickPool& pool = b.octree.bricks();
   const ReferenceOctree ref(b.fragments, depth);
 
-  // Pool sized to the non-empty nodes.
+  // Pool sized to the non-empty nodes; the leaves (2x2x2 voxels each) are at level L = D - 1.
+  const int L = ref.depth();
+  REQUIRE(L == depth - 1);
+  REQUIRE(b.octree.depth() == L);
   std::size_t nonEmpty = 0;
-  for (int l = 1; l <= depth; ++l) nonEmpty += ref.occupiedCount(l);
+  for (int l = 1; l <= L; ++l) nonEmpty += ref.occupiedCount(l);
   CHECK(pool.used == nonEmpty);
   CHECK(pool.utilization() >= 0.95);
 
   const auto nodes = b.octree.downloadNodes();
   const auto where = test::locateNodes(nodes);
   const BrickTextures tex = readBricks(pool);
-  std::size_t leaves = 0, mismatched = 0, duplicatesChecked = 0, duplicatesDiffer = 0;
+  const std::vector<std::uint32_t> leafValues =
+      pool.leafValues.read<std::uint32_t>(pool.leafValues.size() / sizeof(std::uint32_t));
+  std::size_t leaves = 0, voxels = 0, mismatched = 0, duplicatesChecked = 0, duplicatesDiffer = 0;
   double albedoErr = 0.0, normalErr = 0.0, emissionErr = 0.0, borderErr = 0.0;
   std::map<std::uint32_t, std::uint32_t> leafBrick;  // packed position -> brick word
   for (std::size_t n = 0; n < nodes.size(); ++n) {
-    if (where[n].level != depth || (nodes[n].child & SVO_NODE_LEAF) == 0) continue;
+    if (where[n].level != L || (nodes[n].child & SVO_NODE_LEAF) == 0) continue;
     leafBrick[shared::svoPackPosition(glm::uvec3(where[n].position))] = nodes[n].brick;
   }
+  const std::set<std::uint32_t> refLeaves(ref.occupied(L).begin(), ref.occupied(L).end());
   for (const auto& [key, brick] : leafBrick) {
     ++leaves;
-    const ReferenceOctree::LeafValue* leaf = ref.findLeaf(key);
-    if (leaf == nullptr) {
+    if (refLeaves.count(key) == 0) {
       ++mismatched;
       continue;
     }
     const glm::uvec3 origin = shared::svoUnpackBrick(brick) * 3u;
-    const std::size_t c = tex.texel(origin + 1u) * 4;
-    // Centre sample: the leaf's own mean.
-    for (int k = 0; k < 3; ++k) {
-      albedoErr = std::max(albedoErr, std::abs(tex.albedo[c + k] / 255.0 - leaf->albedo[k]));
-      emissionErr =
-          std::max(emissionErr, std::abs(double(tex.emission[c + k]) - leaf->emission[k]) /
-                                    std::max(1.0, double(leaf->emission[k])));
-    }
-    const glm::vec3 n =
-        glm::vec3(tex.normal[c], tex.normal[c + 1], tex.normal[c + 2]) / 255.0f * 2.0f - 1.0f;
-    if (glm::length(leaf->normal) > 0.5f) {
-      normalErr = std::max(normalErr, double(glm::length(n - leaf->normal)));
-    }
-    // Every sample against the CPU's border transfer.
     const glm::ivec3 p(shared::svoUnpackPosition(key));
+    // Each voxel's leaf value: its own exact mean, rounded once (opacity 1: not premultiplied).
+    const std::uint32_t number = shared::svoBrickIndex(shared::svoUnpackBrick(brick), pool.grid);
+    for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
+      const glm::uvec3 q = glm::uvec3(2 * p) + glm::uvec3(slot & 1u, (slot >> 1u) & 1u, slot >> 2u);
+      const ReferenceOctree::VoxelValue* voxel = ref.findVoxel(shared::svoPackPosition(q));
+      const std::uint32_t* w = &leafValues[(std::size_t(number) * SVO_VOXELS_PER_LEAF + slot) *
+                                           SVO_LEAF_VALUE_WORDS];
+      const glm::vec4 albedo = glm::unpackUnorm4x8(w[0]);
+      if (voxel == nullptr) {
+        mismatched += albedo != glm::vec4(0.0f);  // an empty voxel's words are 0
+        continue;
+      }
+      ++voxels;
+      const glm::vec3 emission(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x);
+      for (int k = 0; k < 3; ++k) {
+        albedoErr = std::max(albedoErr, std::abs(double(albedo[k]) - voxel->albedo[k]));
+        emissionErr = std::max(emissionErr, std::abs(double(emission[k]) - voxel->emission[k]) /
+                                                std::max(1.0, double(voxel->emission[k])));
+      }
+      const glm::vec3 n = glm::vec3(glm::unpackUnorm4x8(w[1])) * 2.0f - 1.0f;
+      if (glm::length(voxel->normal) > 0.5f) {
+        normalErr = std::max(normalErr, double(glm::length(n - voxel->normal)));
+      }
+    }
+    // Every sample against the composition of its 2x2x2 voxels.
     for (int s = 0; s < 27; ++s) {
-      const glm::ivec3 o = glm::ivec3(s % 3, (s / 3) % 3, s / 9) - 1;
+      const glm::ivec3 o(s % 3, (s / 3) % 3, s / 9);
       const Expected e = expectedSample(ref, p, o);
-      const std::size_t t = tex.texel(origin + glm::uvec3(o + 1)) * 4;
+      const std::size_t t = tex.texel(origin + glm::uvec3(o)) * 4;
       for (int k = 0; k < 4; ++k) {
         borderErr = std::max(borderErr, std::abs(tex.albedo[t + k] / 255.0 - e.albedo[k]));
       }
@@ -184,19 +198,21 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
   }
   double movingErr = 0.0;
   for (const auto& [key, values] : byLeaf) {
-    const auto* leaf = ref.findLeaf(key);
+    const auto* leaf = ref.findVoxel(key);
     const glm::vec3 m = movingAverage(values);
     for (int k = 0; k < 3; ++k)
       movingErr = std::max(movingErr, double(std::abs(m[k] - leaf->albedo[k])));
   }
   std::printf(
-      "[bricks %s %d^3] %u bricks in a %ux%ux%u grid (%.1f%% used), %zu leaves; max error vs "
-      "exact mean: albedo %.5f (moving average %.5f), normal %.4f, emission %.5f (rel); "
-      "border samples vs CPU %.5f; duplicates %zu checked, %zu differ\n",
+      "[bricks %s %d^3] %u bricks in a %ux%ux%u grid (%.1f%% used), %zu leaves of %zu voxels; "
+      "max error of the leaf values vs the exact mean: albedo %.5f (moving average %.5f), "
+      "normal %.4f, emission %.5f (rel); leaf samples vs the CPU composition %.5f; duplicates "
+      "%zu checked, %zu differ\n",
       name, 1 << depth, pool.used, pool.grid.x, pool.grid.y, pool.grid.z,
-      100.0 * pool.utilization(), leaves, albedoErr, movingErr, normalErr, emissionErr, borderErr,
-      duplicatesChecked, duplicatesDiffer);
-  CHECK(leaves == ref.occupiedCount(depth));
+      100.0 * pool.utilization(), leaves, voxels, albedoErr, movingErr, normalErr, emissionErr,
+      borderErr, duplicatesChecked, duplicatesDiffer);
+  CHECK(leaves == ref.occupiedCount(L));
+  CHECK(voxels == ref.occupiedCount(depth));
   CHECK(mismatched == 0);
   CHECK(albedoErr <= 0.5 / 255.0 + 1e-6);   // one RGBA8 rounding of the exact mean
   CHECK(normalErr <= 0.02);                 // RGBA8 encoding of a unit vector
@@ -233,7 +249,7 @@ TEST_CASE("leaf bricks hold the exact mean and equal duplicated borders: bunny 1
   if (const auto bunny = test::sharedScene("bunny/stanford-bunny.obj")) checkBricks(*bunny, 7, "bunny");
 }
 
-TEST_CASE("a brick pool over its limit names the bytes and the deepest level that fits",
+TEST_CASE("a brick pool over its limit names the bytes and the deepest depth that fits",
           "[gl][bricks]") {
   test::Built b = test::buildOnGpu(loadDefaultScene(), 6);
   static OctreeNeighbours neighbours(test::shaderLibrary());
@@ -243,16 +259,17 @@ TEST_CASE("a brick pool over its limit names the bytes and the deepest level tha
   const std::uint64_t limit = 1 << 20;
   std::uint64_t sum = 0;
   int deepest = 0;
-  for (int l = 1; l <= 6; ++l) {
+  // A tree of leaf level l is depth l + 1 (a leaf holds 2x2x2 voxels).
+  for (int l = 1; l <= b.octree.depth(); ++l) {
     sum += b.octree.occupied()[std::size_t(l)];
-    if (sum * BrickAllocator::kBytesPerBrick <= limit) deepest = l;
+    if (sum * BrickAllocator::kBytesPerBrick <= limit) deepest = l + 1;
   }
   REQUIRE(deepest < 6);
   try {
     bricks.run(b.octree, profiler, limit);
     FAIL("no exception");
   } catch (const OctreeAllocationError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("bytes") && Catch::Contains("deepest level that fits is " +
+    CHECK_THAT(e.what(), Catch::Contains("bytes") && Catch::Contains("deepest depth that fits is " +
                                                                      std::to_string(deepest)));
   }
   CHECK(b.octree.bricks().capacity() == 0);  // nothing was allocated
@@ -277,7 +294,7 @@ TEST_CASE("a frame's octree holds opacity bricks and leaf values only; attribute
   std::map<std::string, std::uint64_t> before;
   for (const PoolFigure& f : poolFigures(v)) before[f.name] = f.allocatedBytes;
   CHECK(before.count("brick albedo") == 0);
-  CHECK(before.at("leaf values") == std::uint64_t(pool.capacity()) * 16);
+  CHECK(before.at("leaf values") == std::uint64_t(pool.capacity()) * SVO_VOXELS_PER_LEAF * 16);
   CHECK(before.at("brick opacity") == std::uint64_t(pool.capacity()) * 27 * 4);
 
   const auto readOpacity = [&] {

@@ -36,7 +36,7 @@ float halfStep(float v) {
 
 }  // namespace
 
-TEST_CASE("the dense store's voxels are the octree's leaves", "[gl][dense]") {
+TEST_CASE("the dense store's voxels are the octree's voxels", "[gl][dense]") {
   const int depth = 5;
   test::Built b = test::buildOnGpu(cornell(depth), depth);
   test::buildBricksOnGpu(b);
@@ -46,29 +46,41 @@ TEST_CASE("the dense store's voxels are the octree's leaves", "[gl][dense]") {
   const DenseLevel albedo = readDenseLevel(d.albedo, n, 0), normal = readDenseLevel(d.normal, n, 0),
                    emission = readDenseLevel(d.emission, n, 0);
   const std::vector<std::uint32_t> index = readDenseIntegers(d.index, n, 0);
-  const glm::uvec3 size = b.octree.bricks().texels();
-  const BrickTextureImage pool[3] = {BrickTextureImage(b.octree.bricks().textures.albedo, size),
-                                     BrickTextureImage(b.octree.bricks().textures.normal, size),
-                                     BrickTextureImage(b.octree.bricks().textures.emission, size)};
-  std::size_t leaves = 0, differing = 0;
-  for (const IndexedNode& node : enumerateNodePoolIndexed(b.octree.downloadNodes(), depth)) {
+  const BrickPool& bricks = b.octree.bricks();
+  // The octree keeps each voxel's own value in its leaf values (a leaf holds 2x2x2 voxels).
+  const std::vector<std::uint32_t> values =
+      bricks.leafValues.read<std::uint32_t>(bricks.leafValues.size() / sizeof(std::uint32_t));
+  std::size_t voxels = 0, leaves = 0, differing = 0;
+  for (const IndexedNode& node : enumerateNodePoolIndexed(b.octree.downloadNodes(), b.octree.depth())) {
     if ((node.node.flags & SVO_NODE_LEAF) == 0) continue;
     ++leaves;
-    const glm::uvec3 p = shared::svoUnpackPosition(node.node.position);
-    const int x = int(p.x), y = int(p.y), z = int(p.z);
-    CHECK(index[std::size_t(x + n * (y + n * z))] != 0u);
-    const glm::vec4 got[3] = {albedo.at(x, y, z), normal.at(x, y, z), emission.at(x, y, z)};
-    for (int a = 0; a < 3; ++a) {
-      const glm::vec4 want = pool[a].brickSample(node.brick, kBrickCentreSample);
-      differing += glm::any(glm::notEqual(got[a], want)) ? 1 : 0;
+    const glm::uvec3 leaf = shared::svoUnpackPosition(node.node.position);
+    const std::uint32_t brick = shared::svoBrickIndex(shared::svoUnpackBrick(node.brick), bricks.grid);
+    for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
+      const glm::uvec3 p = 2u * leaf + glm::uvec3(slot & 1u, (slot >> 1u) & 1u, slot >> 2u);
+      const int x = int(p.x), y = int(p.y), z = int(p.z);
+      const std::uint32_t* w =
+          &values[(std::size_t(brick) * SVO_VOXELS_PER_LEAF + slot) * SVO_LEAF_VALUE_WORDS];
+      const glm::vec4 own[3] = {glm::unpackUnorm4x8(w[0]), glm::unpackUnorm4x8(w[1]),
+                                glm::vec4(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x, 1.0f)};
+      const bool occupied = index[std::size_t(x + n * (y + n * z))] != 0u;
+      if (own[0].w <= 0.0f) {
+        differing += occupied ? 1 : 0;  // an empty voxel of a leaf is empty in the dense store
+        continue;
+      }
+      ++voxels;
+      CHECK(occupied);
+      const glm::vec4 got[3] = {albedo.at(x, y, z), normal.at(x, y, z), emission.at(x, y, z)};
+      for (int a = 0; a < 3; ++a) differing += glm::any(glm::notEqual(got[a], own[a])) ? 1 : 0;
     }
   }
   std::size_t occupied = 0;
   for (std::uint32_t i : index) occupied += i != 0u ? 1 : 0;
-  std::printf("[dense] Cornell box 32^3: %zu voxels, %zu octree leaves, %zu values differ\n",
-              occupied, leaves, differing);
-  CHECK(d.voxelCount == leaves);
-  CHECK(occupied == leaves);
+  std::printf("[dense] Cornell box 32^3: %zu voxels, the octree's %zu voxels in %zu leaves, %zu values differ\n",
+              occupied, voxels, leaves, differing);
+  CHECK(d.voxelCount == voxels);
+  CHECK(occupied == voxels);
+  CHECK(b.octree.voxelCount() == voxels);
   // Exact: the same integer sums, divided and rounded by the same code (lib/brick_leaf.glsl).
   CHECK(differing == 0);
 }

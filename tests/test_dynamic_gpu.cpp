@@ -87,7 +87,7 @@ TEST_CASE(
     all.insert(all.end(), dynFragments.begin(), dynFragments.end());
     const ReferenceOctree reference(all, depth);
     std::string error;
-    const auto nodes = enumerateNodePool(octree.downloadNodes(), depth, &error);
+    const auto nodes = enumerateNodePool(octree.downloadNodes(), octree.depth(), &error);
     const std::string diff = describeDifference(nodes, reference.nodes());
     INFO("step " << k << ": " << error << diff);
     CHECK(error.empty());
@@ -122,7 +122,7 @@ TEST_CASE(
     CHECK(values.maxErr[3] <= 1.0 / 255.0 + 1e-6);
     CHECK(double(values.differing) <= 1e-3 * double(values.compared * 16));
     std::uint64_t recomputed = 0, bordered = 0, levelNodes = 0;
-    for (int l = 1; l <= depth; ++l) {
+    for (int l = 1; l <= octree.depth(); ++l) {  // the tree's levels (the leaves at depth - 1)
       recomputed += stats.valueStats.recomputed[std::size_t(l)];
       bordered += stats.valueStats.bordered[std::size_t(l)];
       levelNodes += stats.valueStats.levelNodes[std::size_t(l)];
@@ -144,7 +144,7 @@ TEST_CASE(
   CHECK(stats.newTiles == 0);
   CHECK(octree.tilesUsed() == staticTiles);
   const ReferenceOctree staticOnly(staticFragments, depth);
-  CHECK(describeDifference(enumerateNodePool(octree.downloadNodes(), depth), staticOnly.nodes())
+  CHECK(describeDifference(enumerateNodePool(octree.downloadNodes(), octree.depth()), staticOnly.nodes())
             .empty());
   // And its values are the static ones again.
   REQUIRE(stats.values);

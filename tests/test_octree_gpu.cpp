@@ -29,7 +29,7 @@ void checkTopology(const Scene& scene, int depth, const char* name) {
   const Built b = buildOnGpu(scene, depth);
   const ReferenceOctree reference(b.fragments, depth);
   std::string error;
-  const std::vector<NodeRecord> gpu = enumerateNodePool(b.octree.downloadNodes(), depth, &error);
+  const std::vector<NodeRecord> gpu = enumerateNodePool(b.octree.downloadNodes(), b.octree.depth(), &error);
   INFO(name << " at " << (1 << depth) << "^3: " << error);
   CHECK(error.empty());
   const std::string diff = describeDifference(gpu, reference.nodes());
@@ -78,7 +78,7 @@ TEST_CASE("a node pool that does not fit names the bytes and the deepest level t
     (void)buildOnGpu(loadDefaultScene(), 6, options);
     FAIL("no exception");
   } catch (const OctreeAllocationError& e) {
-    CHECK_THAT(e.what(), Catch::Contains("bytes") && Catch::Contains("deepest level that fits is"));
+    CHECK_THAT(e.what(), Catch::Contains("bytes") && Catch::Contains("deepest depth that fits is"));
   }
   CHECK_NOTHROW(gl::checkErrors("after the failed build"));
 }

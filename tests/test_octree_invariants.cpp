@@ -41,7 +41,7 @@ TEST_CASE("the octree's invariants hold after every pass and each broken one is 
   test::buildBricksOnGpu(built);  // neighbours, bricks, leaf write: each checks on its way out
   Octree& o = built.octree;
   REQUIRE_NOTHROW(checkOctree(o, "the test"));
-  REQUIRE(o.levelRanges().size() == 6);
+  REQUIRE(o.levelRanges().size() == 5);  // levels 0..4: the leaves (2x2x2 voxels) are level 4
 
   const std::uint32_t used = o.tilesUsed(), capacity = o.tileCapacity();
   expectCaught(
@@ -50,12 +50,12 @@ TEST_CASE("the octree's invariants hold after every pass and each broken one is 
   expectCaught(
       o, "the levels' ranges cover",
       [&](Octree::Contents& x) {
-        x.levelRanges[5].back().count -= 1;
-        x.levelTiles[5] -= 1;
+        x.levelRanges[4].back().count -= 1;
+        x.levelTiles[4] -= 1;
       },
       [&](Octree::Contents& x) {
-        x.levelRanges[5].back().count += 1;
-        x.levelTiles[5] += 1;
+        x.levelRanges[4].back().count += 1;
+        x.levelTiles[4] += 1;
       });
   expectCaught(
       o, "belongs to two levels' ranges",
@@ -77,9 +77,9 @@ TEST_CASE("the octree's invariants hold after every pass and each broken one is 
   expectCaught(
       o, "past the",
       [&](Octree::Contents& x) {
-        x.levelRanges[5].push_back({used, 1});
+        x.levelRanges[4].push_back({used, 1});
       },
-      [&](Octree::Contents& x) { x.levelRanges[5].pop_back(); });
+      [&](Octree::Contents& x) { x.levelRanges[4].pop_back(); });
   const std::uint32_t bricks = o.bricks().used;
   expectCaught(
       o, "bricks handed out", [&](Octree::Contents& x) { x.bricks.used = x.bricks.capacity() + 1; },

@@ -42,11 +42,13 @@ void checkPlanAgainstBuild(const Scene& scene, int depth) {
     built.push_back(f);
 
   INFO("depth " << depth);
-  REQUIRE(voxels.octree.occupied().size() == counts.occupied.size());
-  for (std::size_t l = 1; l < counts.occupied.size(); ++l) {
+  // The tree's levels 0..L, then the voxels (level D; a leaf holds 2x2x2).
+  REQUIRE(voxels.octree.occupied().size() + 1 == counts.occupied.size());
+  for (std::size_t l = 1; l < voxels.octree.occupied().size(); ++l) {
     INFO("level " << l);
     CHECK(voxels.octree.occupied()[l] == counts.occupied[l]);
   }
+  CHECK(voxels.octree.voxelCount() == counts.occupied.back());
   CHECK(voxels.fragmentCount == counts.fragments);
   REQUIRE(built.size() == plan.frame.size());
   for (const PoolFigure& p : plan.frame) {
@@ -96,9 +98,10 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
   CHECK(c.fragments > 256);
   CHECK(c.fragments < 2 * 256);
 
-  // Its pools: 1 + 4 + 16 + 64 tiles; 340 bricks.
+  // Its pools: the leaves (2x2x2 voxels) are the 64 cells of level 3, so 1 + 4 + 16 tiles and
+  // 4 + 16 + 64 = 84 bricks; the leaf values and injection sums are per voxel, 8 per brick.
   const OctreePlan plan = planOctree(c, 1023, std::uint64_t(1) << 30);
-  CHECK(plan.bricks == 4 + 16 + 64 + 256);
+  CHECK(plan.bricks == 4 + 16 + 64);
   const auto pool = [&](const std::string& name) {
     for (const std::vector<PoolFigure>* part : {&plan.frame, &plan.buildOnly}) {
       for (const PoolFigure& f : *part) {
@@ -108,15 +111,16 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
     FAIL("no pool " << name);
     return PoolFigure{};
   };
-  CHECK(pool("node pool").allocatedBytes == 85u * 8 * 8);
-  CHECK(pool("neighbour pool").allocatedBytes == 85u * 8 * 24);
+  CHECK(pool("node pool").allocatedBytes == 21u * 8 * 8);
+  CHECK(pool("neighbour pool").allocatedBytes == 21u * 8 * 24);
   CHECK(pool("fragment list").allocatedBytes == c.fragments * 16);
   // The fragment list lives for the build only: no frame keeps it.
   for (const PoolFigure& f : plan.frame) CHECK(f.name != "fragment list");
-  CHECK(pool("brick opacity").usedBytes == 340u * 27 * 4);
-  CHECK(pool("radiance (6 directions)").usedBytes == 340u * 27 * 24);
-  // A brick grid of 340 bricks wastes none: 17 x 5 x 4, or another exact shape.
-  CHECK(std::uint64_t(plan.brickGrid.x) * plan.brickGrid.y * plan.brickGrid.z == 340u);
+  CHECK(pool("brick opacity").usedBytes == 84u * 27 * 4);
+  CHECK(pool("leaf values").usedBytes == 84u * 8 * 16);
+  CHECK(pool("radiance (6 directions)").usedBytes == 84u * 27 * 24);
+  // A brick grid of 84 bricks wastes none: 7 x 4 x 3, or another exact shape.
+  CHECK(std::uint64_t(plan.brickGrid.x) * plan.brickGrid.y * plan.brickGrid.z == 84u);
 }
 
 TEST_CASE("a pool past a driver limit is refused by name", "[cpu][memory]") {
@@ -126,7 +130,11 @@ TEST_CASE("a pool past a driver limit is refused by name", "[cpu][memory]") {
                     Catch::Contains("the brick pool needs") && Catch::Contains("2^3"));
   CHECK_THROWS_WITH(planOctree(c, 1023, 64),
                     Catch::Contains("the fragment list needs") && Catch::Contains("at most 64"));
-  CHECK_THROWS_WITH(planOctree(c, 1023, c.fragments * 16),
+  // A speck at 256^3: a fragment list of a voxel or two, a node pool of a chain of tiles.
+  const std::vector<glm::vec3> speck = {{0.1f, 0.1f, 0.5f}, {0.3f, 0.1f, 0.5f}, {0.1f, 0.3f, 0.5f}};
+  const SceneCounts s = countScene(speck, 8);
+  REQUIRE(s.fragments * 16 < 7 * 64);
+  CHECK_THROWS_WITH(planOctree(s, 1023, s.fragments * 16),
                     Catch::Contains("the node pool needs"));
 }
 
@@ -153,12 +161,17 @@ TEST_CASE("planDepth keeps a depth that fits, refuses one that does not, picks w
                         Catch::Contains("the largest pool: radiance (6 directions)") &&
                         Catch::Contains("the deepest depth that fits is 5 (32^3") &&
                         Catch::Contains("--budget-mib"));
+  // The Cornell box fits 1 MiB at 16^3 (0.44 MiB). A scene whose fragment list alone passes it
+  // at every depth: a sphere of 81,920 triangles, each making at least one 16-byte fragment.
+  const Scene fine = test::sceneFromTriangles(test::icosphere(6, glm::vec3(0.0f), 1.0f));
+  const TriangleSoup fineSoup = flatten(fine);
+  REQUIRE(plannedPeakBytes(fine, fineSoup, 4, StoreKind::Octree) > (std::uint64_t(1) << 20));
   request.budgetMiB = 1;  // below any depth
   request.depth = "auto";
-  CHECK_THROWS_WITH(planDepth("test", scene, soup, request, StoreKind::Octree),
+  CHECK_THROWS_WITH(planDepth("test", fine, fineSoup, request, StoreKind::Octree),
                     Catch::Contains("no depth fits"));
   request.depth = "";  // the scene's depth, checked the same way
-  CHECK_THROWS_WITH(planDepth("test", scene, soup, request, StoreKind::Octree),
+  CHECK_THROWS_WITH(planDepth("test", fine, fineSoup, request, StoreKind::Octree),
                     Catch::Contains("the scene's") && Catch::Contains("no depth from 4 fits"));
   // The dense store is planned with its own formulas.
   request.budgetMiB = 0;

@@ -15,6 +15,8 @@
 #include "shared/brick.h"
 #include "shared/slab.h"
 
+#include <glm/gtc/packing.hpp>
+
 using namespace svo;
 
 namespace {
@@ -49,6 +51,8 @@ struct Pools {
   Volume opacity;
   std::vector<shared::OctreeNode> nodes;
   std::vector<std::map<std::uint32_t, std::uint32_t>> at;  // per level: packed position -> node
+  std::vector<std::uint32_t> leafValues;                   // SVO_LEAF_VALUE_WORDS per voxel
+  glm::uvec3 brickGrid{0};
 
   // Texel origin of the brick of the node at cell q of `level`; x < 0 without one.
   [[nodiscard]] glm::ivec3 brick(int level, glm::ivec3 q) const {
@@ -76,36 +80,36 @@ struct Pools {
 
 float latticeWeight(int d) { return d == 0 ? 0.5f : 0.25f; }
 
-// Leaf sample s of the leaf at cell p, direction d: radiance_border.comp from the sharing
-// leaves' own values (each leaf's centre sample holds its own radiance and opacity).
-glm::vec3 leafSample(const Pools& g, int depth, glm::ivec3 p, int s, int d) {
-  const glm::ivec3 o = glm::ivec3(s % 3, (s / 3) % 3, s / 9) - 1;
-  const glm::ivec3 self(glm::lessThan(o, glm::ivec3(0))), span = glm::abs(o);
-  std::array<glm::vec3, 8> c{}, a{};
-  int members = 0;
-  for (int m = 0; m < 8; ++m) {
-    const glm::ivec3 beta(m & 1, (m >> 1) & 1, (m >> 2) & 1);
-    if (glm::any(glm::greaterThan(beta, span))) continue;
-    ++members;
-    const glm::ivec3 b = g.brick(depth, p + beta - self);
-    if (b.x < 0) continue;
-    c[std::size_t(m)] = glm::vec3(g.dir[std::size_t(d)].at(b + 1));
-    a[std::size_t(m)] = glm::vec3(g.opacity.at(b + 1));
-  }
+// The own radiance (its emission: no light is injected here) and opacity of voxel v, from the
+// GPU's leaf values (shared/brick.h); 0 where its leaf has no brick.
+std::pair<glm::vec3, float> voxelOwn(const Pools& g, int leafLevel, glm::ivec3 v) {
+  if (glm::any(glm::lessThan(v, glm::ivec3(0)))) return {glm::vec3(0.0f), 0.0f};
+  const glm::ivec3 b = g.brick(leafLevel, v >> 1);
+  if (b.x < 0) return {glm::vec3(0.0f), 0.0f};
+  const std::size_t voxel =
+      std::size_t(shared::svoBrickIndex(glm::uvec3(b / 3), g.brickGrid)) * SVO_VOXELS_PER_LEAF +
+      shared::svoVoxelSlot(glm::uvec3(v));
+  const std::uint32_t* w = &g.leafValues[voxel * SVO_LEAF_VALUE_WORDS];
+  const glm::vec3 e(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x);
+  return {e, glm::unpackUnorm4x8(w[0]).w};
+}
+
+// Leaf sample s of the leaf at cell p, direction d (radiance_leaves.comp): the point 2p + s
+// (in voxels) is a corner of 2x2x2 voxels; each of the four columns of two voxels along d's
+// axis composes front to back, and the sample is their mean.
+glm::vec3 leafSample(const Pools& g, int leafLevel, glm::ivec3 p, int s, int d) {
+  const glm::ivec3 corner = 2 * p + glm::ivec3(s % 3, (s / 3) % 3, s / 9);
   const int axis = d / 2, bit = 1 << axis;
   glm::vec3 sum(0.0f);
-  if (span[axis] == 0) {
-    for (const glm::vec3& v : c) sum += v;
-    return sum / float(members);
-  }
   for (int m = 0; m < 8; ++m) {
-    const glm::ivec3 beta(m & 1, (m >> 1) & 1, (m >> 2) & 1);
-    if ((m & bit) != 0 || glm::any(glm::greaterThan(beta, span))) continue;
-    const std::size_t lo = std::size_t(m), hi = std::size_t(m | bit);
-    sum += (d & 1) != 0 ? shared::svoSlabRadiance(c[hi], a[hi][axis], c[lo], a[lo][axis])
-                        : shared::svoSlabRadiance(c[lo], a[lo][axis], c[hi], a[hi][axis]);
+    if ((m & bit) != 0) continue;
+    const int h = m | bit;
+    const auto lo = voxelOwn(g, leafLevel, corner - 1 + glm::ivec3(m & 1, (m >> 1) & 1, (m >> 2) & 1));
+    const auto hi = voxelOwn(g, leafLevel, corner - 1 + glm::ivec3(h & 1, (h >> 1) & 1, (h >> 2) & 1));
+    sum += (d & 1) != 0 ? shared::svoSlabRadiance(hi.first, hi.second, lo.first, lo.second)
+                        : shared::svoSlabRadiance(lo.first, lo.second, hi.first, hi.second);
   }
-  return sum * 2.0f / float(members);
+  return sum * 0.25f;
 }
 
 // Sample s of the interior node at cell p of `level`, direction d: radiance_mipmap.comp from
@@ -144,12 +148,12 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   static OctreePipeline pipeline(test::shaderLibrary());
   static RadianceBuilder builder(test::shaderLibrary());
   const Scene scene = loadDefaultScene();
-  const int depth = 5;
+  const int depth = 5;  // the voxels'; the leaves are at level 4 (2x2x2 voxels each)
   const TriangleSoup soup = flatten(scene);
   const GpuGeometry geometry(scene, soup);
   Profiler profiler(false);
   SparseVoxels v = pipeline.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
-  // The frame's passes need no attribute bricks; the check below reads emission's.
+  // The frame's passes need no attribute bricks.
   CHECK_FALSE(v.octree.bricks().textures.hasAttributes());
   RadiancePool radiance;
   RadianceBuilder::prepare(v.octree, radiance);
@@ -158,13 +162,16 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   const glm::uvec3 size = radiance.texels();
   Pools g;
   for (std::size_t d = 0; d < 6; ++d) g.dir[d] = download(radiance.directions[d], size);
-  pipeline.attributes(v.octree, profiler);
-  const Volume emission = download(v.octree.bricks().textures.emission, size);
   g.opacity = download(v.octree.bricks().textures.opacity, size);
+  g.brickGrid = v.octree.bricks().grid;
+  g.leafValues = v.octree.bricks().leafValues.read<std::uint32_t>(
+      v.octree.bricks().leafValues.size() / sizeof(std::uint32_t));
   g.nodes = v.octree.downloadNodes();
+  const int L = v.octree.depth();
+  REQUIRE(L == depth - 1);
   const std::vector<shared::OctreeNode>& nodes = g.nodes;
   const std::vector<test::Location> where = test::locateNodes(nodes);
-  g.at.resize(std::size_t(depth) + 1);
+  g.at.resize(std::size_t(L) + 1);
   for (std::size_t n = 0; n < nodes.size(); ++n) {
     if (where[n].level > 0 && content(nodes[n])) {
       g.at[std::size_t(where[n].level)][shared::svoPackPosition(glm::uvec3(where[n].position))] =
@@ -189,16 +196,14 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
     const int level = where[n].level;
     if (level <= 0 || !content(nodes[n])) continue;
     const glm::ivec3 o = origin(nodes[n]), p = where[n].position;
-    if (level == depth) {
-      // Leaf: the centre sample is the leaf's own emission (no light injected here), the
-      // same in all six directions; every border sample the transfer's rule.
-      const glm::vec3 e(emission.at(o + 1));
-      emitted += e.x;
+    if (level == L) {
+      // Leaf: every sample the composition of the 2x2x2 voxels around its point (no light
+      // injected here: the voxels' radiance is their emission).
+      for (int k = 0; k < 8; ++k) emitted += voxelOwn(g, L, 2 * p + glm::ivec3(k & 1, (k >> 1) & 1, k >> 2)).first.x;
       for (int d = 0; d < 6; ++d) {
-        check(glm::vec3(g.dir[std::size_t(d)].at(o + 1)), e, "leaf centre", level, n, 13, d);
         for (int s = 0; s < 27; ++s) {
           const glm::ivec3 t = o + glm::ivec3(s % 3, (s / 3) % 3, s / 9);
-          check(glm::vec3(g.dir[std::size_t(d)].at(t)), leafSample(g, depth, p, s, d), "leaf", level, n, s, d);
+          check(glm::vec3(g.dir[std::size_t(d)].at(t)), leafSample(g, L, p, s, d), "leaf", level, n, s, d);
           if (d == 1 && glm::vec3(g.dir[0].at(t)) != glm::vec3(g.dir[1].at(t))) ++leafBorderAnisotropic;
         }
       }
@@ -219,7 +224,7 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
               "nodes, 27 samples x 6 directions each; worst error %.2f of its tolerance; %zu interior "
               "nodes with X+ and X- differing by over 5%%\n",
               leaves, leafBorderAnisotropic, interior, double(worst), anisotropic);
-  CHECK(leaves == v.octree.occupied()[std::size_t(depth)]);
+  CHECK(leaves == v.octree.occupied()[std::size_t(L)]);
   CHECK(interior > 0);
   CHECK(emitted > 0.0);  // the light's voxels emit
   CHECK(bad == 0);
@@ -229,7 +234,7 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   // the leaves through the in-place transfer, above because each node computes its shared
   // samples from the same lattice points in the same order.
   std::size_t pairs = 0, unequal = 0;
-  for (int level = 1; level <= depth; ++level) for (const auto& [k, n] : g.at[std::size_t(level)]) {
+  for (int level = 1; level <= L; ++level) for (const auto& [k, n] : g.at[std::size_t(level)]) {
     const glm::ivec3 p(shared::svoUnpackPosition(k));
     const glm::ivec3 next = g.brick(level, p + glm::ivec3(1, 0, 0));
     if (next.x < 0) continue;

@@ -52,7 +52,8 @@ std::size_t countFlag(const std::vector<NodeRecord>& nodes, std::uint32_t flag) 
 
 // The checks every tree must pass, whatever its fragments.
 void checkInvariants(const ReferenceOctree& tree, const std::vector<VoxelFragment>& fragments) {
-  const int D = tree.depth();
+  const int D = tree.depth();  // the leaf level; the voxels are one level finer
+  CHECK(tree.voxelDepth() == D + 1);
   const std::vector<NodeRecord>& nodes = tree.nodes();
   CHECK(std::is_sorted(nodes.begin(), nodes.end(), svo::nodeRecordLess));
   CHECK(std::adjacent_find(nodes.begin(), nodes.end()) == nodes.end());
@@ -80,19 +81,25 @@ void checkInvariants(const ReferenceOctree& tree, const std::vector<VoxelFragmen
   std::set<std::uint32_t> fragmentVoxels;
   for (const VoxelFragment& f : fragments) {
     fragmentVoxels.insert(f.position);
-    const ReferenceOctree::LeafValue* leaf = tree.findLeaf(f.position);
+    const ReferenceOctree::VoxelValue* leaf = tree.findVoxel(f.position);
     REQUIRE(leaf != nullptr);
   }
-  CHECK(tree.leaves().size() == fragmentVoxels.size());
-  CHECK(tree.occupiedCount(D) == fragmentVoxels.size());
+  CHECK(tree.voxels().size() == fragmentVoxels.size());
+  CHECK(tree.occupiedCount(D + 1) == fragmentVoxels.size());
+  // A leaf holds 2x2x2 voxels: the occupied leaves are the voxels' parents.
+  std::set<std::uint32_t> leafCells;
+  for (std::uint32_t v : fragmentVoxels) {
+    leafCells.insert(svo::shared::svoPackPosition(svo::shared::svoUnpackPosition(v) >> 1u));
+  }
+  CHECK(tree.occupiedCount(D) == leafCells.size());
   std::size_t fragmentSum = 0;
-  for (const ReferenceOctree::LeafValue& v : tree.leaves()) {
+  for (const ReferenceOctree::VoxelValue& v : tree.voxels()) {
     CHECK(fragmentVoxels.count(v.position) == 1);
     fragmentSum += v.fragments;
   }
   CHECK(fragmentSum == fragments.size());
   for (const NodeRecord& n : nodesAt(tree, D))
-    CHECK(((n.flags & SVO_NODE_LEAF) != 0u) == (fragmentVoxels.count(n.position) == 1));
+    CHECK(((n.flags & SVO_NODE_LEAF) != 0u) == (leafCells.count(n.position) == 1));
 
   // The pool built from the tree decodes back to it.
   const std::vector<OctreeNode> pool = svo::makeNodePool(tree);
@@ -125,8 +132,11 @@ std::vector<OctreeNode> shuffleTiles(const std::vector<OctreeNode>& pool, unsign
   return out;
 }
 
-// The nodes of a depth-D tree computed the slow way: a dense occupancy grid per level.
-std::vector<NodeRecord> denseNodes(const std::vector<VoxelFragment>& fragments, int D) {
+// The nodes of the tree of a depth-D grid computed the slow way: a dense occupancy grid per
+// level, the leaves at level D - 1 (2x2x2 voxels each).
+std::vector<NodeRecord> denseNodes(const std::vector<VoxelFragment>& fragments, int voxelDepth) {
+  const int D = voxelDepth;
+  const int L = D - 1;
   std::vector<std::vector<std::uint8_t>> occ(std::size_t(D) + 1);
   for (int l = 0; l <= D; ++l) occ[std::size_t(l)].assign(std::size_t(1) << (3 * l), 0);
   const auto cell = [](unsigned x, unsigned y, unsigned z, int l) {
@@ -140,7 +150,7 @@ std::vector<NodeRecord> denseNodes(const std::vector<VoxelFragment>& fragments, 
     }
   }
   std::vector<NodeRecord> out;
-  for (int l = 1; l <= D; ++l) {
+  for (int l = 1; l <= L; ++l) {
     const unsigned n = 1u << l;
     for (unsigned z = 0; z < n; ++z)
       for (unsigned y = 0; y < n; ++y)
@@ -148,7 +158,7 @@ std::vector<NodeRecord> denseNodes(const std::vector<VoxelFragment>& fragments, 
           if (l > 1 && occ[std::size_t(l) - 1][cell(x >> 1, y >> 1, z >> 1, l - 1)] == 0) continue;
           std::uint32_t flags = 0;
           if (occ[std::size_t(l)][cell(x, y, z, l)] != 0)
-            flags = l < D ? SVO_NODE_SUBDIVIDE : SVO_NODE_LEAF;
+            flags = l < L ? SVO_NODE_SUBDIVIDE : SVO_NODE_LEAF;
           out.push_back(NodeRecord{std::uint8_t(l), pack(x, y, z), flags});
         }
   }
@@ -162,13 +172,18 @@ TEST_CASE("ReferenceOctree: one fragment makes a chain of subdivided nodes", "[c
   const glm::uvec3 p(5, 10, 3);
   const std::vector<VoxelFragment> fragments{fragment(p.x, p.y, p.z)};
   const ReferenceOctree tree(fragments, 4);
-  CHECK(tree.depth() == 4);
-  CHECK(tree.nodes().size() == 32);
-  CHECK(tree.tileCount() == 4);
-  CHECK(tree.tilesPerLevel() == std::vector<std::size_t>{1, 1, 1, 1});
+  // 16^3 voxels: the leaves (2x2x2 voxels each) are at level 3.
+  CHECK(tree.depth() == 3);
+  CHECK(tree.voxelDepth() == 4);
+  CHECK(tree.resolution() == 16);
+  CHECK(tree.nodes().size() == 24);
+  CHECK(tree.tileCount() == 3);
+  CHECK(tree.tilesPerLevel() == std::vector<std::size_t>{1, 1, 1});
   CHECK(tree.nodeCount(0) == 1);
+  CHECK(tree.nodeCount(4) == 0);
   CHECK(tree.occupiedCount(0) == 1);
-  for (int l = 1; l <= 4; ++l) {
+  CHECK(tree.occupiedCount(4) == 1);  // the voxel
+  for (int l = 1; l <= 3; ++l) {
     CAPTURE(l);
     const std::vector<NodeRecord> level = nodesAt(tree, l);
     REQUIRE(level.size() == 8);
@@ -179,7 +194,7 @@ TEST_CASE("ReferenceOctree: one fragment makes a chain of subdivided nodes", "[c
       const glm::uvec3 q = svo::shared::svoUnpackPosition(n.position);
       CHECK((q >> glm::uvec3(1u)) == parent);
       const std::uint32_t expected =
-          q == cellPos ? (l < 4 ? SVO_NODE_SUBDIVIDE : SVO_NODE_LEAF) : 0u;
+          q == cellPos ? (l < 3 ? SVO_NODE_SUBDIVIDE : SVO_NODE_LEAF) : 0u;
       CHECK(n.flags == expected);
     }
   }
@@ -187,14 +202,14 @@ TEST_CASE("ReferenceOctree: one fragment makes a chain of subdivided nodes", "[c
 
   // The same tree written by hand: tile k holds level k + 1; the subdivided node of each tile
   // sits at the child index svoChildIndex names and points to the next tile.
-  std::vector<OctreeNode> pool(32, OctreeNode{0u, 0u});
-  for (std::uint32_t level = 0; level < 4; ++level) {
+  std::vector<OctreeNode> pool(24, OctreeNode{0u, 0u});
+  for (std::uint32_t level = 0; level < 3; ++level) {
     const std::uint32_t c = svo::shared::svoChildIndex(p, 4u, level);
-    pool[level * 8 + c].child = level < 3 ? (SVO_NODE_SUBDIVIDE | (level + 1)) : SVO_NODE_LEAF;
+    pool[level * 8 + c].child = level < 2 ? (SVO_NODE_SUBDIVIDE | (level + 1)) : SVO_NODE_LEAF;
   }
   CHECK(pool[2].child == (SVO_NODE_SUBDIVIDE | 1u));  // (5,10,3): root child 2 (y >= 8)
   std::string error;
-  const std::vector<NodeRecord> decoded = svo::enumerateNodePool(pool, 4, &error);
+  const std::vector<NodeRecord> decoded = svo::enumerateNodePool(pool, 3, &error);
   CHECK(error.empty());
   CHECK(decoded == tree.nodes());
   const std::vector<OctreeNode> made = svo::makeNodePool(tree);
@@ -205,8 +220,8 @@ TEST_CASE("ReferenceOctree: one fragment makes a chain of subdivided nodes", "[c
 TEST_CASE("ReferenceOctree: two fragments in opposite corners", "[cpu][octree]") {
   const std::vector<VoxelFragment> fragments{fragment(0, 0, 0), fragment(15, 15, 15)};
   const ReferenceOctree tree(fragments, 4);
-  CHECK(tree.tileCount() == 7);
-  CHECK(tree.tilesPerLevel() == std::vector<std::size_t>{1, 2, 2, 2});
+  CHECK(tree.tileCount() == 5);
+  CHECK(tree.tilesPerLevel() == std::vector<std::size_t>{1, 2, 2});
   const std::vector<NodeRecord> level1 = nodesAt(tree, 1);
   REQUIRE(level1.size() == 8);
   CHECK(level1[0].position == pack(0, 0, 0));
@@ -214,12 +229,12 @@ TEST_CASE("ReferenceOctree: two fragments in opposite corners", "[cpu][octree]")
   CHECK(level1[7].position == pack(1, 1, 1));
   CHECK(level1[7].flags == SVO_NODE_SUBDIVIDE);
   CHECK(countFlag(level1, SVO_NODE_SUBDIVIDE) == 2);
-  for (int l = 2; l <= 4; ++l) CHECK(tree.nodeCount(l) == 16);
-  const std::vector<NodeRecord> leaves = nodesAt(tree, 4);
+  for (int l = 2; l <= 3; ++l) CHECK(tree.nodeCount(l) == 16);
+  const std::vector<NodeRecord> leaves = nodesAt(tree, 3);
   CHECK(countFlag(leaves, SVO_NODE_LEAF) == 2);
-  CHECK(tree.leaves().size() == 2);
-  CHECK(tree.leaves()[0].position == pack(0, 0, 0));
-  CHECK(tree.leaves()[1].position == pack(15, 15, 15));
+  CHECK(tree.voxels().size() == 2);
+  CHECK(tree.voxels()[0].position == pack(0, 0, 0));
+  CHECK(tree.voxels()[1].position == pack(15, 15, 15));
   checkInvariants(tree, fragments);
   CHECK(tree.nodes() == denseNodes(fragments, 4));
 }
@@ -232,12 +247,13 @@ TEST_CASE("ReferenceOctree: a full 16^3 block", "[cpu][octree]") {
 
   SECTION("filling the whole depth-4 grid") {
     const ReferenceOctree tree(fragments, 4);
-    for (int l = 1; l <= 4; ++l) {
+    for (int l = 1; l <= 3; ++l) {
       CHECK(tree.nodeCount(l) == std::size_t(1) << (3 * l));
       CHECK(tree.occupiedCount(l) == tree.nodeCount(l));
     }
-    CHECK(tree.tileCount() == 1 + 8 + 64 + 512);
-    CHECK(countFlag(tree.nodes(), SVO_NODE_LEAF) == 4096);
+    CHECK(tree.occupiedCount(4) == 4096);  // the voxels
+    CHECK(tree.tileCount() == 1 + 8 + 64);
+    CHECK(countFlag(tree.nodes(), SVO_NODE_LEAF) == 512);
     checkInvariants(tree, fragments);
   }
   SECTION("at offset 16 in a depth-6 grid") {
@@ -253,9 +269,10 @@ TEST_CASE("ReferenceOctree: a full 16^3 block", "[cpu][octree]") {
     CHECK(tree.occupiedCount(3) == 8);
     CHECK(tree.occupiedCount(4) == 64);
     CHECK(tree.occupiedCount(5) == 512);
-    CHECK(tree.occupiedCount(6) == 4096);
-    CHECK(tree.nodeCount(6) == 4096);
-    CHECK(tree.tileCount() == 1 + 1 + 1 + 8 + 64 + 512);
+    CHECK(tree.occupiedCount(6) == 4096);  // the voxels; the leaves are level 5
+    CHECK(tree.nodeCount(5) == 512);
+    CHECK(tree.nodeCount(6) == 0);
+    CHECK(tree.tileCount() == 1 + 1 + 1 + 8 + 64);
     checkInvariants(tree, fragments);
     CHECK(tree.nodes() == denseNodes(fragments, 6));
   }
@@ -267,7 +284,7 @@ TEST_CASE("ReferenceOctree: no fragments leaves tile 0 empty", "[cpu][octree]") 
   CHECK(countFlag(tree.nodes(), SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF) == 0);
   CHECK(tree.occupiedCount(0) == 0);
   CHECK(tree.tileCount() == 1);
-  CHECK(tree.leaves().empty());
+  CHECK(tree.voxels().empty());
   CHECK(svo::makeNodePool(tree).size() == 8);
   checkInvariants(tree, {});
 }
@@ -293,12 +310,12 @@ TEST_CASE("ReferenceOctree: leaf values are exact means of the fragments", "[cpu
       fragment(9, 9, 9, red, glm::vec3(0.0f, 0.0f, -1.0f)),
       fragment(1, 1, 1, glm::vec4(0.2f, 0.4f, 0.6f, 0.8f), glm::vec3(0.0f, 0.6f, 0.8f))};
   const ReferenceOctree tree(fragments, 4);
-  REQUIRE(tree.leaves().size() == 3);
-  CHECK(tree.leaves()[0].position == pack(1, 1, 1));
-  CHECK(tree.leaves()[1].position == pack(3, 4, 5));
-  CHECK(tree.leaves()[2].position == pack(9, 9, 9));
+  REQUIRE(tree.voxels().size() == 3);
+  CHECK(tree.voxels()[0].position == pack(1, 1, 1));
+  CHECK(tree.voxels()[1].position == pack(3, 4, 5));
+  CHECK(tree.voxels()[2].position == pack(9, 9, 9));
 
-  const ReferenceOctree::LeafValue* mixed = tree.findLeaf(pack(3, 4, 5));
+  const ReferenceOctree::VoxelValue* mixed = tree.findVoxel(pack(3, 4, 5));
   REQUIRE(mixed != nullptr);
   CHECK(mixed->fragments == 2);
   CHECK(mixed->albedo.x == 0.5f);
@@ -312,7 +329,7 @@ TEST_CASE("ReferenceOctree: leaf values are exact means of the fragments", "[cpu
   // 1, 2, 4 and 3 are exact in RGB9E5.
   CHECK(mixed->emission == glm::vec3(2.0f, 1.0f, 2.0f));
 
-  const ReferenceOctree::LeafValue* cancelled = tree.findLeaf(pack(9, 9, 9));
+  const ReferenceOctree::VoxelValue* cancelled = tree.findVoxel(pack(9, 9, 9));
   REQUIRE(cancelled != nullptr);
   CHECK(cancelled->fragments == 2);
   CHECK(cancelled->normal == glm::vec3(0.0f));
@@ -321,7 +338,7 @@ TEST_CASE("ReferenceOctree: leaf values are exact means of the fragments", "[cpu
   CHECK(cancelled->emission == glm::vec3(0.0f));
 
   // A single fragment: exactly its decoded value (normal renormalised from snorm8).
-  const ReferenceOctree::LeafValue* single = tree.findLeaf(pack(1, 1, 1));
+  const ReferenceOctree::VoxelValue* single = tree.findVoxel(pack(1, 1, 1));
   REQUIRE(single != nullptr);
   const glm::vec4 a = svo::shared::unpackUnorm4x8(fragments[4].albedo);
   const glm::vec4 n = svo::shared::unpackSnorm4x8(fragments[4].normal);
@@ -330,7 +347,7 @@ TEST_CASE("ReferenceOctree: leaf values are exact means of the fragments", "[cpu
   const glm::vec3 expectedNormal(glm::normalize(glm::dvec3(glm::vec3(n))));
   CHECK(single->normal.y == Approx(expectedNormal.y).epsilon(1e-6));
   CHECK(single->normal.z == Approx(expectedNormal.z).epsilon(1e-6));
-  CHECK(tree.findLeaf(pack(0, 0, 0)) == nullptr);
+  CHECK(tree.findVoxel(pack(0, 0, 0)) == nullptr);
 }
 
 TEST_CASE("ReferenceOctree: a voxelized icosphere keeps the invariants", "[cpu][octree]") {
@@ -350,7 +367,7 @@ TEST_CASE("ReferenceOctree: a voxelized icosphere keeps the invariants", "[cpu][
   checkInvariants(tree, fragments);
   CHECK(tree.occupied(depth) == voxels.voxels);
   CHECK(tree.nodes() == denseNodes(fragments, depth));
-  for (const ReferenceOctree::LeafValue& v : tree.leaves()) {
+  for (const ReferenceOctree::VoxelValue& v : tree.voxels()) {
     CHECK(v.albedo == glm::vec3(svo::shared::unpackUnorm4x8(fragments[0].albedo)));
     CHECK(v.normal == glm::vec3(0.0f, 0.0f, 1.0f));
   }
@@ -360,14 +377,14 @@ TEST_CASE("ReferenceOctree: a voxelized icosphere keeps the invariants", "[cpu][
   pool.resize(pool.size() + 8 * 5, OctreeNode{0u, 0u});
   svo::PoolCheck check;
   std::string error;
-  CHECK(svo::describeDifference(svo::enumerateNodePool(pool, depth, &error, &check),
+  CHECK(svo::describeDifference(svo::enumerateNodePool(pool, tree.depth(), &error, &check),
                                 tree.nodes()) == "");
   CHECK(error.empty());
   CHECK(check.tilesInPool == tree.tileCount() + 5);
   CHECK(check.tilesReached == tree.tileCount());
   CHECK(check.nodesReached == 8 * tree.tileCount());
   CHECK(check.utilization() < 1.0);
-  CHECK(svo::checkNodePool(pool, depth).tilesReached == tree.tileCount());
+  CHECK(svo::checkNodePool(pool, tree.depth()).tilesReached == tree.tileCount());
 }
 
 TEST_CASE("ReferenceOctree: a 1024^2 plane at depth 10", "[cpu][octree]") {
@@ -380,13 +397,13 @@ TEST_CASE("ReferenceOctree: a 1024^2 plane at depth 10", "[cpu][octree]") {
   for (int l = 1; l <= 10; ++l) {
     CAPTURE(l);
     CHECK(tree.occupiedCount(l) == std::size_t(1) << (2 * l));
-    CHECK(tree.nodeCount(l) == (l == 1 ? 8u : 8 * tree.occupiedCount(l - 1)));
-    if (l < 10) tiles += tree.occupiedCount(l);
+    CHECK(tree.nodeCount(l) == (l == 1 ? 8u : l == 10 ? 0u : 8 * tree.occupiedCount(l - 1)));
+    if (l < 9) tiles += tree.occupiedCount(l);
   }
   CHECK(tree.tileCount() == tiles);
-  CHECK(tree.leaves().size() == fragments.size());
+  CHECK(tree.voxels().size() == fragments.size());
   std::string error;
-  CHECK(svo::enumerateNodePool(svo::makeNodePool(tree), 10, &error) == tree.nodes());
+  CHECK(svo::enumerateNodePool(svo::makeNodePool(tree), 9, &error) == tree.nodes());
   CHECK(error.empty());
 }
 
@@ -484,20 +501,21 @@ TEST_CASE("describeDifference names flipped and missing nodes", "[cpu][octree]")
   std::vector<NodeRecord> nodes = tree.nodes();
   CHECK(svo::describeDifference(nodes, tree.nodes()).empty());
 
-  // Flip the subdivide flag of the level-3 node holding (1,2,3), i.e. (0,1,1).
+  // Flip the subdivide flag of the level-2 node holding (1,2,3), i.e. (0,0,0).
   const auto it =
-      std::find(nodes.begin(), nodes.end(), NodeRecord{3, pack(0, 1, 1), SVO_NODE_SUBDIVIDE});
+      std::find(nodes.begin(), nodes.end(), NodeRecord{2, pack(0, 0, 0), SVO_NODE_SUBDIVIDE});
   REQUIRE(it != nodes.end());
   it->flags = 0;
   CHECK(svo::describeDifference(tree.nodes(), nodes) ==
-        "level 3 node (0,1,1): flags 0x80000000 vs flags 0x0\n");
+        "level 2 node (0,0,0): flags 0x80000000 vs flags 0x0\n");
 
+  // The leaf (level 3, 2x2x2 voxels) holding (1,2,3) is (0,1,1).
   nodes = tree.nodes();
-  nodes.erase(std::find(nodes.begin(), nodes.end(), NodeRecord{4, pack(1, 2, 3), SVO_NODE_LEAF}));
-  nodes.push_back(NodeRecord{4, pack(15, 15, 15), 0});
+  nodes.erase(std::find(nodes.begin(), nodes.end(), NodeRecord{3, pack(0, 1, 1), SVO_NODE_LEAF}));
+  nodes.push_back(NodeRecord{3, pack(7, 7, 7), 0});
   CHECK(svo::describeDifference(tree.nodes(), nodes) ==
-        "level 4 node (1,2,3): flags 0x40000000 vs missing\n"
-        "level 4 node (15,15,15): missing vs flags 0x0\n");
+        "level 3 node (0,1,1): flags 0x40000000 vs missing\n"
+        "level 3 node (7,7,7): missing vs flags 0x0\n");
 
   const std::string limited = svo::describeDifference(tree.nodes(), {}, 3);
   CHECK_THAT(limited, Catch::Contains("... " + std::to_string(tree.nodes().size() - 3) +
@@ -516,14 +534,14 @@ TEST_CASE("ReferenceOctree: a leaf's emission is the mean over its emitting frag
       fragment(3, 5, 7, glm::vec4(0.7f, 0.7f, 0.7f, 1.0f), glm::vec3(0, -1, 0)),
       fragment(9, 5, 7, glm::vec4(0.7f, 0.7f, 0.7f, 1.0f), glm::vec3(0, -1, 0))};
   const ReferenceOctree tree(fragments, 4);
-  const ReferenceOctree::LeafValue* lamp = tree.findLeaf(pack(3, 5, 7));
+  const ReferenceOctree::VoxelValue* lamp = tree.findVoxel(pack(3, 5, 7));
   REQUIRE(lamp != nullptr);
   CHECK(lamp->fragments == 3);
   CHECK(lamp->emission.x == Approx(4.0f));
   CHECK(lamp->emission.y == Approx(2.0f));
   CHECK(lamp->emission.z == Approx(1.0f));
   CHECK(lamp->albedo.x == Approx((0.5f + 0.7f + 0.7f) / 3.0f).margin(0.01f));  // all fragments
-  const ReferenceOctree::LeafValue* ceiling = tree.findLeaf(pack(9, 5, 7));
+  const ReferenceOctree::VoxelValue* ceiling = tree.findVoxel(pack(9, 5, 7));
   REQUIRE(ceiling != nullptr);
   CHECK(ceiling->emission.x == 0.0f);
 }

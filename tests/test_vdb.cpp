@@ -94,8 +94,23 @@ TEST_CASE("VDB export reads back equal to the reference octree and bricks", "[cp
     CHECK(level.hasAttributes);
     CHECK(level.voxelSize == Approx(4.0 / double(1 << l)));
     CHECK(level.voxels.size() == octree.occupiedCount(l));
-    const svo::ReferenceBrickLevel& bl = bricks.level(l);
     std::size_t checked = 0;
+    if (l == octree.voxelDepth()) {
+      // The finest level is the voxels (a leaf holds 2x2x2), each its own mean as the leaf
+      // values round it.
+      for (const svo::ReferenceOctree::VoxelValue& v : octree.voxels()) {
+        const glm::uvec3 c = svo::shared::svoUnpackPosition(v.position);
+        const auto it = level.voxels.find(svo::vdbKey(int(c.x), int(c.y), int(c.z)));
+        REQUIRE(it != level.voxels.end());
+        const glm::vec4 s = glm::round(glm::vec4(v.albedo * v.opacity, v.opacity) * 255.0f) / 255.0f;
+        CHECK(std::fabs(it->second.albedo.x - s.x / s.w) <= 1e-6f);
+        CHECK(std::fabs(it->second.opacity - s.w) <= 1e-6f);
+        ++checked;
+      }
+      CHECK(checked > 0);
+      continue;
+    }
+    const svo::ReferenceBrickLevel& bl = bricks.level(l);
     for (std::uint32_t p : octree.occupied(l)) {
       const glm::uvec3 c = svo::shared::svoUnpackPosition(p);
       const auto it = level.voxels.find(svo::vdbKey(int(c.x), int(c.y), int(c.z)));
@@ -224,7 +239,7 @@ TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the reference leaves", "[cpu
   const svo::BoundCheck check = svo::checkLeafBounds(soup.positions, grid, octree);
   INFO("inner " << check.inner << " missing " << check.missingInner << " leaves " << check.leaves
                 << " far " << check.farLeaves << " max d " << check.maxLeafDistance);
-  CHECK(check.leaves == octree.leaves().size());
+  CHECK(check.leaves == octree.voxels().size());
   CHECK(check.inner > 0);
   CHECK(check.ok());
   CHECK(check.maxLeafDistance <= std::sqrt(3.0) / 2.0 + check.tolerance);
@@ -247,7 +262,7 @@ TEST_CASE("OpenVDB's mesh-to-volume bounds hold for the reference leaves", "[cpu
         for (int dz = -2; dz <= 2 && empty; ++dz)
           for (int dy = -2; dy <= 2 && empty; ++dy)
             for (int dx = -2; dx <= 2 && empty; ++dx)
-              empty = octree.findLeaf(svo::shared::svoPackPosition(glm::uvec3(
+              empty = octree.findVoxel(svo::shared::svoPackPosition(glm::uvec3(
                           unsigned(x + dx), unsigned(y + dy), unsigned(z + dz)))) == nullptr;
         if (!empty) continue;
         fragments = svo::referenceVoxelFragments(scene, soup, grid, ref);
@@ -280,7 +295,7 @@ void checkReferenceBounds(const svo::Scene& scene, int depth, const char* name) 
   INFO(name << " at " << (1 << depth) << "^3: inner " << check.inner << " missing "
             << check.missingInner << " leaves " << check.leaves << " far " << check.farLeaves
             << " max d " << check.maxLeafDistance);
-  CHECK(check.leaves == octree.leaves().size());
+  CHECK(check.leaves == octree.voxels().size());
   CHECK(check.inner > 0);
   CHECK(check.missingInner == 0);
   CHECK(check.farLeaves == 0);

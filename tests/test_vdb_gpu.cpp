@@ -48,8 +48,8 @@ SparseVoxels buildPipeline(const Scene& scene, const TriangleSoup& soup, const G
 void checkGpuBounds(const Scene& scene, int depth, const char* name) {
   const Grid grid = makeGrid(scene, depth);
   const TriangleSoup soup = flatten(scene);
-  const test::Built b = test::buildOnGpu(scene, depth);
-  const std::vector<std::uint32_t> leaves = gpuLeafPositions(b.octree);
+  const SparseVoxels b = buildPipeline(scene, soup, grid);
+  const std::vector<std::uint32_t> leaves = gpuVoxelPositions(b.octree);  // the voxels
   const BoundCheck check = checkLeafBounds(soup.positions, grid, leaves);
   std::printf(
       "[bounds gpu %s %d^3] d <= 0.5: %zu voxels, %zu not leaves; %zu leaves, %zu with "
@@ -60,7 +60,7 @@ void checkGpuBounds(const Scene& scene, int depth, const char* name) {
             << check.missingInner << " leaves " << check.leaves << " far " << check.farLeaves
             << " max d " << check.maxLeafDistance);
   CHECK(check.leaves == leaves.size());
-  CHECK(check.leaves == b.octree.occupied().back());
+  CHECK(check.leaves == b.octree.voxelCount());
   CHECK(check.inner > 0);
   CHECK(check.missingInner == 0);
   CHECK(check.farLeaves == 0);
@@ -173,10 +173,15 @@ TEST_CASE("GPU octree export: occupancy only, one level, bad input", "[gl][vdb]"
   test::Built b = test::buildOnGpu(scene, kDepth);  // node pool only, no bricks yet
   const ReferenceOctree octree(b.fragments, kDepth);
 
-  const OctreeLevels levels = gpuOctreeLevels(b.octree, false);
+  // Levels 1..L are the nodes; level D the voxels, from the leaf values (which a node pool
+  // alone does not have).
+  SparseVoxels built = buildPipeline(scene, soup, grid);
+  const OctreeLevels levels = gpuOctreeLevels(built.octree, false);
   CHECK_FALSE(levels.attributes);
+  REQUIRE(levels.levels.size() == std::size_t(kDepth) + 1);
   for (int l = 1; l <= kDepth; ++l)
     CHECK(levels.levels[std::size_t(l)].occupied == octree.occupied(l));
+  CHECK_THROWS_WITH(gpuOctreeLevels(b.octree, false), Catch::Contains("no leaf values"));
   writeVdb(tmp.path / "l3.vdb", levels, grid, 3, "svo test");
   const VdbFile l3 = readVdb(tmp.path / "l3.vdb");
   REQUIRE(l3.levels.size() == 1);

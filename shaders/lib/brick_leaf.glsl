@@ -44,13 +44,14 @@ LeafValue leafMeanAt(uint base) {
   return v;
 }
 
-LeafValue leafMean(uint brickWord) {
-  return leafMeanAt(brickNumber(brickWord) * SVO_ACCUMULATOR_WORDS);
+// The mean of voxel `slot` (svoVoxelSlot) of the leaf with brick word `brickWord`.
+LeafValue leafMean(uint brickWord, uint slot) {
+  return leafMeanAt((brickNumber(brickWord) * SVO_VOXELS_PER_LEAF + slot) * SVO_ACCUMULATOR_WORDS);
 }
 
 // Adds (weightSign +1) or takes out (-1) fragment f in the accumulator at accumulators[base]:
-// its stored values, as integers of their encodings.
-void leafAccumulate(uint base, VoxelFragment f, int weightSign) {
+// its stored values, as integers of their encodings. Returns the fragment count before.
+int leafAccumulate(uint base, VoxelFragment f, int weightSign) {
   uvec4 a = uvec4(f.albedo & 255u, (f.albedo >> 8u) & 255u, (f.albedo >> 16u) & 255u, f.albedo >> 24u);
   ivec3 n = ivec3(int(f.normal << 24u) >> 24, int(f.normal << 16u) >> 24, int(f.normal << 8u) >> 24);
   ivec3 e = ivec3(round(svoUnpackRgb9e5(f.emission) * SVO_EMISSION_SCALE));
@@ -64,8 +65,9 @@ void leafAccumulate(uint base, VoxelFragment f, int weightSign) {
   atomicAdd(accumulators[base + 7u], weightSign * e.x);
   atomicAdd(accumulators[base + 8u], weightSign * e.y);
   atomicAdd(accumulators[base + 9u], weightSign * e.z);
-  atomicAdd(accumulators[base + 10u], weightSign);
+  int before = atomicAdd(accumulators[base + 10u], weightSign);
   if (any(greaterThan(e, ivec3(0)))) atomicAdd(accumulators[base + 12u], weightSign);
   // The same for all its fragments; a subtraction leaves it (the next writer replaces it).
   if (weightSign > 0) atomicExchange(accumulators[base + 11u], int(f.position));
+  return before;
 }

@@ -25,7 +25,8 @@ layout(binding = SVO_TEX_CONE_ZP) uniform sampler3D coneZp;
 layout(binding = SVO_TEX_CONE_ZN) uniform sampler3D coneZn;
 layout(binding = SVO_TEX_CONE_OPACITY) uniform sampler3D coneOpacity;
 
-uniform uint coneDepth;         // D
+uniform uint coneDepth;         // D: 2^D voxels per axis (positions and distances are in voxels)
+uniform uint coneLeafLevel;     // the finest level with bricks: D - 1 in the octree (a leaf holds 2x2x2 voxels), D in the dense store
 uniform vec3 conePoolTexels;    // size of the pool textures in texels
 uniform float coneStepFactor;   // step length / cone diameter
 uniform int coneSkipEmpty;      // empty-space skipping on (1) or off (0)
@@ -102,7 +103,7 @@ float coneVolumeExit(vec3 u, vec3 dir) {
 }
 
 // The level a sample of a cone of `diameter` reads: the one whose node size matches the
-// diameter, fractional, clamped to the levels that have bricks (1..D); the finer of the two
+// diameter, fractional, clamped to the levels that have bricks (1..coneLeafLevel); the finer of the two
 // around it is `fine`. `nodeSize` is the node size of that fractional level: the diameter,
 // or the coarsest node where the cone is wider.
 struct ConeLevel {
@@ -114,7 +115,7 @@ struct ConeLevel {
 
 ConeLevel coneLevel(float diameter, float leaf) {
   ConeLevel c;
-  float level = clamp(float(coneDepth) - log2(diameter / leaf), 1.0, float(coneDepth));
+  float level = clamp(float(coneDepth) - log2(diameter / leaf), 1.0, float(coneLeafLevel));
   c.fine = uint(ceil(level));
   c.coarse = max(c.fine, 2u) - 1u;
   c.coarseWeight = c.fine == c.coarse || c.fine == 1u ? 0.0 : float(c.fine) - level;

@@ -1,5 +1,6 @@
-// The leaf values buffer (shared/brick.h, SVO_LEAF_VALUE_WORDS): each leaf's own voxel value,
-// rounded as its brick textures would hold it, by brick number. The border transfer writes it
+// The leaf values buffer (shared/brick.h, SVO_LEAF_VALUE_WORDS): each leaf voxel's own value,
+// rounded as its brick textures would hold it, by voxel index (brick number *
+// SVO_VOXELS_PER_LEAF + svoVoxelSlot). The border transfer writes it
 // from the leaf write's accumulators; the border transfer's second step, the radiance passes
 // and the attribute bricks read it.
 #include "shared/bindings.h"
@@ -12,7 +13,7 @@ layout(std430, binding = SVO_BIND_LEAF_VALUES) SVO_LEAF_VALUES_ACCESS restrict b
   uint leafValues[];
 };
 
-// A leaf's own values, opacity-premultiplied (the brick pool's convention).
+// A voxel's own values, opacity-premultiplied (the brick pool's convention).
 struct OwnValue {
   vec4 albedo;    // albedo rgb * opacity, opacity
   vec4 normal;    // (normal * 0.5 + 0.5) * opacity, opacity
@@ -29,8 +30,8 @@ OwnValue emptyValue() {
   return o;
 }
 
-OwnValue loadLeafValue(uint brickNumber) {
-  uint base = brickNumber * SVO_LEAF_VALUE_WORDS;
+OwnValue loadLeafValue(uint voxel) {
+  uint base = voxel * SVO_LEAF_VALUE_WORDS;
   OwnValue o;
   // Rounded again: a driver may compute k / 255 otherwise than svoQuantizeUnorm8 does (in the
   // last bit), and the border transfer's sums must be the CPU reference's.
@@ -44,8 +45,8 @@ OwnValue loadLeafValue(uint brickNumber) {
 #ifdef SVO_LEAF_VALUES_WRITE
 // Rounds each value as its texture's texel would (svoQuantizeUnorm8, svoQuantizeR11G11B10F),
 // so the stored words are exact and every reader sees the values the CPU reference computes.
-void storeLeafValue(uint brickNumber, vec4 albedo, vec4 normal, vec3 emission) {
-  uint base = brickNumber * SVO_LEAF_VALUE_WORDS;
+void storeLeafValue(uint voxel, vec4 albedo, vec4 normal, vec3 emission) {
+  uint base = voxel * SVO_LEAF_VALUE_WORDS;
   vec3 e = svoQuantizeR11G11B10F(emission);
   leafValues[base] = packUnorm4x8(svoQuantizeUnorm8(albedo));
   leafValues[base + 1u] = packUnorm4x8(svoQuantizeUnorm8(normal));
@@ -53,3 +54,16 @@ void storeLeafValue(uint brickNumber, vec4 albedo, vec4 normal, vec3 emission) {
   leafValues[base + 3u] = packHalf2x16(vec2(e.z, 0.0));
 }
 #endif
+
+// The voxel index (loadLeafValue) of voxel r (-1..2 per axis, relative to the leaf's first
+// voxel) in the 4x4x4 voxels around a leaf, from the brick origins of the 27 leaves around it
+// (gatherAround's order) in a brick grid of `grid` bricks; -1 where that leaf has no brick (the voxel is empty).
+int voxelAround(ivec3 around[27], ivec3 r, uvec3 grid) {
+  ivec3 leaf = (r + 2) / 2 - 1;  // -1, 0, 0, 1 for r = -1, 0, 1, 2
+  ivec3 origin = around[(leaf.x + 1) + 3 * (leaf.y + 1) + 9 * (leaf.z + 1)];
+  if (origin.x < 0) return -1;
+  uint brick = svoBrickIndex(uvec3(origin) / SVO_BRICK_SIZE, grid);
+  return int(brick * SVO_VOXELS_PER_LEAF + svoVoxelSlot(uvec3(r + 2)));
+}
+// Index of voxel r (-1..2 per axis) in arrays of the 64 voxels around a leaf.
+int around64(ivec3 r) { return (r.x + 1) + 4 * (r.y + 1) + 16 * (r.z + 1); }

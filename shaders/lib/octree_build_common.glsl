@@ -25,7 +25,7 @@ layout(std430, binding = SVO_BIND_TOUCHED_NODES) writeonly restrict buffer Touch
 
 uniform uint fragmentCount;
 uniform uint staticNodeCount;  // nodes below the static watermark (0 for the static build)
-uniform uint depth;  // D: leaves are at level D
+uniform uint depth;  // L: leaves are at level L (voxel positions >> SVO_LEAF_VOXEL_SHIFT)
 uniform uint level;  // the level this pass works on
 
 // The node at `targetLevel` (>= 1) that holds leaf position p, following child pointers from

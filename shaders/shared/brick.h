@@ -10,7 +10,13 @@
 #include "shared/common.h"
 
 #define SVO_BRICK_SIZE 3u
-// Per-brick accumulator of the leaf write: fixed-point sums, order independent.
+// A leaf holds 2x2x2 voxels (shared/octree.h); the leaf write's accumulators, the leaf values
+// and the light injection's sums are per voxel: SVO_VOXELS_PER_LEAF per brick, voxel slot
+// svoVoxelSlot. A leaf's brick samples sit at the voxels' corners (Crassin et al. 2011): sample
+// (i, j, k) of the leaf at 2p (in voxels) is the point 2p + (i, j, k), shared by the 2x2x2
+// voxels 2p + (i, j, k) - 1 + (0..1)^3, and holds their composition (border_transfer.comp).
+#define SVO_VOXELS_PER_LEAF 8u
+// Per-voxel accumulator of the leaf write: fixed-point sums, order independent.
 //   [0..2] albedo rgb in 1/255 units, [3] opacity in 1/255, [4..6] normal xyz in 1/127,
 //   [7..9] emission rgb in 1/SVO_EMISSION_SCALE, [10] fragment count, [11] the leaf's packed position,
 //   [12] count of the emitting fragments (emission > 0). The leaf's emission is the mean over its
@@ -19,12 +25,13 @@
 //   halved its emission (docs/octree.md, "Leaf values").
 #define SVO_ACCUMULATOR_WORDS 13u
 #define SVO_EMISSION_SCALE 64.0f
-// Per-brick leaf value (the leaf's own voxel, kept for the whole octree's life): what the
+// Per-voxel leaf value (each of a leaf's 8 voxels, kept for the whole octree's life): what the
 // radiance passes and the attribute bricks are made from once the build's accumulators are
 // gone. Words: [0] albedo rgb * opacity, opacity (packUnorm4x8 of the RGBA8-rounded mean);
 // [1] (normal * 0.5 + 0.5) * opacity, opacity (the same); [2] emission r, g * opacity and
 // [3] emission b * opacity (packHalf2x16 of the R11G11B10F-rounded value, which a half float
-// holds exactly: the same 5 exponent bits, more mantissa bits). Interior bricks' words are 0.
+// holds exactly: the same 5 exponent bits, more mantissa bits). Empty voxels' and interior
+// bricks' words are 0.
 #define SVO_LEAF_VALUE_WORDS 4u
 
 SVO_NAMESPACE_BEGIN
@@ -35,6 +42,8 @@ SVO_INLINE uvec3 svoUnpackBrick(uint w) { return uvec3(w & 1023u, (w >> 10u) & 1
 // Brick number b in a grid of g bricks, x fastest.
 SVO_INLINE uvec3 svoBrickCoord(uint b, uvec3 g) { return uvec3(b % g.x, (b / g.x) % g.y, b / (g.x * g.y)); }
 SVO_INLINE uint svoBrickIndex(uvec3 c, uvec3 g) { return c.x + g.x * (c.y + g.y * c.z); }
+// The slot (0..7, x | y << 1 | z << 2) of voxel position v in its leaf.
+SVO_INLINE uint svoVoxelSlot(uvec3 v) { return (v.x & 1u) | ((v.y & 1u) << 1u) | ((v.z & 1u) << 2u); }
 
 // Rounds to the nearest RGBA8 value before an image store: GL lets the store's own
 // float-to-unorm conversion truncate (llvmpipe does), which would bias every level down.

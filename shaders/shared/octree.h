@@ -3,13 +3,15 @@
 // Nodes are grouped in tiles of 2x2x2 siblings; node index = tile * 8 + child, with
 // child = x | y << 1 | z << 2 from the bit of the node's position at its level. Tile 0 holds
 // the eight children of the root (level 1); the root itself is implicit and always subdivided.
-// A node at level l (1..D) covers the cube of 2^(D - l) leaf voxels per axis at position
-// (x, y, z) in units of that size.
+// The tree has L = D - 1 levels below the root for a grid of 2^D voxels per axis: as in
+// Crassin et al. 2011, a leaf (level L) covers 2x2x2 voxels, which its brick holds at its
+// corners (shared/brick.h). A node at level l (1..L) covers the cube of 2^(L - l) leaves,
+// 2^(D - l) voxels, per axis at position (x, y, z) in units of that size.
 //
 // Each node is two words:
 //   child: bits 0..29 the index of its child tile (0 = none: tile 0 is nobody's child),
 //          bit 31 SVO_NODE_SUBDIVIDE (the node has children),
-//          bit 30 SVO_NODE_LEAF (a leaf of the finest level that holds voxel fragments).
+//          bit 30 SVO_NODE_LEAF (a leaf, level L, that holds voxel fragments).
 //   brick: brick coordinates in the brick pool, 10:10:10 bits (filled by later passes).
 #ifndef SVO_OCTREE_H
 #define SVO_OCTREE_H
@@ -19,6 +21,8 @@
 #define SVO_NODE_LEAF 0x40000000u
 #define SVO_NODE_CHILD_MASK 0x3FFFFFFFu
 #define SVO_NO_NEIGHBOUR 0xFFFFFFFFu
+// A voxel position shifted right by this is its leaf's position (2x2x2 voxels per leaf).
+#define SVO_LEAF_VOXEL_SHIFT 1u
 
 // Neighbour pool: six node indices per node, in this order (SVO_NO_NEIGHBOUR where none).
 #define SVO_NEIGHBOUR_XP 0u

@@ -108,7 +108,7 @@ int runBenchCones(const BenchConesArgs& args) {
   GlobalIllumination gi(shaders);
   nlohmann::json results = nlohmann::json::array();
   std::printf("%-6s %5s %6s %9s %9s %9s %9s %9s %9s %9s %11s %11s %12s | %10s %10s %7s\n", "store",
-              "leaf", "image", "build", "shadows", "inject", "radiance", "gbuffer", "cones",
+              "grid", "image", "build", "shadows", "inject", "radiance", "gbuffer", "cones",
               "direct", "frame ms", "samples", "samples/s", "gloss skip", "no skip", "speedup");
   Batch batch("bench-cones");
   for (int depth : args.depths) {

@@ -118,8 +118,10 @@ int runMemory(const MemoryArgs& args) {
         for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks().used)) {
           row.pools.push_back(std::move(f));
         }
-        row.voxels = voxels.octree.occupied()[std::size_t(depth)];
+        // Levels 0..L of the tree, then the voxels (level D; a leaf holds 2x2x2 of them).
+        row.voxels = voxels.octree.voxelCount();
         row.occupied.assign(voxels.octree.occupied().begin(), voxels.octree.occupied().end());
+        row.occupied.push_back(row.voxels);
         row.planAgrees = samePools(plan->frame, row.pools);
       } catch (const std::exception& e) {
         row.measured = false;

@@ -199,9 +199,10 @@ int runExportVdb(const ExportVdbArgs& args) {
     const auto t3 = std::chrono::steady_clock::now();
     writeVdb(octreeOut, levels, grid, args.level, args.provenance);
     const double writeMs = msSince(t3);
-    std::printf("gpu octree       %u fragments (conservative), %zu leaves, %u bricks (%s)\n",
+    std::printf("gpu octree       %u fragments (conservative), %zu voxels in %u leaves, %u bricks (%s)\n",
                 voxels.fragmentCount, levels.levels.back().occupied.size(),
-                voxels.octree.bricks().used, context->info().renderer.c_str());
+                voxels.octree.occupied().back(), voxels.octree.bricks().used,
+                context->info().renderer.c_str());
     std::printf("time             %.1f ms to build%s, %.1f ms to download%s, %.1f ms to write\n",
                 buildMs, withRadiance ? " and inject the light" : "", downloadMs,
                 withRadiance ? " nodes, bricks and radiance"
@@ -228,8 +229,8 @@ int runExportVdb(const ExportVdbArgs& args) {
     const auto t3 = std::chrono::steady_clock::now();
     writeVdb(out, octree, bricks ? &*bricks : nullptr, grid, args.level, args.provenance);
     const double writeMs = msSince(t3);
-    std::printf("reference octree %zu fragments (CPU reference, conservative), %zu leaves\n",
-                fragments, octree.leaves().size());
+    std::printf("reference octree %zu fragments (CPU reference, conservative), %zu voxels in %zu leaves\n",
+                fragments, octree.voxels().size(), octree.occupiedCount(octree.depth()));
     std::printf(
         "time             %.1f ms to voxelize and build the octree, %.1f ms for the "
         "bricks, %.1f ms to write\n",

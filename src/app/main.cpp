@@ -176,7 +176,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"octree", "dense"}))
       ->delimiter(',')
       ->capture_default_str();
-  benchConesCmd->add_option("--depths", benchCones.depths, "Octree depths (leaf resolution 2^D)")
+  benchConesCmd->add_option("--depths", benchCones.depths, "Octree depths (2^D voxels per axis)")
       ->check(CLI::Range(kMinDepth, kMaxDepth))
       ->delimiter(',')
       ->capture_default_str();

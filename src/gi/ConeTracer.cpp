@@ -130,7 +130,7 @@ ConeTracer::ConeTracer(const gl::ShaderLibrary& shaders)
 
 void ConeTracer::bind(const gl::Program& p, const Octree& octree, const RadiancePool& radiance,
                       const ConeSettings& s) {
-  bindCones(p, octree.grid(), s);
+  bindCones(p, octree.grid(), octree.depth(), s);
   const glm::vec3 texels(radiance.texels());
   glUniform3f(p.uniform("conePoolTexels"), texels.x, texels.y, texels.z);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
@@ -139,18 +139,20 @@ void ConeTracer::bind(const gl::Program& p, const Octree& octree, const Radiance
 }
 
 void ConeTracer::bind(const gl::Program& p, const DenseStore& dense, const ConeSettings& s) {
-  bindCones(p, dense.grid, s);
+  bindCones(p, dense.grid, dense.grid.depth, s);
   glUniform1i(p.uniform("conePlainDense"), s.densePlain ? 1 : 0);
   for (GLuint d = 0; d < 6; ++d) glBindTextureUnit(SVO_TEX_CONE_XP + d, dense.radiance[d].id());
   glBindTextureUnit(SVO_TEX_CONE_OCCUPANCY, dense.occupancy.id());
 }
 
-void ConeTracer::bindCones(const gl::Program& p, const Grid& grid, const ConeSettings& s) {
+void ConeTracer::bindCones(const gl::Program& p, const Grid& grid, int leafLevel,
+                           const ConeSettings& s) {
   p.use();
   const std::vector<Cone> cones = diffuseCones(s.set);
   std::vector<glm::vec4> packed;
   for (const Cone& c : cones) packed.emplace_back(c.direction, c.weight);
   glUniform1ui(p.uniform("coneDepth"), GLuint(grid.depth));
+  glUniform1ui(p.uniform("coneLeafLevel"), GLuint(leafLevel));
   glUniform1f(p.uniform("coneStepFactor"), s.stepFactor);
   glUniform1i(p.uniform("coneSkipEmpty"), s.skipEmpty ? 1 : 0);
   glUniform1f(p.uniform("coneAoFalloff"), s.aoFalloff);

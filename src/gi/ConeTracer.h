@@ -98,7 +98,8 @@ class ConeTracer {
 
  private:
   // The uniforms every store shares: cone set, step, skipping, grid.
-  static void bindCones(const gl::Program& program, const Grid& grid, const ConeSettings& settings);
+  static void bindCones(const gl::Program& program, const Grid& grid, int leafLevel,
+                        const ConeSettings& settings);
   std::vector<ConeProbeResult> runProbe(const gl::Program& program,
                                         const std::vector<ConeProbe>& probes) const;
   gl::Program probe_;

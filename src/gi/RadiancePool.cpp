@@ -6,6 +6,7 @@
 #include "gl/Dispatch.h"
 #include "gl/GlError.h"
 #include "shared/bindings.h"
+#include "shared/brick.h"
 #include "shared/radiance.h"
 
 namespace svo {
@@ -25,7 +26,7 @@ std::vector<PoolFigure> radiancePoolFigures(const RadiancePool& pool, std::uint6
   std::uint64_t textures = 0;
   for (const gl::Texture& t : pool.directions) textures += measuredTextureBytes(t);
   return {{"radiance (6 directions)", textures, bricksUsed * 27 * 6 * 4},
-          {"radiance injection", pool.injection.size(), bricksUsed * SVO_INJECTION_WORDS * 4}};
+          {"radiance injection", pool.injection.size(), bricksUsed * SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS * 4}};
 }
 
 RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
@@ -52,8 +53,10 @@ void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
       glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
       pool.directions[std::size_t(d)] = std::move(t);
     }
+    // Per voxel: SVO_VOXELS_PER_LEAF per brick.
     pool.injection = gl::Buffer("radiance.injection", std::size_t(octree.bricks().capacity()) *
-                                                          SVO_INJECTION_WORDS * sizeof(int));
+                                                          SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS *
+                                                          sizeof(int));
     gl::checkErrors("radiance.allocate");
   }
   pool.injection.clearToZero();

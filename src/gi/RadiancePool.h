@@ -20,7 +20,7 @@ namespace svo {
 
 struct RadiancePool {
   std::array<gl::Texture, 6> directions;  // R11F_G11F_B10F, X+, X-, Y+, Y-, Z+, Z-
-  gl::Buffer injection;                   // SVO_INJECTION_WORDS ints per brick
+  gl::Buffer injection;                   // SVO_INJECTION_WORDS ints per voxel (8 per brick)
   glm::uvec3 grid{0};                     // bricks per axis (the brick pool's)
 
   [[nodiscard]] glm::uvec3 texels() const { return grid * 3u; }

@@ -10,6 +10,7 @@
 #include "octree/Octree.h"
 #include "octree/OctreeBuilder.h"
 #include "shared/bindings.h"
+#include "shared/brick.h"
 
 namespace svo {
 
@@ -19,13 +20,18 @@ glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis) {
   std::uint64_t bestWaste = ~std::uint64_t(0);
   std::uint32_t bestSide = ~0u;
   const auto side = std::uint32_t(std::ceil(std::cbrt(double(count))));
+  // Waste up to 1/256 of the count (0.4%) counts as none, so that a near-cubic grid wins over
+  // an exact sliver (3,470 bricks fit 347 x 5 x 2 exactly: a pool 1,041 texels wide and 15
+  // high, which the demo's slice view cannot show).
+  const std::uint64_t tolerated = count / 256;
   for (std::uint32_t z = 1; z <= maxPerAxis; ++z) {
     for (std::uint32_t y = z; y <= maxPerAxis; ++y) {
       const std::uint64_t plane = std::uint64_t(y) * z;
       const std::uint64_t x = (count + plane - 1) / plane;
       if (x > maxPerAxis) continue;
       if (x < y) break;  // x >= y >= z: each shape once; larger y only shrinks x further
-      const std::uint64_t waste = x * plane - count;
+      const std::uint64_t exactWaste = x * plane - count;
+      const std::uint64_t waste = exactWaste <= tolerated ? 0 : exactWaste;
       const std::uint32_t longest = std::uint32_t(x);
       if (waste < bestWaste || (waste == bestWaste && longest < bestSide)) {
         best = glm::uvec3(std::uint32_t(x), y, z);
@@ -69,7 +75,8 @@ BrickTextures makeTextures(const std::string& prefix, glm::uvec3 size) {
 }
 
 gl::Buffer makeLeafValues(std::uint64_t capacity) {
-  gl::Buffer b("bricks.leaf_values", std::size_t(std::max<std::uint64_t>(capacity, 1)) * 16);
+  gl::Buffer b("bricks.leaf_values", std::size_t(std::max<std::uint64_t>(capacity, 1)) *
+                                         SVO_VOXELS_PER_LEAF * SVO_LEAF_VALUE_WORDS * 4);
   b.clearToZero();
   return b;
 }
@@ -185,14 +192,14 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
     for (std::size_t l = 1; l < octree.occupied().size(); ++l) {
       partial += octree.occupied()[l];
       if (partial * kBytesPerBrick > limitBytes) break;
-      deepest = int(l);
+      deepest = int(l) + int(SVO_LEAF_VOXEL_SHIFT);  // the depth whose leaves are level l
     }
     throw OctreeAllocationError(
         "octree: the brick pool needs " + std::to_string(count * kBytesPerBrick) + " bytes (" +
         std::to_string(count) +
         " bricks) "
         "but the limit is " +
-        std::to_string(limitBytes) + " bytes; the deepest level that fits is " +
+        std::to_string(limitBytes) + " bytes; the deepest depth that fits is " +
         std::to_string(deepest));
   }
   const std::uint32_t maxPerAxis = maxBricksPerAxis();

@@ -38,8 +38,9 @@ struct BrickPool {
   glm::uvec3 grid{0};      // bricks per axis
   std::uint32_t used = 0;  // bricks handed out
   BrickTextures textures;  // the pool the cone tracer samples
-  // Each leaf's own values, SVO_LEAF_VALUE_WORDS uints per brick (shared/brick.h): what the
-  // radiance passes and the attribute bricks are made from.
+  // Each leaf voxel's own values, SVO_LEAF_VALUE_WORDS uints per voxel, SVO_VOXELS_PER_LEAF
+  // voxels per brick (shared/brick.h): what the radiance passes and the attribute bricks are
+  // made from.
   gl::Buffer leafValues;
 
   [[nodiscard]] std::uint32_t capacity() const { return grid.x * grid.y * grid.z; }
@@ -50,7 +51,7 @@ struct BrickPool {
   [[nodiscard]] std::uint64_t normalBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t emissionBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t opacityBytes() const { return texelCount() * 4; }
-  [[nodiscard]] std::uint64_t leafValueBytes() const { return std::uint64_t(capacity()) * 16; }
+  [[nodiscard]] std::uint64_t leafValueBytes() const { return std::uint64_t(capacity()) * 8 * 16; }
   [[nodiscard]] std::uint64_t usedTexels() const { return std::uint64_t(used) * 27; }
   [[nodiscard]] double utilization() const {
     return capacity() == 0 ? 0.0 : double(used) / double(capacity());
@@ -58,7 +59,8 @@ struct BrickPool {
 };
 
 // The smallest brick grid (each side at most `maxPerAxis`) that holds `count` bricks:
-// fewest wasted bricks, then the most cubic. Returns (0,0,0) when none fits.
+// fewest wasted bricks (a waste of up to count / 256 counting as none), then the most cubic.
+// Returns (0,0,0) when none fits.
 glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis);
 
 // The most bricks a pool texture holds per axis (GL_MAX_3D_TEXTURE_SIZE / 3, and the 10 bits
@@ -86,9 +88,9 @@ class BrickAllocator {
   // naming the bytes when the pool does not fit the driver's 3D texture size.
   void run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes = 0);
 
-  // Bytes of one brick as a frame holds it: its opacity texture's 27 samples and its leaf
-  // value (the attribute textures, 27 * (4 + 4 + 4) more, only on demand).
-  static constexpr std::uint64_t kBytesPerBrick = 27 * 4 + 16;
+  // Bytes of one brick as a frame holds it: its opacity texture's 27 samples and its 8 voxels'
+  // leaf values (the attribute textures, 27 * (4 + 4 + 4) more, only on demand).
+  static constexpr std::uint64_t kBytesPerBrick = 27 * 4 + 8 * 16;
   static constexpr std::uint64_t kAttributeBytesPerBrick = 27 * (4 + 4 + 4);
 
  private:

@@ -10,7 +10,8 @@
 namespace svo {
 
 BrickWriter::BrickWriter(const gl::ShaderLibrary& shaders)
-    : accumulate_(shaders.build("brick.write.accumulate", {"brick_writer_accumulate.comp"})) {}
+    : accumulate_(shaders.build("brick.write.accumulate", {"brick_writer_accumulate.comp"})),
+      voxelCount_("bricks.voxel.count", sizeof(std::uint32_t)) {}
 
 void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign) {
   if (list.count == 0) return;
@@ -25,6 +26,7 @@ void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign)
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
                    octree.leafAccumulators().id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEVEL_COUNTS, voxelCount_.id());
   gl::dispatchThreads(list.count);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
 }
@@ -32,15 +34,18 @@ void BrickWriter::accumulate(Octree& octree, const FragmentList& list, int sign)
 void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& lists,
                       Profiler& profiler) {
   const BrickPool& pool = octree.bricks();
-  gl::Buffer accumulators("bricks.accumulators",
-                          std::size_t(pool.capacity()) * SVO_ACCUMULATOR_WORDS * sizeof(int));
+  gl::Buffer accumulators("bricks.accumulators", std::size_t(pool.capacity()) * SVO_VOXELS_PER_LEAF *
+                                                     SVO_ACCUMULATOR_WORDS * sizeof(int));
   accumulators.clearToZero();
+  voxelCount_.clearToZero();
   octree.edit("the leaf write",
               [&](Octree::Contents& c) { c.leafAccumulators = std::move(accumulators); });
   {
     auto scope = profiler.scope("brick.write");
     for (const FragmentList* list : lists) accumulate(octree, *list, +1);
   }
+  const std::uint32_t voxels = voxelCount_.read<std::uint32_t>(1)[0];
+  octree.edit("the leaf write", [&](Octree::Contents& c) { c.voxels = voxels; });
   gl::checkErrors("brick.write");
 }
 

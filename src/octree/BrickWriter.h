@@ -1,5 +1,6 @@
 // The leaf write (shaders/brick_writer_accumulate.comp): every voxel fragment adds its
-// albedo, opacity, normal and emission into its leaf's accumulator with integer atomics.
+// albedo, opacity, normal and emission into its voxel's accumulator (8 per leaf) with
+// integer atomics.
 // Fixed-point integer sums make the mean exact to the fragments' own encodings and
 // independent of fragment order. BorderTransfer then writes every leaf brick of the pool from
 // the means of the leaves around it, read from these accumulators.
@@ -19,7 +20,8 @@ class BrickWriter {
   explicit BrickWriter(const gl::ShaderLibrary& shaders);
 
   // Needs the node pool and the bricks allocated; fills octree.leafAccumulators()
-  // (SVO_ACCUMULATOR_WORDS ints per brick). Every list's fragments go into the same
+  // (SVO_ACCUMULATOR_WORDS ints per voxel, SVO_VOXELS_PER_LEAF voxels per brick) and counts
+  // the occupied voxels (Octree::voxelCount). Every list's fragments go into the same
   // accumulators (a static and a dynamic list, say).
   void run(Octree& octree, const std::vector<const FragmentList*>& lists, Profiler& profiler);
 
@@ -29,6 +31,7 @@ class BrickWriter {
 
  private:
   gl::Program accumulate_;
+  gl::Buffer voxelCount_;  // one uint: the voxels the accumulations made occupied
 };
 
 }  // namespace svo

@@ -175,11 +175,13 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     if (c.brickBound > pool.capacity()) {
       const std::uint32_t oldCapacity = pool.capacity();
       growBrickPool(pool, std::max<std::uint64_t>(c.brickBound, c.brickBound * 5 / 4));
-      gl::Buffer accumulators("bricks.accumulators",
-                              std::size_t(pool.capacity()) * SVO_ACCUMULATOR_WORDS * sizeof(int));
+      // Per voxel, 8 per brick (bricks keep their numbers, so the old ones copy as they are).
+      gl::Buffer accumulators("bricks.accumulators", std::size_t(pool.capacity()) * SVO_VOXELS_PER_LEAF *
+                                                         SVO_ACCUMULATOR_WORDS * sizeof(int));
       accumulators.clearToZero();
-      glCopyNamedBufferSubData(c.leafAccumulators.id(), accumulators.id(), 0, 0,
-                               GLsizeiptr(std::size_t(oldCapacity) * SVO_ACCUMULATOR_WORDS * 4));
+      glCopyNamedBufferSubData(
+          c.leafAccumulators.id(), accumulators.id(), 0, 0,
+          GLsizeiptr(std::size_t(oldCapacity) * SVO_VOXELS_PER_LEAF * SVO_ACCUMULATOR_WORDS * 4));
       c.leafAccumulators = std::move(accumulators);
       stats.brickPoolGrew = true;
     }

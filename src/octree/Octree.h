@@ -31,11 +31,12 @@ class Octree {
     gl::Buffer nodePool;             // OctreeNode[8 * tileCapacity]
     BrickPool bricks;                // one 3x3x3 brick per non-empty node (BrickAllocator)
     gl::Buffer nodePositions;        // build only: packed position of each non-empty node
-    gl::Buffer leafAccumulators;     // the leaf write's sums, SVO_ACCUMULATOR_WORDS per brick
+    gl::Buffer leafAccumulators;     // the leaf write's sums, SVO_ACCUMULATOR_WORDS per voxel (8 per brick)
     gl::Buffer neighbourPool;        // uint[6 * nodes]: X+, X-, Y+, Y-, Z+, Z- (OctreeNeighbours)
     std::uint32_t tileCapacity = 0;  // tiles the pool holds
     std::uint32_t tilesUsed = 0;     // tiles the build allocated (read after the build)
-    std::vector<std::uint32_t> occupied;    // occupied cells per level, [0] = root
+    std::vector<std::uint32_t> occupied;    // occupied cells per level 0..L, [0] = root, [L] = leaves
+    std::uint32_t voxels = 0;               // occupied voxels (the leaves' 2x2x2 each hold 1..8)
     std::vector<std::uint32_t> levelTiles;  // tiles per level, [1] = the root's children
     std::vector<std::uint32_t> levelStart;  // first tile of each level (tiles are level-ordered)
     std::vector<std::vector<TileRange>> levelRanges;
@@ -70,6 +71,7 @@ class Octree {
   [[nodiscard]] std::uint32_t tileCapacity() const { return c_.tileCapacity; }
   [[nodiscard]] std::uint32_t tilesUsed() const { return c_.tilesUsed; }
   [[nodiscard]] const std::vector<std::uint32_t>& occupied() const { return c_.occupied; }
+  [[nodiscard]] std::uint32_t voxelCount() const { return c_.voxels; }
   [[nodiscard]] const std::vector<std::uint32_t>& levelTiles() const { return c_.levelTiles; }
   [[nodiscard]] const std::vector<std::uint32_t>& levelStart() const { return c_.levelStart; }
   [[nodiscard]] const std::vector<std::vector<TileRange>>& levelRanges() const {
@@ -77,7 +79,11 @@ class Octree {
   }
   [[nodiscard]] std::uint64_t brickBound() const { return c_.brickBound; }
 
-  [[nodiscard]] int depth() const { return c_.grid.depth; }
+  // The leaf level L: a leaf holds 2x2x2 voxels (Crassin et al. 2011), so a grid of 2^D voxels
+  // per axis has L = D - 1 levels below the root (shared/octree.h).
+  [[nodiscard]] int depth() const { return c_.grid.depth - int(SVO_LEAF_VOXEL_SHIFT); }
+  // The voxels' depth D: 2^D voxels per axis (the grid's).
+  [[nodiscard]] int voxelDepth() const { return c_.grid.depth; }
   [[nodiscard]] std::size_t nodePoolBytes() const {
     return std::size_t(c_.tileCapacity) * 8 * sizeof(shared::OctreeNode);
   }

@@ -114,44 +114,50 @@ OctreeBuilder::OctreeBuilder(const gl::ShaderLibrary& shaders)
 
 Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
                             const OctreeBuildOptions& options) {
+  // A leaf holds 2x2x2 voxels: the tree's leaves are at level L = D - 1 (shared/octree.h).
   const int D = list.grid.depth;
+  if (D < 2) {
+    throw OctreeAllocationError("octree: depth " + std::to_string(D) +
+                                " has no leaf level (a leaf holds 2x2x2 voxels: depth 2 or more)");
+  }
+  const int L = D - int(SVO_LEAF_VOXEL_SHIFT);
   Octree::Contents c;
   c.grid = list.grid;
-  c.occupied.assign(std::size_t(D) + 1, 0);
+  c.occupied.assign(std::size_t(L) + 1, 0);
   c.occupied[0] = list.count > 0 ? 1 : 0;
 
-  // Counting step: occupied cells of levels 1..D-1, one bit per cell.
+  // Counting step: occupied cells of levels 1..L (the voxels' levels 1..D-1), one bit per cell.
   {
     auto scope = profiler.scope("octree.count");
     const std::vector<std::uint32_t> counts = countCells(list, nullptr);
-    for (int l = 1; l < D; ++l) c.occupied[std::size_t(l)] = counts[std::size_t(l)];
+    for (int l = 1; l < L; ++l) c.occupied[std::size_t(l)] = counts[std::size_t(l)];
   }
   gl::checkErrors("octree.count");
 
   // The pool, sized exactly: tile 0 for the root's children, one tile per occupied cell of
-  // levels 1..D-1.
+  // levels 1..L-1.
   std::uint64_t tiles = 1;
-  for (int l = 1; l < D; ++l) tiles += c.occupied[std::size_t(l)];
+  for (int l = 1; l < L; ++l) tiles += c.occupied[std::size_t(l)];
   const std::uint64_t bytes = tiles * 8 * sizeof(shared::OctreeNode);
   GLint64 maxSsbo = 0;
   glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxSsbo);
   const std::uint64_t limit =
       options.nodePoolLimitBytes > 0 ? options.nodePoolLimitBytes : std::uint64_t(maxSsbo);
   if (bytes > limit || tiles > SVO_NODE_CHILD_MASK) {
-    // The deepest level whose pool would fit: pools of shallower trees need the counts of
-    // the levels above it only.
+    // The deepest depth whose pool would fit: pools of shallower trees need the counts of
+    // the levels above their leaves only (a tree of leaf level l is depth l + 1).
     std::uint64_t t = 1;
     int deepest = 0;
-    for (int l = 1; l <= D; ++l) {
+    for (int l = 1; l <= L; ++l) {
       if (t * 8 * sizeof(shared::OctreeNode) > limit) break;
-      deepest = l;
-      if (l < D) t += c.occupied[std::size_t(l)];
+      deepest = l + int(SVO_LEAF_VOXEL_SHIFT);
+      if (l < L) t += c.occupied[std::size_t(l)];
     }
     throw OctreeAllocationError("octree: the node pool needs " + std::to_string(bytes) +
                                 " bytes (" + std::to_string(tiles) + " tiles) but " +
                                 std::to_string(limit) +
                                 " bytes are available; the deepest "
-                                "level that fits is " +
+                                "depth that fits is " +
                                 std::to_string(deepest));
   }
   const std::uint64_t countedTiles = tiles;
@@ -176,7 +182,7 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
   c.nodePositions = gl::Buffer("octree.positions", std::size_t(tiles) * 8 * sizeof(std::uint32_t));
 
   std::uint32_t widest = 1;
-  for (int l = 1; l < D; ++l) widest = std::max(widest, c.occupied[std::size_t(l)]);
+  for (int l = 1; l < L; ++l) widest = std::max(widest, c.occupied[std::size_t(l)]);
   shared::OctreeBuildState initial{};
   initial.tileCounter = 1;
   initial.tileCapacity = c.tileCapacity;
@@ -190,10 +196,10 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
     auto scope = profiler.scope("octree.build");
     // Tile 0 (the root's children) is cleared by the initialise step like any other.
     bindLevelBuffers(list, c, state, flagged, touched);
-    setCommonUniforms(init_, list.count, D, 1);
+    setCommonUniforms(init_, list.count, L, 1);
     glDispatchCompute(1, 1, 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    runLevels(list, D, 0, profiler);
+    runLevels(list, L, 0, profiler);
   }
   gl::checkErrors("octree.build");
 
@@ -218,13 +224,13 @@ Octree OctreeBuilder::build(const FragmentList& list, Profiler& profiler,
                                 "); no node past the pool was written");
   }
   c.tilesUsed = final.tileCounter;
-  c.occupied[std::size_t(D)] = final.leafCount;
-  c.levelTiles.assign(std::size_t(D) + 1, 0);
-  c.levelStart.assign(std::size_t(D) + 1, 0);
-  for (int l = 1; l <= D; ++l) {
+  c.occupied[std::size_t(L)] = final.leafCount;
+  c.levelTiles.assign(std::size_t(L) + 1, 0);
+  c.levelStart.assign(std::size_t(L) + 1, 0);
+  for (int l = 1; l <= L; ++l) {
     c.levelStart[std::size_t(l)] = final.levelStart[l];
     c.levelTiles[std::size_t(l)] = final.levelEnd[l] - final.levelStart[l];
-    c.levelRanges.resize(std::size_t(D) + 1);
+    c.levelRanges.resize(std::size_t(L) + 1);
     c.levelRanges[std::size_t(l)] = {{final.levelStart[l], c.levelTiles[std::size_t(l)]}};
   }
   return Octree(std::move(c), "the build");

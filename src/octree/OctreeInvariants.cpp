@@ -88,6 +88,7 @@ void checkOctree(const Octree& o, const char* after) {
                       n(o.bricks().capacity()));
   }
   if (o.leafAccumulators() && o.leafAccumulators().size() < std::uint64_t(o.bricks().capacity()) *
+                                                                SVO_VOXELS_PER_LEAF *
                                                                 SVO_ACCUMULATOR_WORDS * 4) {
     broken(after, "leaf accumulators for fewer bricks than the grid's " + n(o.bricks().capacity()));
   }

@@ -1,6 +1,7 @@
 #include "octree/OctreePipeline.h"
 
 #include "gl/TextureMemory.h"
+#include "shared/brick.h"
 
 namespace svo {
 
@@ -56,7 +57,7 @@ std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   pools.push_back({"node positions", o.nodePositions().size(),
                    std::uint64_t(o.tilesUsed()) * 8 * sizeof(std::uint32_t)});
   pools.push_back({"brick opacity", measuredTextureBytes(b.textures.opacity), b.usedTexels() * 4});
-  pools.push_back({"leaf values", b.leafValues.size(), std::uint64_t(b.used) * 16});
+  pools.push_back({"leaf values", b.leafValues.size(), std::uint64_t(b.used) * SVO_VOXELS_PER_LEAF * 16});
   if (b.textures.hasAttributes()) {
     // Made on demand (OctreePipeline::attributes); no frame needs them.
     pools.push_back(

@@ -46,6 +46,7 @@ const PoolFigure& OctreePlan::largestPool() const {
 OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
                       std::uint64_t maxBufferBytes) {
   const int D = counts.depth;
+  const int L = D - int(SVO_LEAF_VOXEL_SHIFT);  // the leaf level: a leaf holds 2x2x2 voxels
   const auto occ = [&](int l) { return counts.occupied[std::size_t(l)]; };
   OctreePlan plan;
   plan.depth = D;
@@ -53,18 +54,20 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   // As VoxelizePass: the counting pass sizes the list exactly.
   const std::uint64_t fragmentBytes = counts.fragments * sizeof(shared::VoxelFragment);
   // As OctreeBuilder: tile 0 for the root's children, one tile per occupied cell of levels
-  // 1..D-1; the node positions and the neighbour pool are parallel to the nodes.
+  // 1..L-1; the node positions and the neighbour pool are parallel to the nodes.
   std::uint64_t tiles = 1;
   std::uint64_t widest = 1;
-  for (int l = 1; l < D; ++l) {
+  for (int l = 1; l < L; ++l) {
     tiles += occ(l);
     widest = std::max(widest, occ(l));
   }
   const std::uint64_t nodes = tiles * 8;
   const std::uint64_t nodeBytes = nodes * sizeof(shared::OctreeNode);
-  // As BrickAllocator: one brick per non-empty node of levels 1..D.
+  // As BrickAllocator: one brick per non-empty node of levels 1..L.
   std::uint64_t bricks = 0;
-  for (int l = 1; l <= D; ++l) bricks += occ(l);
+  for (int l = 1; l <= L; ++l) bricks += occ(l);
+  // Leaf values, accumulators and injection sums are per voxel, 8 per brick.
+  const std::uint64_t perVoxel = SVO_VOXELS_PER_LEAF;
 
   if (fragmentBytes > maxBufferBytes) {
     throw OctreePlanError("the fragment list needs " + std::to_string(fragmentBytes) +
@@ -97,23 +100,24 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
       {"neighbour pool", nodes * 6 * 4, nodes * 6 * 4},
       {"node positions", nodes * 4, nodes * 4},
       {"brick opacity", texels * 4, usedTexels * 4},
-      {"leaf values", capacity * 16, bricks * 16},
+      {"leaf values", capacity * perVoxel * 16, bricks * perVoxel * 16},
       {"radiance (6 directions)", texels * 6 * 4, usedTexels * 6 * 4},
-      {"radiance injection", capacity * SVO_INJECTION_WORDS * 4, bricks * SVO_INJECTION_WORDS * 4},
+      {"radiance injection", capacity * perVoxel * SVO_INJECTION_WORDS * 4,
+       bricks * perVoxel * SVO_INJECTION_WORDS * 4},
   };
   std::uint64_t countBits = 0;
   for (int l = 1; l < D; ++l) countBits += std::uint64_t(1) << (3 * l);
   const std::uint64_t countBytes = (countBits + 31) / 32 * 4;
-  const std::uint64_t accumulatorBytes = capacity * SVO_ACCUMULATOR_WORDS * 4;
+  const std::uint64_t accumulatorBytes = capacity * perVoxel * SVO_ACCUMULATOR_WORDS * 4;
   plan.buildOnly = {
       {"fragment list", fragmentBytes, fragmentBytes},
       {"count step bits", countBytes, countBytes},
       {"flagged nodes", widest * 4, widest * 4},
-      {"leaf accumulators", accumulatorBytes, bricks * SVO_ACCUMULATOR_WORDS * 4},
+      {"leaf accumulators", accumulatorBytes, bricks * perVoxel * SVO_ACCUMULATOR_WORDS * 4},
   };
   // The build's phases, in order; each holds what is allocated at once.
   // The opacity bricks and the leaf values (the attribute bricks are made only on demand).
-  const std::uint64_t brickBytes = texels * 4 + capacity * 16;
+  const std::uint64_t brickBytes = texels * 4 + capacity * perVoxel * 16;
   const std::uint64_t phases[] = {
       fragmentBytes + countBytes,                                        // count step
       fragmentBytes + nodeBytes + nodes * 4 + widest * 4,                // node levels

@@ -25,7 +25,7 @@ struct TriangleSoup;
 struct SceneCounts {
   int depth = 0;
   std::uint64_t fragments = 0;          // (triangle, voxel) overlaps, conservative mode
-  std::vector<std::uint64_t> occupied;  // occupied cells per level, [0] = 1 (the root) .. [depth]
+  std::vector<std::uint64_t> occupied;  // occupied cells per level, [0] = 1 (the root) .. [depth] (voxels)
 };
 
 // Counts `gridTriangles` (three grid-space vertices per triangle, toGridSpace) at `depth`.
@@ -41,7 +41,7 @@ struct OctreePlan {
   glm::uvec3 brickGrid{0};
 
   [[nodiscard]] std::uint64_t frameBytes() const;
-  std::uint64_t bricks = 0;  // bricks handed out (non-empty nodes of levels 1..depth)
+  std::uint64_t bricks = 0;  // bricks handed out (non-empty nodes of levels 1..depth - 1)
   // The largest pool of the frame.
   [[nodiscard]] const PoolFigure& largestPool() const;
 };

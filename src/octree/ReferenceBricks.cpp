@@ -25,47 +25,38 @@ std::uint32_t key(glm::ivec3 p) {
   return shared::svoPackPosition(glm::uvec3(p));
 }
 
-// The leaves' border transfer (border_transfer.comp): every sample becomes the mean over the
-// leaves sharing it (2 on a face, 4 on an edge, 8 at a corner), leaves without a brick counting
-// 0, summed in the GPU's order; for the directional opacity along an axis on which the sample
-// lies on a face, the two voxels' halves of its slab compose along that axis (shared/slab.h),
-// averaged over the pairs across the other shared axes.
-Map transfer(const Map& own, glm::vec4 (*quantize)(glm::vec4), bool directional) {
+// The leaves' bricks (border_transfer.comp): sample p of the leaf at cell c (2c in voxels) is
+// the point 2c + p, a corner of the 2x2x2 voxels 2c + p - 1 + (0..1)^3 (empty ones 0), and
+// holds their mean, summed in the GPU's order (x | y << 1 | z << 2); for the directional
+// opacity along an axis, each of the four columns of two voxels along it composes
+// (shared/slab.h) and the sample is the columns' mean.
+Map leafBricks(const std::vector<std::uint32_t>& leaves, const Map& voxels,
+               glm::vec4 (*quantize)(glm::vec4), bool directional) {
   Map out;
-  for (const auto& [k, brick] : own) {
-    const glm::ivec3 p(shared::svoUnpackPosition(k));
+  for (std::uint32_t k : leaves) {
+    const glm::ivec3 first = 2 * glm::ivec3(shared::svoUnpackPosition(k));
     ReferenceBrick b{};
     for (int s = 0; s < 27; ++s) {
-      const glm::ivec3 o = glm::ivec3(s % 3, (s / 3) % 3, s / 9) - 1;
-      const glm::ivec3 self = glm::ivec3(glm::lessThan(o, glm::ivec3(0)));
-      const glm::ivec3 span = glm::abs(o);
-      std::array<glm::vec4, 8> member{};  // by side bits, 0 for non-members and empty leaves
+      const glm::ivec3 p(s % 3, (s / 3) % 3, s / 9);
+      std::array<glm::vec4, 8> member{};  // by side bits, 0 for empty voxels
       glm::vec4 sum(0.0f);
-      int members = 0;
       for (int g = 0; g < 8; ++g) {
-        const glm::ivec3 beta(g & 1, (g >> 1) & 1, (g >> 2) & 1);
-        if (glm::any(glm::greaterThan(beta, span))) continue;
-        ++members;
-        const glm::ivec3 delta = beta - self;
-        const glm::ivec3 q = p + delta;
+        const glm::ivec3 q = first + p - 1 + glm::ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1);
         if (glm::any(glm::lessThan(q, glm::ivec3(0)))) continue;
-        auto it = own.find(key(q));
-        if (it == own.end()) continue;
-        member[std::size_t(g)] = it->second[std::size_t(sampleIndex(o - 2 * delta + 1))];
+        auto it = voxels.find(key(q));
+        if (it == voxels.end()) continue;
+        member[std::size_t(g)] = it->second[0];
         sum += member[std::size_t(g)];
       }
-      const float w = 1.0f / float(members);
-      glm::vec4 v = sum * w;
+      glm::vec4 v = sum * (1.0f / 8.0f);
       for (int axis = 0; directional && axis < 3; ++axis) {
-        if (span[axis] == 0) continue;
         const int bit = 1 << axis;
-        float pairs = 0.0f;
+        float columns = 0.0f;
         for (int g = 0; g < 8; ++g) {
-          const glm::ivec3 beta(g & 1, (g >> 1) & 1, (g >> 2) & 1);
-          if ((g & bit) != 0 || glm::any(glm::greaterThan(beta, span))) continue;
-          pairs += shared::svoSlabOpacity(member[std::size_t(g)][axis], member[std::size_t(g | bit)][axis]);
+          if ((g & bit) != 0) continue;
+          columns += shared::svoSlabOpacity(member[std::size_t(g)][axis], member[std::size_t(g | bit)][axis]);
         }
-        v[axis] = pairs * 2.0f * w;
+        v[axis] = columns * 0.25f;
       }
       b[std::size_t(s)] = quantize(v);
     }
@@ -131,26 +122,31 @@ float directional(const Map& below, glm::ivec3 p, glm::ivec3 centre, int axis) {
 }  // namespace
 
 ReferenceBricks::ReferenceBricks(const ReferenceOctree& octree) {
-  const int D = octree.depth();
+  const int D = octree.depth();  // the leaf level L
   levels_.resize(std::size_t(D) + 1);
+  // Each voxel's own values as the leaf values hold them (one sample; the maps' bricks are
+  // reused to hold them).
   ReferenceBrickLevel own;
-  for (const auto& leaf : octree.leaves()) {
-    const float a = leaf.opacity;
-    ReferenceBrick albedo, normal, emission, opacity;
-    albedo.fill(unorm8(glm::vec4(leaf.albedo * a, a)));
-    normal.fill(unorm8(glm::vec4((leaf.normal * 0.5f + 0.5f) * a, a)));
-    emission.fill(packedFloat(glm::vec4(leaf.emission * a, a)));
-    opacity.fill(unorm8(glm::vec4(a)));
-    own.albedo[leaf.position] = albedo;
-    own.normal[leaf.position] = normal;
-    own.emission[leaf.position] = emission;
-    own.opacity[leaf.position] = opacity;
+  for (const auto& voxel : octree.voxels()) {
+    const float a = voxel.opacity;
+    ReferenceBrick albedo{}, normal{}, emission{}, opacity{};
+    albedo[0] = unorm8(glm::vec4(voxel.albedo * a, a));
+    normal[0] = unorm8(glm::vec4((voxel.normal * 0.5f + 0.5f) * a, a));
+    // The leaf values hold the emission as R11G11B10F rounds it, its alpha 0 (the opacity is
+    // albedo's): the sum of the leaf samples' emission alpha is not a texel the pool keeps.
+    emission[0] = glm::vec4(shared::svoQuantizeR11G11B10F(voxel.emission * a), 0.0f);
+    opacity[0] = unorm8(glm::vec4(a));
+    own.albedo[voxel.position] = albedo;
+    own.normal[voxel.position] = normal;
+    own.emission[voxel.position] = emission;
+    own.opacity[voxel.position] = opacity;
   }
+  const std::vector<std::uint32_t>& leafCells = octree.occupied(D);
   ReferenceBrickLevel& leaves = levels_[std::size_t(D)];
-  leaves.albedo = transfer(own.albedo, unorm8, false);
-  leaves.normal = transfer(own.normal, unorm8, false);
-  leaves.emission = transfer(own.emission, packedFloat, false);
-  leaves.opacity = transfer(own.opacity, unorm8, true);
+  leaves.albedo = leafBricks(leafCells, own.albedo, unorm8, false);
+  leaves.normal = leafBricks(leafCells, own.normal, unorm8, false);
+  leaves.emission = leafBricks(leafCells, own.emission, packedFloat, false);
+  leaves.opacity = leafBricks(leafCells, own.opacity, unorm8, true);
   // Interior levels: the whole kernel from the level below, no transfer.
   for (int l = D - 1; l >= 1; --l) {
     const ReferenceBrickLevel& below = levels_[std::size_t(l) + 1];

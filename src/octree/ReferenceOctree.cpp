@@ -50,8 +50,8 @@ struct Accumulator {
     }
   }
 
-  ReferenceOctree::LeafValue mean(std::uint32_t position) const {
-    ReferenceOctree::LeafValue v;
+  ReferenceOctree::VoxelValue mean(std::uint32_t position) const {
+    ReferenceOctree::VoxelValue v;
     v.position = position;
     v.fragments = count;
     const double inv = 1.0 / double(count);
@@ -72,12 +72,13 @@ struct Accumulator {
 }  // namespace
 
 ReferenceOctree::ReferenceOctree(const std::vector<shared::VoxelFragment>& fragments, int depth)
-    : depth_(depth), fragmentCount_(fragments.size()) {
+    : depth_(depth - int(SVO_LEAF_VOXEL_SHIFT)), fragmentCount_(fragments.size()) {
   if (depth < kMinDepth || depth > kMaxDepth)
     throw std::invalid_argument("ReferenceOctree: depth " + std::to_string(depth) + " outside [" +
                                 std::to_string(kMinDepth) + ", " + std::to_string(kMaxDepth) + "]");
   const std::uint32_t res = 1u << depth;
   const std::size_t D = std::size_t(depth);
+  const std::size_t L = std::size_t(depth_);
 
   // Leaves: sort (position, fragment index) keys, then accumulate each run.
   std::vector<std::uint64_t> keys(fragments.size());
@@ -100,7 +101,7 @@ ReferenceOctree::ReferenceOctree(const std::vector<shared::VoxelFragment>& fragm
     Accumulator acc;
     for (; i < keys.size() && std::uint32_t(keys[i] >> 32u) == p; ++i)
       acc.add(fragments[std::size_t(keys[i] & 0xFFFFFFFFu)]);
-    leaves_.push_back(acc.mean(p));
+    voxels_.push_back(acc.mean(p));
     finest.push_back(p);
   }
   keys = {};
@@ -113,21 +114,21 @@ ReferenceOctree::ReferenceOctree(const std::vector<shared::VoxelFragment>& fragm
   }
 
   // Nodes: the 8 children of every occupied node of the level above (of the root always).
-  nodeCounts_.assign(D + 1, 0);
+  nodeCounts_.assign(L + 1, 0);
   nodeCounts_[0] = 1;
   std::size_t total = 8;
-  for (std::size_t l = 1; l < D; ++l) total += 8 * occupied_[l].size();
+  for (std::size_t l = 1; l < L; ++l) total += 8 * occupied_[l].size();
   nodes_.reserve(total);
   const std::vector<std::uint32_t> rootOnly{0u};
   std::vector<std::uint32_t> children;
-  for (std::size_t l = 1; l <= D; ++l) {
+  for (std::size_t l = 1; l <= L; ++l) {
     const std::vector<std::uint32_t>& parents = l == 1 ? rootOnly : occupied_[l - 1];
     children.clear();
     children.reserve(parents.size() * 8);
     for (std::uint32_t p : parents)
       for (std::uint32_t c = 0; c < 8; ++c) children.push_back(childOf(p, c));
     std::sort(children.begin(), children.end());
-    const std::uint32_t flag = l < D ? SVO_NODE_SUBDIVIDE : SVO_NODE_LEAF;
+    const std::uint32_t flag = l < L ? SVO_NODE_SUBDIVIDE : SVO_NODE_LEAF;
     const std::vector<std::uint32_t>& occ = occupied_[l];
     std::size_t k = 0;
     for (std::uint32_t c : children) {
@@ -145,13 +146,13 @@ std::size_t ReferenceOctree::nodeCount(int level) const {
 }
 
 std::size_t ReferenceOctree::occupiedCount(int level) const {
-  if (level < 0 || level > depth_) return 0;
+  if (level < 0 || level > voxelDepth()) return 0;
   return occupied_[std::size_t(level)].size();
 }
 
 const std::vector<std::uint32_t>& ReferenceOctree::occupied(int level) const {
   static const std::vector<std::uint32_t> kEmpty;
-  if (level < 0 || level > depth_) return kEmpty;
+  if (level < 0 || level > voxelDepth()) return kEmpty;
   return occupied_[std::size_t(level)];
 }
 
@@ -168,11 +169,11 @@ std::vector<std::size_t> ReferenceOctree::tilesPerLevel() const {
   return out;
 }
 
-const ReferenceOctree::LeafValue* ReferenceOctree::findLeaf(std::uint32_t position) const {
+const ReferenceOctree::VoxelValue* ReferenceOctree::findVoxel(std::uint32_t position) const {
   const auto it =
-      std::lower_bound(leaves_.begin(), leaves_.end(), position,
-                       [](const LeafValue& v, std::uint32_t p) { return v.position < p; });
-  return it != leaves_.end() && it->position == position ? &*it : nullptr;
+      std::lower_bound(voxels_.begin(), voxels_.end(), position,
+                       [](const VoxelValue& v, std::uint32_t p) { return v.position < p; });
+  return it != voxels_.end() && it->position == position ? &*it : nullptr;
 }
 
 }  // namespace svo

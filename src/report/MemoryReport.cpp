@@ -21,8 +21,8 @@ constexpr double kMiB = 1024.0 * 1024.0;
 constexpr int kSeedTextures = 6;
 
 const char* const kResolutionMeaning =
-    "R = 2^depth leaf voxels per axis of the finest octree level; the dense grids compared have "
-    "R^3 texels at level 0, one per leaf node (docs/resolution.md)";
+    "R = 2^depth voxels per axis (the octree's leaves hold 2x2x2 of them); the dense grids "
+    "compared have R^3 texels at level 0, one per voxel (docs/resolution.md)";
 const char* const kFormulaSingle =
     "single mipmapped RGBA8 3D texture: sum_{k=0}^{depth} 4 * (R >> k)^3 bytes "
     "= 4 * (8^(depth+1) - 1) / 7, approximately 8/7 * 4 * R^3";
@@ -188,7 +188,7 @@ std::string memoryTable(const std::vector<MemoryRow>& rows, std::uint64_t alloca
   };
 
   std::string out =
-      "Memory in MiB (2^20 bytes); R = 2^depth leaf voxels per axis (docs/resolution.md)\n";
+      "Memory in MiB (2^20 bytes); R = 2^depth voxels per axis (docs/resolution.md)\n";
   out += formatLine(header);
   std::size_t total = 0;
   for (std::size_t w : width) total += w;
@@ -209,7 +209,7 @@ std::string memoryTable(const std::vector<MemoryRow>& rows, std::uint64_t alloca
       "sums); peak: the most the build or a frame holds at once (the build's leaf "
       "accumulators included), as planned before the build; plan: '=' when every pool "
       "as allocated equals the plan (src/octree/OctreePlan.h); B/voxel: total alloc per "
-      "occupied leaf voxel\n";
+      "occupied voxel\n";
   out +=
       "dense store: the seed-layout store as built (docs/dense.md: six RGBA16F radiance mip "
       "chains, occupancy pyramid, voxel maps, slots), measured from its GL objects; formula: "

@@ -16,12 +16,13 @@ namespace svo {
 
 BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const Grid& grid,
                            const ReferenceOctree& octree, double tolerance) {
-  if (octree.depth() != grid.depth) {
+  if (octree.voxelDepth() != grid.depth) {
     throw std::invalid_argument("bound check: the octree's depth " +
-                                std::to_string(octree.depth()) + " is not the grid's " +
+                                std::to_string(octree.voxelDepth()) + " is not the grid's " +
                                 std::to_string(grid.depth));
   }
-  return checkLeafBounds(worldTriangles, grid, octree.occupied(octree.depth()), tolerance);
+  // The voxels (each leaf holds 2x2x2).
+  return checkLeafBounds(worldTriangles, grid, octree.occupied(octree.voxelDepth()), tolerance);
 }
 
 BoundCheck checkLeafBounds(const std::vector<glm::vec3>& worldTriangles, const Grid& grid,

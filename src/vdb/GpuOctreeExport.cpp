@@ -1,10 +1,14 @@
 #include "vdb/GpuOctreeExport.h"
 
+#include <algorithm>
 #include <string>
 
 #include "octree/BrickReadback.h"
 #include "octree/NodePool.h"
 #include "shared/brick.h"
+#include "shared/radiance.h"
+
+#include <glm/gtc/packing.hpp>
 
 namespace svo {
 
@@ -25,19 +29,89 @@ std::vector<IndexedNode> occupiedNodes(const Octree& octree) {
   return nodes;
 }
 
+// The voxels (level D): the 8 voxels of each leaf that have opacity, from the leaf values
+// (shared/brick.h), in position order; with `values`, their own values as the centres (the
+// values a leaf brick is composed of), and with `radiance` their own radiance (emission plus
+// the injected and bounced irradiance reflected, as radiance_leaves.comp computes it).
+OctreeLevels::Level voxelLevel(const Octree& octree, const std::vector<IndexedNode>& nodes,
+                               bool values, const RadiancePool* radiance) {
+  const BrickPool& pool = octree.bricks();
+  const int L = octree.depth();
+  struct Voxel {
+    std::uint32_t position;
+    BrickCentre centre;
+  };
+  std::vector<Voxel> voxels;
+  bool anyLeaf = false;
+  for (const IndexedNode& n : nodes) anyLeaf = anyLeaf || n.node.level == L;
+  if (!anyLeaf) return {};
+  if (pool.used == 0 || !pool.leafValues) {
+    throw VdbError(
+        "the GPU octree has no leaf values, which its voxels (the finest level) come from "
+        "(build its values first)");
+  }
+  const std::size_t words = std::size_t(pool.capacity()) * SVO_VOXELS_PER_LEAF * SVO_LEAF_VALUE_WORDS;
+  const std::vector<std::uint32_t> leafValues = pool.leafValues.read<std::uint32_t>(words);
+  std::vector<float> injection;
+  if (radiance != nullptr && radiance->injection) {
+    injection = radiance->injection.read<float>(std::size_t(pool.capacity()) * SVO_VOXELS_PER_LEAF *
+                                                SVO_INJECTION_WORDS);
+  }
+  for (const IndexedNode& n : nodes) {
+    if (n.node.level != L || (n.node.flags & SVO_NODE_LEAF) == 0u) continue;
+    const glm::uvec3 first = shared::svoUnpackPosition(n.node.position) * 2u;
+    const std::uint32_t brick = shared::svoBrickIndex(shared::svoUnpackBrick(n.brick), pool.grid);
+    for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
+      const std::size_t voxel = std::size_t(brick) * SVO_VOXELS_PER_LEAF + slot;
+      const std::uint32_t* w = &leafValues[voxel * SVO_LEAF_VALUE_WORDS];
+      const glm::vec4 albedo = glm::unpackUnorm4x8(w[0]);
+      if (albedo.w <= 0.0f) continue;  // no fragment in this voxel
+      Voxel v;
+      v.position = shared::svoPackPosition(first + glm::uvec3(slot & 1u, (slot >> 1u) & 1u, (slot >> 2u) & 1u));
+      if (values) {
+        v.centre.albedo = albedo;
+        v.centre.normal = glm::unpackUnorm4x8(w[1]);
+        // As the emission texture reads back: rgb, alpha 1.
+        const glm::vec2 rg = glm::unpackHalf2x16(w[2]);
+        v.centre.emission = glm::vec4(rg, glm::unpackHalf2x16(w[3]).x, 1.0f);
+        if (!injection.empty()) {
+          const float* e = &injection[voxel * SVO_INJECTION_WORDS];
+          const glm::vec3 irradiance = glm::vec3(e[0], e[1], e[2]) + glm::vec3(e[3], e[4], e[5]);
+          v.centre.radiance = glm::vec3(v.centre.emission) +
+                              glm::vec3(albedo) / 3.14159265358979f * irradiance;
+        }
+      }
+      voxels.push_back(v);
+    }
+  }
+  std::sort(voxels.begin(), voxels.end(),
+            [](const Voxel& a, const Voxel& b) { return a.position < b.position; });
+  OctreeLevels::Level level;
+  for (const Voxel& v : voxels) {
+    level.occupied.push_back(v.position);
+    if (values) level.centres.push_back(v.centre);
+  }
+  return level;
+}
+
 }  // namespace
 
 OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
                              const RadiancePool* radiance) {
+  // Levels 1..L hold the nodes and their bricks' centres; level D = L + 1 the voxels.
   const int depth = octree.depth();
+  const int voxelDepth = octree.voxelDepth();
   OctreeLevels out;
-  out.depth = depth;
+  out.depth = voxelDepth;
   out.attributes = attributes;
   out.source = "gpu";
-  out.levels.resize(std::size_t(depth) + 1);
+  out.levels.resize(std::size_t(voxelDepth) + 1);
   const std::vector<IndexedNode> nodes = occupiedNodes(octree);  // sorted by level, position
   for (const IndexedNode& n : nodes) out.levels[n.node.level].occupied.push_back(n.node.position);
-  if (!attributes) return out;
+  if (!attributes) {
+    out.levels[std::size_t(voxelDepth)] = voxelLevel(octree, nodes, false, nullptr);
+    return out;
+  }
 
   const BrickPool& pool = octree.bricks();
   if (pool.used == 0 && !nodes.empty()) {
@@ -88,17 +162,12 @@ OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
     }
     out.radiance = true;
   }
+  out.levels[std::size_t(voxelDepth)] = voxelLevel(octree, nodes, true, out.radiance ? radiance : nullptr);
   return out;
 }
 
-std::vector<std::uint32_t> gpuLeafPositions(const Octree& octree) {
-  std::vector<std::uint32_t> leaves;
-  for (const IndexedNode& n : occupiedNodes(octree)) {
-    if (n.node.level == octree.depth() && (n.node.flags & SVO_NODE_LEAF) != 0u) {
-      leaves.push_back(n.node.position);
-    }
-  }
-  return leaves;
+std::vector<std::uint32_t> gpuVoxelPositions(const Octree& octree) {
+  return voxelLevel(octree, occupiedNodes(octree), false, nullptr).occupied;
 }
 
 }  // namespace svo

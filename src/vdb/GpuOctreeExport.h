@@ -13,9 +13,11 @@
 
 namespace svo {
 
-// The occupied nodes of every level (subdivided nodes above the leaf level, leaves at it),
+// The occupied nodes of levels 1..L (subdivided nodes above the leaf level, leaves at it),
 // found by walking the node pool from tile 0 (enumerateNodePoolIndexed), and when `attributes`
-// the centre sample of each one's brick in the albedo, normal and emission textures. Throws
+// the centre sample of each one's brick in the albedo, normal and emission textures; and level
+// D = L + 1, the voxels (a leaf holds 2x2x2), from the leaf values, each with its own values.
+// Level D needs the leaf values: VdbError for an octree with leaves and no bricks. Throws
 // VdbError naming the problem when the pool is corrupt, a brick lies outside the brick pool,
 // or `attributes` is asked of an octree without bricks.
 // With `radiance` (its light injected and filtered), the centres also carry the mean of its six
@@ -24,7 +26,9 @@ namespace svo {
 OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
                              const RadiancePool* radiance = nullptr);
 
-// The packed positions of the GPU octree's leaves (sorted), for checkLeafBounds.
-std::vector<std::uint32_t> gpuLeafPositions(const Octree& octree);
+// The packed positions of the GPU octree's occupied voxels (sorted; the voxels of its leaves
+// that have opacity, from the leaf values), for checkLeafBounds. Throws VdbError when the
+// octree has no leaf values.
+std::vector<std::uint32_t> gpuVoxelPositions(const Octree& octree);
 
 }  // namespace svo

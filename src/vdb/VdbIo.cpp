@@ -13,6 +13,7 @@
 
 #include "octree/BrickReadback.h"
 #include "report/OutputFiles.h"
+#include "shared/brick.h"
 #include "shared/voxel_fragment.h"
 #include "vdb/VdbExport.h"
 #include "vdb/VdbRead.h"
@@ -125,16 +126,36 @@ std::uint64_t vdbKey(int i, int j, int k) {
 }
 
 OctreeLevels referenceLevels(const ReferenceOctree& octree, const ReferenceBricks* bricks) {
-  const int depth = octree.depth();
+  const int depth = octree.depth();  // the leaf level L; level D = L + 1 holds the voxels
   if (bricks != nullptr && bricks->depth() != depth) {
-    throw std::invalid_argument("the reference bricks (depth " + std::to_string(bricks->depth()) +
-                                ") do not match the octree (depth " + std::to_string(depth) + ")");
+    throw std::invalid_argument("the reference bricks (leaf level " + std::to_string(bricks->depth()) +
+                                ") do not match the octree (leaf level " + std::to_string(depth) + ")");
   }
+  const int voxelDepth = octree.voxelDepth();
   OctreeLevels out;
-  out.depth = depth;
+  out.depth = voxelDepth;
   out.attributes = bricks != nullptr;
   out.source = "reference";
-  out.levels.resize(std::size_t(depth) + 1);
+  out.levels.resize(std::size_t(voxelDepth) + 1);
+  {
+    // The voxels with opacity (the GPU's leaf values tell no other), each with its own values
+    // rounded as the leaf values hold them.
+    OctreeLevels::Level& level = out.levels[std::size_t(voxelDepth)];
+    for (const ReferenceOctree::VoxelValue& v : octree.voxels()) {
+      const float a = std::round(std::clamp(v.opacity, 0.0f, 1.0f) * 255.0f) / 255.0f;
+      if (a <= 0.0f) continue;
+      level.occupied.push_back(v.position);
+      if (bricks == nullptr) continue;
+      const auto unorm8 = [](glm::vec4 x) {
+        return glm::round(glm::clamp(x, 0.0f, 1.0f) * 255.0f) / 255.0f;
+      };
+      BrickCentre c;
+      c.albedo = unorm8(glm::vec4(v.albedo * v.opacity, v.opacity));
+      c.normal = unorm8(glm::vec4((v.normal * 0.5f + 0.5f) * v.opacity, v.opacity));
+      c.emission = glm::vec4(shared::svoQuantizeR11G11B10F(v.emission * v.opacity), 1.0f);
+      level.centres.push_back(c);
+    }
+  }
   for (int l = 1; l <= depth; ++l) {
     OctreeLevels::Level& level = out.levels[std::size_t(l)];
     level.occupied = octree.occupied(l);
