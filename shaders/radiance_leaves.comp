@@ -59,22 +59,35 @@ void main() {
   for (int i = 0; i < 64; ++i) {
     c[i] = voxelRadiance(voxelAround(around, ivec3(i % 4, (i / 4) % 4, i / 16) - 1, brickGrid));
   }
-  for (int s = 0; s < 27; ++s) {
-    ivec3 p = ivec3(s % 3, (s / 3) % 3, s / 9);
-    for (int d = 0; d < 6; ++d) {
-      int axis = d / 2;
-      bool negative = (d & 1) != 0;
-      int bit = 1 << axis;
-      vec3 sum = vec3(0.0);
-      for (int g = 0; g < 8; ++g) {
-        if ((g & bit) != 0) continue;
-        vec4 lo = c[around64(p - 1 + ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1))];
-        int h = g | bit;
-        vec4 hi = c[around64(p - 1 + ivec3(h & 1, (h >> 1) & 1, (h >> 2) & 1))];
-        // + travels from the lower voxel into the upper one.
-        sum += negative ? svoSlabRadiance(hi.rgb, hi.a, lo.rgb, lo.a)
-                        : svoSlabRadiance(lo.rgb, lo.a, hi.rgb, hi.a);
-      }
+  // Per direction d along `axis`, with u and v the other two axes: each column of two voxels
+  // along the axis composed once (col[]: the column from voxel a - 1 to a, a = 0..2, at each of
+  // the 4 x 4 places (u, v) = -1..2), then each sample the mean of the four columns through its
+  // point, summed in the order of lib/border_share's groups (u, then v, lower first), which is
+  // the same in every brick holding the point.
+  vec3 col[48];
+  for (int d = 0; d < 6; ++d) {
+    int axis = d / 2;
+    bool negative = (d & 1) != 0;
+    int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (int k = 0; k < 48; ++k) {
+      int a = k % 3, ru = (k / 3) % 4 - 1, rv = k / 12 - 1;
+      ivec3 r = ivec3(0);
+      r[axis] = a - 1;
+      r[u] = ru;
+      r[v] = rv;
+      vec4 lo = c[around64(r)];
+      r[axis] = a;
+      vec4 hi = c[around64(r)];
+      // + travels from the lower voxel into the upper one.
+      col[k] = negative ? svoSlabRadiance(hi.rgb, hi.a, lo.rgb, lo.a) : svoSlabRadiance(lo.rgb, lo.a, hi.rgb, hi.a);
+    }
+    for (int s = 0; s < 27; ++s) {
+      ivec3 p = ivec3(s % 3, (s / 3) % 3, s / 9);
+      // The lower of the two columns across u is at p[u] - 1, across v at p[v] - 1.
+      int base = p[axis] + 3 * p[u] + 12 * p[v];
+      // g order of the 2x2x2 group without the axis bit: the lower axis of u and v first.
+      vec3 sum = u < v ? ((col[base] + col[base + 3]) + col[base + 12]) + col[base + 15]
+                       : ((col[base] + col[base + 12]) + col[base + 3]) + col[base + 15];
       storeRadiance(d, origin + p, sum * 0.25);
     }
   }

@@ -47,9 +47,22 @@ void buildBricksOnGpu(Built& b) {
 }
 
 void makeBrickAttributes(Octree& octree) {
-  static OctreePipeline pipeline(shaderLibrary());
   Profiler profiler(false);
-  pipeline.attributes(octree, profiler);
+  pipeline().attributes(octree, profiler);
+}
+
+OctreePipeline& pipeline() {
+  static OctreePipeline p(shaderLibrary());
+  return p;
+}
+
+SparseVoxels buildPipeline(const Scene& scene, const TriangleSoup& soup, const Grid& grid,
+                           bool attributes) {
+  Profiler profiler(glContext().info().timerQueries);
+  const GpuGeometry geometry(scene, soup);
+  SparseVoxels v = pipeline().build(geometry, grid, VoxelMode::Conservative, profiler);
+  if (attributes) pipeline().attributes(v.octree, profiler);
+  return v;
 }
 
 std::vector<Location> locateNodes(const std::vector<shared::OctreeNode>& pool) {

@@ -8,8 +8,10 @@
 
 #include "octree/Octree.h"
 #include "octree/OctreeBuilder.h"
+#include "octree/OctreePipeline.h"
 #include "octree/ReferenceBricks.h"
 #include "scene/Scene.h"
+#include "scene/TriangleSoup.h"
 #include "voxelize/VoxelizePass.h"
 
 namespace svo::test {
@@ -28,6 +30,13 @@ Built buildOnGpu(const Scene& scene, int depth, const OctreeBuildOptions& option
 void buildBricksOnGpu(Built& built);
 // The albedo, normal and emission bricks (OctreePipeline::attributes) where they are missing.
 void makeBrickAttributes(Octree& octree);
+
+// One OctreePipeline for the tests (built on first use, in the test GL context).
+OctreePipeline& pipeline();
+// The static build of `scene` on `grid` as the renderer makes it (OctreePipeline::build:
+// conservative voxelization, no attribute bricks), with them made when `attributes`.
+SparseVoxels buildPipeline(const Scene& scene, const TriangleSoup& soup, const Grid& grid,
+                           bool attributes = false);
 
 // Level and position of every node reached from the root tile, by node index (level -1 for
 // nodes not reached).

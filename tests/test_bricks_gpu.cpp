@@ -277,13 +277,11 @@ TEST_CASE("a brick pool over its limit names the bytes and the deepest depth tha
 
 TEST_CASE("a frame's octree holds opacity bricks and leaf values only; attribute bricks on demand",
           "[gl][bricks]") {
-  static OctreePipeline pipeline(test::shaderLibrary());
   const Scene scene = loadDefaultScene();
   const int depth = 5;
   const TriangleSoup soup = flatten(scene);
-  const GpuGeometry geometry(scene, soup);
   Profiler profiler(false);
-  SparseVoxels v = pipeline.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
+  SparseVoxels v = test::buildPipeline(scene, soup, makeGrid(scene, depth));
   const BrickPool& pool = v.octree.bricks();
   REQUIRE(pool.used > 0);
   // No albedo, normal or emission brick after a build: no frame reads them.
@@ -306,7 +304,7 @@ TEST_CASE("a frame's octree holds opacity bricks and leaf values only; attribute
   const std::vector<std::uint8_t> opacity = readOpacity();
   // Made on demand from the leaf values: the opacity bricks stay bit for bit what they were,
   // and the attribute bricks are the CPU reference's (the [bricks] and [mipmap] checks).
-  pipeline.attributes(v.octree, profiler);
+  test::pipeline().attributes(v.octree, profiler);
   CHECK(pool.textures.hasAttributes());
   CHECK(readOpacity() == opacity);
   std::map<std::string, std::uint64_t> after;

@@ -145,14 +145,12 @@ bool close(glm::vec3 gpu, glm::vec3 cpu, float* worst) {
 
 TEST_CASE("radiance leaves, border transfer and directional mipmap equal their CPU computation",
           "[gl][radiance]") {
-  static OctreePipeline pipeline(test::shaderLibrary());
   static RadianceBuilder builder(test::shaderLibrary());
   const Scene scene = loadDefaultScene();
   const int depth = 5;  // the voxels'; the leaves are at level 4 (2x2x2 voxels each)
   const TriangleSoup soup = flatten(scene);
-  const GpuGeometry geometry(scene, soup);
   Profiler profiler(false);
-  SparseVoxels v = pipeline.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
+  SparseVoxels v = test::buildPipeline(scene, soup, makeGrid(scene, depth));
   // The frame's passes need no attribute bricks.
   CHECK_FALSE(v.octree.bricks().textures.hasAttributes());
   RadiancePool radiance;

@@ -35,13 +35,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The renderer's build with the attribute bricks an export needs.
 SparseVoxels buildPipeline(const Scene& scene, const TriangleSoup& soup, const Grid& grid) {
-  static OctreePipeline pipeline(test::shaderLibrary());
-  Profiler profiler(test::glContext().info().timerQueries);
-  const GpuGeometry geometry(scene, soup);
-  SparseVoxels v = pipeline.build(geometry, grid, VoxelMode::Conservative, profiler);
-  pipeline.attributes(v.octree, profiler);
-  return v;
+  return test::buildPipeline(scene, soup, grid, true);
 }
 
 // The GPU leaves of `scene` at `depth` against OpenVDB's distances: both bounds hold.
