@@ -239,7 +239,7 @@ int main(int argc, char** argv) {
                    "Start view: final, direct, indirect, glossy, ao, normal, albedo, voxels, "
                    "boxes or slice")
       ->capture_default_str();
-  demoCmd->add_option("--level", demo.level, "Octree level of the voxel and box views (0: D-1)")
+  demoCmd->add_option("--level", demo.level, "Octree level of the voxel and box views, 1..D-1 (0: D-1, the leaves, which hold 2x2x2 voxels)")
       ->check(CLI::Range(0, kMaxDepth));
   demoCmd->add_flag("--cycle-views", demo.cycleViews, "Show each view in turn, one per frame");
   demoCmd->add_flag("!--no-ui", demo.ui, "No ImGui windows");

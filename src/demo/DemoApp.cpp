@@ -92,8 +92,10 @@ class DemoWindow {
     DemoScene scene = prepareDemoScene(loadScene(options.scene));
     for (const std::string& n : scene.notes) std::fprintf(stderr, "demo: %s\n", n.c_str());
     if (options.planDepth) controls_.depth = options.planDepth(scene.scene);
-    controls_.voxelLevel = controls_.voxelLevel > 0 ? std::min(controls_.voxelLevel, controls_.depth)
-                                                    : controls_.depth - 1;
+    // The octree's levels are 1..depth - 1 (its leaves hold 2x2x2 voxels); the leaves first.
+    controls_.voxelLevel = controls_.voxelLevel > 0
+                               ? std::min(controls_.voxelLevel, controls_.depth - 1)
+                               : controls_.depth - 1;
     const Camera camera = defaultCamera(scene.scene);
     camera_ = CameraController(camera, scene.scene.worldBounds());
     if (!scene.scene.lights.empty()) {
@@ -292,7 +294,7 @@ class DemoWindow {
       std::fprintf(stderr, "demo: shader reload %s%s\n",
                    status_.shaderError.empty() ? "ok" : "failed: ", status_.shaderError.c_str());
     }
-    controls_.voxelLevel = std::clamp(controls_.voxelLevel, 1, controls_.depth);
+    controls_.voxelLevel = std::clamp(controls_.voxelLevel, 1, std::max(1, controls_.depth - 1));
     const glm::ivec2 frame = frameSize(controls_, fb.x, fb.y);
     session_->render(controls_, camera_.camera(), animationTime_, frame, profiler_);
     if (index == 0) printDynamic(index);

@@ -83,7 +83,7 @@ void drawControlsWindow(DemoControls& c, UiStatus& status) {
     for (int i = 0; i < kViewCount; ++i) views[i] = viewName(View(i));
     enumCombo("view", c.view, views, kViewCount);
     if (c.view == View::Voxels || c.view == View::NodeBoxes) {
-      ImGui::SliderInt("level", &c.voxelLevel, 1, c.depth);
+      ImGui::SliderInt("level", &c.voxelLevel, 1, c.depth - 1);  // the leaves are level depth - 1
     }
     if (c.view == View::BrickSlice) {
       static const char* textures[kBrickTextureCount];
