@@ -23,12 +23,16 @@ uniform uint nodeCount;  // threads
 uniform uint firstNode;  // the first node (range mode)
 uniform uint useTouched;  // 1: thread i works on touched[i]
 uniform uvec3 brickGrid;
+// The kinds of node this dispatch gives bricks: SVO_NODE_SUBDIVIDE, SVO_NODE_LEAF or both. The
+// static build gives the subdivided nodes theirs first, so that the leaves' bricks follow
+// theirs in the pool (RadiancePool keeps the leaves' radiance in a texture of its own).
+uniform uint kinds;
 
 void main() {
   uint i = svoThreadIndex();
   if (i >= nodeCount) return;
   uint n = useTouched != 0u ? touched[i] : firstNode + i;
-  if ((nodes[n].child & (SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF)) == 0u) return;
+  if ((nodes[n].child & kinds) == 0u) return;
   uint b = atomicAdd(brickCounter, 1u);
   if (b >= brickGrid.x * brickGrid.y * brickGrid.z) {
     atomicExchange(brickOverflow, 1u);

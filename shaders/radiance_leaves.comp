@@ -1,5 +1,5 @@
 // Radiance, leaf level, in one pass: one thread per leaf writes all 27 samples of its brick
-// in the six direction textures. A voxel's own radiance is its mean emission plus the light
+// in the leaf colour texture (a colour per sample: radiance per opacity, below). A voxel's own radiance is its mean emission plus the light
 // injection's irradiance (light_injection_resolve.comp) and a bounce's gathered irradiance
 // (radiance_bounce.comp, 0 without one) reflected by its mean albedo (Lambert, albedo / pi),
 // both opacity-premultiplied like the brick pool; its own means and opacity are its leaf value
@@ -25,7 +25,10 @@ layout(local_size_x = SVO_GROUP_SIZE) in;
 layout(std430, binding = SVO_BIND_INJECTION) readonly restrict buffer Injection {
   uint injection[];
 };
-#include "lib/radiance_images.glsl"
+// The leaves' colour texture (RadiancePool::leafColour): the pool's texel coordinates less
+// its first layer's.
+layout(r11f_g11f_b10f, binding = SVO_IMG_RADIANCE_LEAF) writeonly restrict uniform image3D leafColourImage;
+uniform int leafLayerTexel0;
 #include "lib/leaf_values.glsl"
 
 uniform uvec3 brickGrid;
@@ -61,10 +64,20 @@ void main() {
   }
   // Per direction d along `axis`, with u and v the other two axes: each column of two voxels
   // along the axis composed once (col[]: the column from voxel a - 1 to a, a = 0..2, at each of
-  // the 4 x 4 places (u, v) = -1..2), then each sample the mean of the four columns through its
-  // point, summed in the order of lib/border_share's groups (u, then v, lower first), which is
-  // the same in every brick holding the point.
+  // the 4 x 4 places (u, v) = -1..2; colA[] its opacity, shared/slab.h), then each sample's
+  // value in that direction the mean of the four columns through its point, summed in the
+  // order of lib/border_share's groups (u, then v, lower first), the same in every brick
+  // holding the point. A sample keeps one colour: the sum of its six directions' radiance over
+  // the sum of their opacities, its radiance per opacity; a reader multiplies it by the
+  // direction's opacity (the opacity brick's, which the border transfer composes alike).
   vec3 col[48];
+  float colA[48];
+  vec3 radiance[27];
+  float opacity[27];
+  for (int s = 0; s < 27; ++s) {
+    radiance[s] = vec3(0.0);
+    opacity[s] = 0.0;
+  }
   for (int d = 0; d < 6; ++d) {
     int axis = d / 2;
     bool negative = (d & 1) != 0;
@@ -80,15 +93,27 @@ void main() {
       vec4 hi = c[around64(r)];
       // + travels from the lower voxel into the upper one.
       col[k] = negative ? svoSlabRadiance(hi.rgb, hi.a, lo.rgb, lo.a) : svoSlabRadiance(lo.rgb, lo.a, hi.rgb, hi.a);
+      colA[k] = svoSlabOpacity(lo.a, hi.a);
     }
     for (int s = 0; s < 27; ++s) {
       ivec3 p = ivec3(s % 3, (s / 3) % 3, s / 9);
       // The lower of the two columns across u is at p[u] - 1, across v at p[v] - 1.
       int base = p[axis] + 3 * p[u] + 12 * p[v];
       // g order of the 2x2x2 group without the axis bit: the lower axis of u and v first.
-      vec3 sum = u < v ? ((col[base] + col[base + 3]) + col[base + 12]) + col[base + 15]
-                       : ((col[base] + col[base + 12]) + col[base + 3]) + col[base + 15];
-      storeRadiance(d, origin + p, sum * 0.25);
+      bool uFirst = u < v;
+      int second = uFirst ? 3 : 12, third = uFirst ? 12 : 3;
+      radiance[s] += ((col[base] + col[base + second]) + col[base + third]) + col[base + 15];
+      opacity[s] += ((colA[base] + colA[base + second]) + colA[base + third]) + colA[base + 15];
     }
+  }
+  for (int s = 0; s < 27; ++s) {
+    // Premultiplied by the sample's isotropic opacity (the mean of its 8 voxels'), so that
+    // trilinear filtering between a surface's point and empty space's keeps its radiance per
+    // opacity, as the six premultiplied directions did.
+    ivec3 p = ivec3(s % 3, (s / 3) % 3, s / 9);
+    float iso = 0.0;
+    for (int g = 0; g < 8; ++g) iso += c[around64(p - 1 + ivec3(g & 1, (g >> 1) & 1, (g >> 2) & 1))].a;
+    vec3 colour = opacity[s] > 0.0 ? radiance[s] / opacity[s] : vec3(0.0);
+    imageStore(leafColourImage, origin + p - ivec3(0, 0, leafLayerTexel0), vec4(colour * (iso * 0.125), 0.0));
   }
 }

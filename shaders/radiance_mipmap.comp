@@ -27,8 +27,13 @@ layout(binding = SVO_TEX_RADIANCE_YN) uniform sampler3D inYn;
 layout(binding = SVO_TEX_RADIANCE_ZP) uniform sampler3D inZp;
 layout(binding = SVO_TEX_RADIANCE_ZN) uniform sampler3D inZn;
 layout(binding = SVO_TEX_RADIANCE_OPACITY) uniform sampler3D opacityPool;
+// The leaves' colour (RadiancePool::leafColour), which the level above the leaves reads: a
+// leaf's radiance in a direction is its colour times its opacity along that direction's axis.
+layout(binding = SVO_TEX_RADIANCE_LEAF) uniform sampler3D leafColour;
 
 uniform uint level;
+uniform int childrenAreLeaves;  // 1 at the level above the leaves
+uniform int leafLayerTexel0;    // the pool's z texel where the leaf colour texture starts
 
 // Radiance of direction d at texel t (the six samplers by name).
 vec3 fetchRadiance(int d, ivec3 t) {
@@ -90,9 +95,17 @@ void main() {
     for (int c = 0; c < 196; ++c) {
       int a = latticeIndex(onAxes(axis, u, v, 2 * (c % 4) - 1, (c / 4) % 7 - 1, c / 28 - 1));
       ivec3 t = texel[a];
+      alphaAxis[c] = alpha[a][axis];
+      if (childrenAreLeaves != 0) {
+        float iso = t.x < 0 ? 0.0 : texelFetch(opacityPool, t, 0).w;
+        vec3 leaf = iso > 0.0 ? texelFetch(leafColour, t - ivec3(0, 0, leafLayerTexel0), 0).rgb * (alphaAxis[c] / iso)
+                              : vec3(0.0);
+        valueP[c] = leaf;
+        valueN[c] = leaf;
+        continue;
+      }
       valueP[c] = t.x < 0 ? vec3(0.0) : fetchRadiance(2 * axis, t);
       valueN[c] = t.x < 0 ? vec3(0.0) : fetchRadiance(2 * axis + 1, t);
-      alphaAxis[c] = alpha[a][axis];
     }
     // The rows through the samples' lattice positions (sample m on the axis, every lattice
     // position across it), composed front to back (+: from point m to m + 1; -: back), then

@@ -186,10 +186,10 @@ svo_cli_test("render writes the PNG, PFM, parts and JSON" "gl;cli;render" ok
 svo_cli_test("render refuses a depth over the budget" "gl;cli;render" fail
   "needs a peak of .* MiB .*the largest pool: .*the deepest depth that fits is 5 [(]32"
   --absent ${SVO_CLI_OUT}/render-over.png --
-  $<TARGET_FILE:svo> render -d 8 --budget-mib 8 --width 32 --height 32 -o ${SVO_CLI_OUT}/render-over.png)
+  $<TARGET_FILE:svo> render -d 8 --budget-mib 4 --width 32 --height 32 -o ${SVO_CLI_OUT}/render-over.png)
 svo_cli_test("render -d auto picks the deepest depth that fits" "gl;cli;render" ok
-  "-d auto: depth 5 [(]32.3[)]: .* fits the 8[.]000 MiB budget .*depth 6 [(]64.3[)] would need" --
-  $<TARGET_FILE:svo> render -d auto --budget-mib 8 --width 32 --height 32 --shadow-res 64
+  "-d auto: depth 5 [(]32.3[)]: .* fits the 4[.]000 MiB budget .*depth 6 [(]64.3[)] would need" --
+  $<TARGET_FILE:svo> render -d auto --budget-mib 4 --width 32 --height 32 --shadow-res 64
   -o ${SVO_CLI_OUT}/render-auto.png)
 svo_cli_test("render -d rejects what is not a depth" "cpu;cli;render" fail
   "expected auto or a depth from 4 to 10, got 'deep'" -- $<TARGET_FILE:svo> render -d deep)
@@ -310,7 +310,7 @@ svo_cli_test("study refuses more than one bounce with the dense store" "gl;cli;s
 svo_cli_test("study refuses a depth over the budget before the reference" "gl;cli;study" fail
   "study: the octree at depth 9 .*the deepest depth that fits is 5"
   --absent ${SVO_CLI_OUT}/study-over --
-  $<TARGET_FILE:svo> study --depths 5,9 --budget-mib 8 --out-dir ${SVO_CLI_OUT}/study-over
+  $<TARGET_FILE:svo> study --depths 5,9 --budget-mib 4 --out-dir ${SVO_CLI_OUT}/study-over
   --cache-dir ${SVO_CLI_OUT}/study-over-cache)
 svo_cli_test("export-vdb of the GPU octree writes radiance grids" "gl;cli;vdb" ok
   "download nodes, bricks and radiance" --
@@ -489,7 +489,7 @@ if(XVFB_RUN)
   # The demo plans its starting depth like render: over the budget it stops before the build.
   svo_cli_test("demo refuses a depth over the budget" "gl;cli;window;demo" fail
     "demo: the octree at depth 8 .*the deepest depth that fits is 5" --
-    ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo> demo -d 8 --budget-mib 8
+    ${XVFB_RUN} -a -s "-screen 0 640x480x24" $<TARGET_FILE:svo> demo -d 8 --budget-mib 4
     --width 64 --height 48 --frames 1 --no-ui)
   set_tests_properties("cli: demo refuses a depth over the budget" PROPERTIES RESOURCE_LOCK xvfb)
 endif()

@@ -38,7 +38,7 @@ void checkPlanAgainstBuild(const Scene& scene, int depth) {
   RadiancePool radiance;
   RadianceBuilder::prepare(voxels.octree, radiance);
   std::vector<PoolFigure> built = poolFigures(voxels);
-  for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks().used))
+  for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks()))
     built.push_back(f);
 
   INFO("depth " << depth);
@@ -118,7 +118,9 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
   for (const PoolFigure& f : plan.frame) CHECK(f.name != "fragment list");
   CHECK(pool("brick opacity").usedBytes == 84u * 27 * 4);
   CHECK(pool("leaf values").usedBytes == 84u * 8 * 16);
-  CHECK(pool("radiance (6 directions)").usedBytes == 84u * 27 * 24);
+  // Six directions for the 20 subdivided nodes, one colour for the 64 leaves.
+  CHECK(pool("radiance (6 directions)").usedBytes == 20u * 27 * 24);
+  CHECK(pool("radiance leaf colour").usedBytes == 64u * 27 * 4);
   // A brick grid of 84 bricks wastes none: 7 x 4 x 3, or another exact shape.
   CHECK(std::uint64_t(plan.brickGrid.x) * plan.brickGrid.y * plan.brickGrid.z == 84u);
 }
@@ -158,7 +160,7 @@ TEST_CASE("planDepth keeps a depth that fits, refuses one that does not, picks w
   request.depth = "7";
   CHECK_THROWS_WITH(planDepth("test", scene, soup, request, StoreKind::Octree),
                     Catch::Contains("at depth 7 (128^3) needs a peak of") &&
-                        Catch::Contains("the largest pool: radiance (6 directions)") &&
+                        Catch::Contains("the largest pool: radiance injection") &&
                         Catch::Contains("the deepest depth that fits is 5 (32^3") &&
                         Catch::Contains("--budget-mib"));
   // The Cornell box fits 1 MiB at 16^3 (0.44 MiB). A scene whose fragment list alone passes it

@@ -47,7 +47,10 @@ bool content(const shared::OctreeNode& n) {
 
 // The GPU pools, by level and position: what the CPU computations below read.
 struct Pools {
-  std::array<Volume, 6> dir;
+  std::array<Volume, 6> dir;  // the subdivided nodes' six directions (the pool's first layers)
+  Volume leafColour;          // the leaves' colour (radiance per opacity) times the isotropic opacity
+  int leafTexel0 = 0;         // the pool's z texel where leafColour starts
+  int leafLevel = 0;
   Volume opacity;
   std::vector<shared::OctreeNode> nodes;
   std::vector<std::map<std::uint32_t, std::uint32_t>> at;  // per level: packed position -> node
@@ -59,6 +62,16 @@ struct Pools {
     if (glm::any(glm::lessThan(q, glm::ivec3(0)))) return glm::ivec3(-1);
     auto it = at[std::size_t(level)].find(shared::svoPackPosition(glm::uvec3(q)));
     return it == at[std::size_t(level)].end() ? glm::ivec3(-1) : origin(nodes[it->second]);
+  }
+  // Radiance of direction d at texel t of a node of `level`: a leaf's colour times its
+  // opacity along d's axis, a subdivided node's direction texture.
+  [[nodiscard]] glm::vec3 radiance(int level, int d, glm::ivec3 t) const {
+    if (level == leafLevel) {
+      const glm::vec4 a = opacity.at(t);
+      return a.w > 0.0f ? glm::vec3(leafColour.at(t - glm::ivec3(0, 0, leafTexel0))) * (a[d / 2] / a.w)
+                        : glm::vec3(0.0f);
+    }
+    return glm::vec3(dir[std::size_t(d)].at(t));
   }
   // Radiance of direction d and directional opacity of the point `a` (in halves of a node of
   // `level`, from the grid's origin), from the first node holding it that has a brick, in
@@ -72,7 +85,7 @@ struct Pools {
           const glm::ivec3 b = brick(level, glm::ivec3(x, y, z));
           if (b.x < 0) continue;
           const glm::ivec3 t = b + a - 2 * glm::ivec3(x, y, z);
-          return {glm::vec3(dir[std::size_t(d)].at(t)), glm::vec3(opacity.at(t))};
+          return {radiance(level, d, t), glm::vec3(opacity.at(t))};
         }
     return {glm::vec3(0.0f), glm::vec3(0.0f)};
   }
@@ -94,22 +107,30 @@ std::pair<glm::vec3, float> voxelOwn(const Pools& g, int leafLevel, glm::ivec3 v
   return {e, glm::unpackUnorm4x8(w[0]).w};
 }
 
-// Leaf sample s of the leaf at cell p, direction d (radiance_leaves.comp): the point 2p + s
-// (in voxels) is a corner of 2x2x2 voxels; each of the four columns of two voxels along d's
-// axis composes front to back, and the sample is their mean.
-glm::vec3 leafSample(const Pools& g, int leafLevel, glm::ivec3 p, int s, int d) {
+// The colour of leaf sample s of the leaf at cell p (radiance_leaves.comp): the point 2p + s
+// (in voxels) is a corner of 2x2x2 voxels; in each direction each of the four columns of two
+// voxels along its axis composes front to back (its opacity the slab's, shared/slab.h), and the
+// colour is the sum over the six directions and four columns of the radiance over that of the
+// opacity; the texture holds it times the sample's isotropic opacity (the 8 voxels' mean).
+glm::vec3 leafColour(const Pools& g, int leafLevel, glm::ivec3 p, int s) {
   const glm::ivec3 corner = 2 * p + glm::ivec3(s % 3, (s / 3) % 3, s / 9);
-  const int axis = d / 2, bit = 1 << axis;
-  glm::vec3 sum(0.0f);
-  for (int m = 0; m < 8; ++m) {
-    if ((m & bit) != 0) continue;
-    const int h = m | bit;
-    const auto lo = voxelOwn(g, leafLevel, corner - 1 + glm::ivec3(m & 1, (m >> 1) & 1, (m >> 2) & 1));
-    const auto hi = voxelOwn(g, leafLevel, corner - 1 + glm::ivec3(h & 1, (h >> 1) & 1, (h >> 2) & 1));
-    sum += (d & 1) != 0 ? shared::svoSlabRadiance(hi.first, hi.second, lo.first, lo.second)
-                        : shared::svoSlabRadiance(lo.first, lo.second, hi.first, hi.second);
+  glm::vec3 radiance(0.0f);
+  float opacity = 0.0f;
+  for (int d = 0; d < 6; ++d) {
+    const int axis = d / 2, bit = 1 << axis;
+    for (int m = 0; m < 8; ++m) {
+      if ((m & bit) != 0) continue;
+      const int h = m | bit;
+      const auto lo = voxelOwn(g, leafLevel, corner - 1 + glm::ivec3(m & 1, (m >> 1) & 1, (m >> 2) & 1));
+      const auto hi = voxelOwn(g, leafLevel, corner - 1 + glm::ivec3(h & 1, (h >> 1) & 1, (h >> 2) & 1));
+      radiance += (d & 1) != 0 ? shared::svoSlabRadiance(hi.first, hi.second, lo.first, lo.second)
+                               : shared::svoSlabRadiance(lo.first, lo.second, hi.first, hi.second);
+      opacity += shared::svoSlabOpacity(lo.second, hi.second);
+    }
   }
-  return sum * 0.25f;
+  float iso = 0.0f;
+  for (int m = 0; m < 8; ++m) iso += voxelOwn(g, leafLevel, corner - 1 + glm::ivec3(m & 1, (m >> 1) & 1, (m >> 2) & 1)).second;
+  return opacity > 0.0f ? radiance / opacity * (iso * 0.125f) : glm::vec3(0.0f);
 }
 
 // Sample s of the interior node at cell p of `level`, direction d: radiance_mipmap.comp from
@@ -159,8 +180,16 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
 
   const glm::uvec3 size = radiance.texels();
   Pools g;
-  for (std::size_t d = 0; d < 6; ++d) g.dir[d] = download(radiance.directions[d], size);
+  for (std::size_t d = 0; d < 6; ++d) g.dir[d] = download(radiance.directions[d], radiance.directionTexels());
+  g.leafColour = download(radiance.leafColour, radiance.leafTexels());
+  g.leafTexel0 = int(radiance.leafLayer0 * 3);
+  g.leafLevel = v.octree.depth();
   g.opacity = download(v.octree.bricks().textures.opacity, size);
+  // The subdivided nodes' bricks fill the first layers, the leaves' the last: the direction
+  // textures and the colour texture each hold only theirs (here a layer or so in common).
+  CHECK(radiance.directionTexels().z < size.z);
+  CHECK(radiance.leafTexels().z < size.z);
+  CHECK(radiance.directionTexels().z + radiance.leafTexels().z <= size.z + 3);
   g.brickGrid = v.octree.bricks().grid;
   g.leafValues = v.octree.bricks().leafValues.read<std::uint32_t>(
       v.octree.bricks().leafValues.size() / sizeof(std::uint32_t));
@@ -177,7 +206,7 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
     }
   }
 
-  std::size_t leaves = 0, interior = 0, bad = 0, anisotropic = 0, leafBorderAnisotropic = 0;
+  std::size_t leaves = 0, interior = 0, bad = 0, anisotropic = 0;
   float worst = 0.0f;
   double emitted = 0.0;
   const auto check = [&](glm::vec3 gpu, glm::vec3 cpu, const char* what, int level, std::size_t n,
@@ -198,12 +227,9 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
       // Leaf: every sample the composition of the 2x2x2 voxels around its point (no light
       // injected here: the voxels' radiance is their emission).
       for (int k = 0; k < 8; ++k) emitted += voxelOwn(g, L, 2 * p + glm::ivec3(k & 1, (k >> 1) & 1, k >> 2)).first.x;
-      for (int d = 0; d < 6; ++d) {
-        for (int s = 0; s < 27; ++s) {
-          const glm::ivec3 t = o + glm::ivec3(s % 3, (s / 3) % 3, s / 9);
-          check(glm::vec3(g.dir[std::size_t(d)].at(t)), leafSample(g, L, p, s, d), "leaf", level, n, s, d);
-          if (d == 1 && glm::vec3(g.dir[0].at(t)) != glm::vec3(g.dir[1].at(t))) ++leafBorderAnisotropic;
-        }
+      for (int s = 0; s < 27; ++s) {
+        const glm::ivec3 t = o + glm::ivec3(s % 3, (s / 3) % 3, s / 9) - glm::ivec3(0, 0, g.leafTexel0);
+        check(glm::vec3(g.leafColour.at(t)), leafColour(g, L, p, s), "leaf", level, n, s, 0);
       }
       ++leaves;
       continue;
@@ -218,10 +244,10 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
     if (glm::length(xp - xn) > 0.05f * glm::length(xp + xn) + 1e-3f) ++anisotropic;
     ++interior;
   }
-  std::printf("[radiance] %zu leaves (%zu border samples differ between X+ and X-), %zu interior "
-              "nodes, 27 samples x 6 directions each; worst error %.2f of its tolerance; %zu interior "
-              "nodes with X+ and X- differing by over 5%%\n",
-              leaves, leafBorderAnisotropic, interior, double(worst), anisotropic);
+  std::printf("[radiance] %zu leaves (27 colours each), %zu interior nodes (27 samples x 6 "
+              "directions each); worst error %.2f of its tolerance; %zu interior nodes with X+ and "
+              "X- differing by over 5%%\n",
+              leaves, interior, double(worst), anisotropic);
   CHECK(leaves == v.octree.occupied()[std::size_t(L)]);
   CHECK(interior > 0);
   CHECK(emitted > 0.0);  // the light's voxels emit
@@ -239,9 +265,9 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
     for (int j = 0; j < 3; ++j) {
       for (int l = 0; l < 3; ++l) {
         ++pairs;
-        for (std::size_t d = 0; d < 6; ++d) {
-          const glm::vec4 a = g.dir[d].at(origin(nodes[n]) + glm::ivec3(2, j, l));
-          const glm::vec4 b = g.dir[d].at(next + glm::ivec3(0, j, l));
+        for (int d = 0; d < 6; ++d) {
+          const glm::vec3 a = g.radiance(level, d, origin(nodes[n]) + glm::ivec3(2, j, l));
+          const glm::vec3 b = g.radiance(level, d, next + glm::ivec3(0, j, l));
           unequal += a == b ? 0 : 1;
         }
       }

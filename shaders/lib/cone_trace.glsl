@@ -27,7 +27,7 @@ layout(binding = SVO_TEX_CONE_OPACITY) uniform sampler3D coneOpacity;
 
 uniform uint coneDepth;         // D: 2^D voxels per axis (positions and distances are in voxels)
 uniform uint coneLeafLevel;     // the finest level with bricks: D - 1 in the octree (a leaf holds 2x2x2 voxels), D in the dense store
-uniform vec3 conePoolTexels;    // size of the pool textures in texels
+uniform vec3 conePoolTexels;    // size of the pool textures in texels (the opacity's)
 uniform float coneStepFactor;   // step length / cone diameter
 uniform int coneSkipEmpty;      // empty-space skipping on (1) or off (0)
 uniform float coneAoFalloff;    // occlusion weight 1 / (1 + falloff * distance in grid units)
@@ -73,17 +73,30 @@ uint coneLookup(uvec3 p, uint coarse, uint fine, out uint nodeCoarse, out uint n
 
 // Premultiplied radiance (rgb) and opacity (a) of `node` of `level` at u, seen by a cone
 // travelling along dir.
+layout(binding = SVO_TEX_CONE_LEAF) uniform sampler3D coneLeafColour;
+uniform vec3 coneDirectionTexels;  // size of the six direction textures (the first layers)
+uniform vec3 coneLeafTexels;       // size of the leaf colour texture
+uniform float coneLeafTexel0;      // the pool's z texel where the leaf colour texture starts
+
 vec4 coneSampleNode(uint node, uint level, vec3 u, vec3 dir) {
   if (node == SVO_NO_NEIGHBOUR) return vec4(0.0);
   vec3 local = fract(u * float(1u << level));
   vec3 texel = vec3(svoUnpackBrick(nodes[node].brick) * SVO_BRICK_SIZE) + 0.5 + 2.0 * local;
-  vec3 t = texel / conePoolTexels;
   vec3 w = dir * dir;
-  vec3 a = textureLod(coneOpacity, t, 0.0).xyz;
+  vec4 o = textureLod(coneOpacity, texel / conePoolTexels, 0.0);
+  float a = dot(w, o.xyz);
+  if (level == coneLeafLevel) {
+    // A leaf's colour (its radiance per opacity), premultiplied by the isotropic opacity: each
+    // direction's radiance is the colour times that axis's opacity, so their mix is the colour
+    // times the mixed opacity.
+    vec3 iso = textureLod(coneLeafColour, (texel - vec3(0.0, 0.0, coneLeafTexel0)) / coneLeafTexels, 0.0).rgb;
+    return vec4(o.w > 1e-6 ? iso * (a / o.w) : vec3(0.0), a);
+  }
+  vec3 t = texel / coneDirectionTexels;
   vec3 rx = dir.x < 0.0 ? textureLod(coneXn, t, 0.0).rgb : textureLod(coneXp, t, 0.0).rgb;
   vec3 ry = dir.y < 0.0 ? textureLod(coneYn, t, 0.0).rgb : textureLod(coneYp, t, 0.0).rgb;
   vec3 rz = dir.z < 0.0 ? textureLod(coneZn, t, 0.0).rgb : textureLod(coneZp, t, 0.0).rgb;
-  return vec4(w.x * rx + w.y * ry + w.z * rz, dot(w, a));
+  return vec4(w.x * rx + w.y * ry + w.z * rz, a);
 }
 
 #endif  // SVO_DENSE_STORE

@@ -71,6 +71,8 @@
 #define SVO_TEX_RADIANCE_ZP 4
 #define SVO_TEX_RADIANCE_ZN 5
 #define SVO_TEX_RADIANCE_OPACITY 6
+// The leaves' radiance colour (RadiancePool::leafColour: radiance per opacity, one per sample).
+#define SVO_TEX_RADIANCE_LEAF 7
 // What the cones sample (lib/cone_trace.glsl, lib/dense_sample.glsl): the six directions, the
 // brick pool's opacity, the dense store's occupancy pyramid.
 #define SVO_TEX_CONE_XP 8
@@ -81,6 +83,9 @@
 #define SVO_TEX_CONE_ZN 13
 #define SVO_TEX_CONE_OPACITY 14
 #define SVO_TEX_CONE_OCCUPANCY 15
+// The octree's leaf colour (RadiancePool::leafColour); the dense store's cones bind their
+// occupancy pyramid on the same unit instead.
+#define SVO_TEX_CONE_LEAF 15
 // Composite: the frame's parts.
 #define SVO_TEX_COMPOSITE_DIRECT 0
 #define SVO_TEX_COMPOSITE_EMISSION 1
@@ -124,6 +129,8 @@
 #define SVO_IMG_RADIANCE_YN 3
 #define SVO_IMG_RADIANCE_ZP 4
 #define SVO_IMG_RADIANCE_ZN 5
+// The leaves' radiance colour (RadiancePool::leafColour, radiance_leaves.comp).
+#define SVO_IMG_RADIANCE_LEAF 6
 // Light injection: the shadow map's positions and normals, the dense store's voxel index.
 #define SVO_IMG_LIGHT_POSITION 0
 #define SVO_IMG_LIGHT_NORMAL 1

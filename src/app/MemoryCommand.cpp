@@ -115,7 +115,7 @@ int runMemory(const MemoryArgs& args) {
         RadiancePool radiance;
         RadianceBuilder::prepare(voxels.octree, radiance);
         row.pools = poolFigures(voxels);
-        for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks().used)) {
+        for (PoolFigure& f : radiancePoolFigures(radiance, voxels.octree.bricks())) {
           row.pools.push_back(std::move(f));
         }
         // Levels 0..L of the tree, then the voxels (level D; a leaf holds 2x2x2 of them).

@@ -114,7 +114,7 @@ std::vector<MemoryLine> DemoSession::memory() const {
   lines.push_back({"leaf accumulators (dynamic)", acc, acc});
   const RadiancePool& r = gi_.radiance();
   const BrickPool& b = gi_.voxels().octree.bricks();
-  lines.push_back({"radiance pool (6 directions)", r.textureBytes(),
+  lines.push_back({"radiance pool (6 directions, leaf colour)", r.textureBytes(),
                    r.textureBytes() * b.used / std::max<std::uint32_t>(1, b.capacity())});
   lines.push_back({"radiance injection sums", r.injectionBytes(), r.injectionBytes()});
   lines.push_back({"renderer targets", renderer_->targetBytes(), renderer_->targetBytes()});

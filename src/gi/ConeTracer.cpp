@@ -133,8 +133,13 @@ void ConeTracer::bind(const gl::Program& p, const Octree& octree, const Radiance
   bindCones(p, octree.grid(), octree.depth(), s);
   const glm::vec3 texels(radiance.texels());
   glUniform3f(p.uniform("conePoolTexels"), texels.x, texels.y, texels.z);
+  const glm::vec3 directions(radiance.directionTexels()), leaves(radiance.leafTexels());
+  glUniform3f(p.uniform("coneDirectionTexels"), directions.x, directions.y, directions.z);
+  glUniform3f(p.uniform("coneLeafTexels"), leaves.x, leaves.y, leaves.z);
+  glUniform1f(p.uniform("coneLeafTexel0"), float(radiance.leafLayer0 * 3));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
   radiance.bindSamplers(SVO_TEX_CONE_XP);
+  glBindTextureUnit(SVO_TEX_CONE_LEAF, radiance.leafColour.id());
   glBindTextureUnit(SVO_TEX_CONE_OPACITY, octree.bricks().textures.opacity.id());
 }
 

@@ -1,5 +1,6 @@
 #include "gi/RadiancePool.h"
 
+#include <algorithm>
 #include <string>
 
 #include "gl/TextureMemory.h"
@@ -22,37 +23,54 @@ void RadiancePool::bindImages(GLuint firstUnit, GLenum access) const {
   }
 }
 
-std::vector<PoolFigure> radiancePoolFigures(const RadiancePool& pool, std::uint64_t bricksUsed) {
+std::vector<PoolFigure> radiancePoolFigures(const RadiancePool& pool, const BrickPool& bricks) {
   std::uint64_t textures = 0;
   for (const gl::Texture& t : pool.directions) textures += measuredTextureBytes(t);
-  return {{"radiance (6 directions)", textures, bricksUsed * 27 * 6 * 4},
-          {"radiance injection", pool.injection.size(), bricksUsed * SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS * 4}};
+  const std::uint64_t interior = bricks.interiorBricks;
+  const std::uint64_t leaves = bricks.used - std::min<std::uint64_t>(bricks.used, interior);
+  return {{"radiance (6 directions)", textures, interior * 27 * 6 * 4},
+          {"radiance leaf colour", measuredTextureBytes(pool.leafColour), leaves * 27 * 4},
+          {"radiance injection", pool.injection.size(),
+           std::uint64_t(bricks.used) * SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS * 4}};
 }
 
 RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
     : leaves_(shaders.build("radiance.leaves", {"radiance_leaves.comp"})),
       mipmap_(shaders.build("radiance.mipmap", {"radiance_mipmap.comp"})) {}
 
+namespace {
+
+gl::Texture makeRadianceTexture(const char* name, glm::uvec3 size) {
+  gl::Texture t(name, GL_TEXTURE_3D);
+  glTextureStorage3D(t.id(), 1, GL_R11F_G11F_B10F, GLsizei(size.x), GLsizei(size.y),
+                     GLsizei(size.z));
+  glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+  glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
+    glTextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
+  }
+  const float zero[4] = {0, 0, 0, 0};
+  glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
+  return t;
+}
+
+}  // namespace
+
 void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
-  const glm::uvec3 grid = octree.bricks().grid;
-  if (grid != pool.grid || !pool.directions[0]) {
+  const BrickPool& bricks = octree.bricks();
+  const glm::uvec3 grid = bricks.grid;
+  const RadianceLayers layers = radianceLayers(grid, bricks.interiorBricks, bricks.mixedFrom);
+  if (grid != pool.grid || !pool.directions[0] || layers.directions != pool.directionLayers ||
+      layers.leafLayer0 != pool.leafLayer0) {
     pool.grid = grid;
-    const glm::uvec3 size = pool.texels();
+    pool.directionLayers = layers.directions;
+    pool.leafLayer0 = layers.leafLayer0;
     static const char* names[6] = {"radiance.x+", "radiance.x-", "radiance.y+",
                                    "radiance.y-", "radiance.z+", "radiance.z-"};
     for (int d = 0; d < 6; ++d) {
-      gl::Texture t(names[d], GL_TEXTURE_3D);
-      glTextureStorage3D(t.id(), 1, GL_R11F_G11F_B10F, GLsizei(size.x), GLsizei(size.y),
-                         GLsizei(size.z));
-      glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-      glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-      for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-        glTextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
-      }
-      const float zero[4] = {0, 0, 0, 0};
-      glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
-      pool.directions[std::size_t(d)] = std::move(t);
+      pool.directions[std::size_t(d)] = makeRadianceTexture(names[d], pool.directionTexels());
     }
+    pool.leafColour = makeRadianceTexture("radiance.leaf", pool.leafTexels());
     // Per voxel: SVO_VOXELS_PER_LEAF per brick.
     pool.injection = gl::Buffer("radiance.injection", std::size_t(octree.bricks().capacity()) *
                                                           SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS *
@@ -82,8 +100,9 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
                      octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, pool.injection.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES, bricks.leafValues.id());
-    glBindTextureUnit(SVO_TEX_RADIANCE_OPACITY, bricks.textures.opacity.id());
-    pool.bindImages(SVO_IMG_RADIANCE_XP, GL_WRITE_ONLY);
+    glUniform1i(leaves_.uniform("leafLayerTexel0"), GLint(pool.leafLayer0 * 3));
+    glBindImageTexture(SVO_IMG_RADIANCE_LEAF, pool.leafColour.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY,
+                       GL_R11F_G11F_B10F);
     dispatchLevelNodes(octree, D, leaves_);
     glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
   }
@@ -99,7 +118,11 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
                        octree.neighbourPool().id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
                        octree.nodePositions().id());
+      // The level above the leaves reads their colour times their opacity.
+      glUniform1i(mipmap_.uniform("childrenAreLeaves"), level == D - 1 ? 1 : 0);
+      glUniform1i(mipmap_.uniform("leafLayerTexel0"), GLint(pool.leafLayer0 * 3));
       pool.bindSamplers(SVO_TEX_RADIANCE_XP);
+      glBindTextureUnit(SVO_TEX_RADIANCE_LEAF, pool.leafColour.id());
       glBindTextureUnit(SVO_TEX_RADIANCE_OPACITY, bricks.textures.opacity.id());
       pool.bindImages(SVO_IMG_RADIANCE_XP, GL_WRITE_ONLY);
       dispatchLevelNodes(octree, level, mipmap_);

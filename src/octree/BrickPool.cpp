@@ -44,6 +44,21 @@ glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis) {
   return best;
 }
 
+RadianceLayers radianceLayers(glm::uvec3 grid, std::uint32_t interiorBricks,
+                              std::uint32_t mixedFrom) {
+  const std::uint64_t layer = std::uint64_t(grid.x) * grid.y;
+  RadianceLayers r;
+  if (layer == 0) return r;
+  const std::uint64_t capacity = layer * grid.z;
+  // The layers that hold a subdivided node's brick, and those that hold a leaf's.
+  const std::uint64_t interiorEnd = std::min<std::uint64_t>(
+      mixedFrom < capacity ? capacity : interiorBricks, capacity);
+  r.directions = std::uint32_t(std::max<std::uint64_t>(1, (interiorEnd + layer - 1) / layer));
+  r.leafLayer0 = std::uint32_t(std::min<std::uint64_t>(
+      std::min<std::uint64_t>(interiorBricks, mixedFrom) / layer, grid.z - 1));
+  return r;
+}
+
 BrickAllocator::BrickAllocator(const gl::ShaderLibrary& shaders)
     : program_(shaders.build("brick.allocate", {"brick_allocate.comp"})) {}
 
@@ -227,6 +242,7 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
   }
   const std::uint32_t zero[2] = {0, 0};
   gl::Buffer counter("bricks.counter", sizeof zero, zero);
+  std::uint32_t interior[2] = {0, 0};
   {
     auto scope = profiler.scope("brick.allocate");
     program_.use();
@@ -238,6 +254,12 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
     glUniform3ui(program_.uniform("brickGrid"), grid.x, grid.y, grid.z);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BRICK_COUNTER, counter.id());
+    // The subdivided nodes first, then the leaves: their bricks follow in the pool.
+    glUniform1ui(program_.uniform("kinds"), SVO_NODE_SUBDIVIDE);
+    gl::dispatchThreads(nodesInUse);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    counter.download(interior, sizeof interior);
+    glUniform1ui(program_.uniform("kinds"), SVO_NODE_LEAF);
     gl::dispatchThreads(nodesInUse);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
   }
@@ -250,6 +272,7 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
                                 std::to_string(count));
   }
   pool.used = result[0];
+  pool.interiorBricks = interior[0];
   octree.edit("the brick allocation", [&](Octree::Contents& c) { c.bricks = std::move(pool); });
 }
 

@@ -37,6 +37,12 @@ struct BrickTextures {
 struct BrickPool {
   glm::uvec3 grid{0};      // bricks per axis
   std::uint32_t used = 0;  // bricks handed out
+  // The subdivided nodes' bricks come first: bricks [0, interiorBricks) are theirs, the leaves'
+  // follow, up to `mixedFrom`, from where a dynamic update hands out bricks of both kinds
+  // (capacity() when none did). RadianceBuilder::prepare sizes the six direction textures for
+  // the subdivided nodes' layers and the leaf colour texture for the leaves'.
+  std::uint32_t interiorBricks = 0;
+  std::uint32_t mixedFrom = 0xFFFFFFFFu;
   BrickTextures textures;  // the pool the cone tracer samples
   // Each leaf voxel's own values, SVO_LEAF_VALUE_WORDS uints per voxel, SVO_VOXELS_PER_LEAF
   // voxels per brick (shared/brick.h): what the radiance passes and the attribute bricks are
@@ -67,6 +73,16 @@ glm::uvec3 brickGridFor(std::uint32_t count, std::uint32_t maxPerAxis);
 // of a brick word), and the largest shader storage buffer, as the current context says.
 std::uint32_t maxBricksPerAxis();
 std::uint64_t maxStorageBufferBytes();
+
+// The brick layers (z) each part of the radiance pool (src/gi/RadiancePool.h) needs for a brick grid: the direction
+// textures [0, directions), the colour texture [leafLayer0, grid.z). Before a dynamic update
+// the subdivided nodes' bricks fill the first layers; from `mixedFrom` on, both kinds.
+struct RadianceLayers {
+  std::uint32_t directions = 0;
+  std::uint32_t leafLayer0 = 0;
+};
+RadianceLayers radianceLayers(glm::uvec3 grid, std::uint32_t interiorBricks,
+                              std::uint32_t mixedFrom);
 
 // Makes the pool's albedo, normal and emission textures (zero) where it has none.
 void makeAttributeTextures(BrickPool& pool);

@@ -189,6 +189,10 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     gl::Buffer brickCounter("dynamic.bricks.counter", sizeof counter, counter);
     allocate_.use();
     glUniform3ui(allocate_.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
+    // Both kinds from the static bricks on: past that point the pool holds leaves and
+    // subdivided nodes mixed (RadianceBuilder::prepare sizes the radiance textures for it).
+    glUniform1ui(allocate_.uniform("kinds"), SVO_NODE_SUBDIVIDE | SVO_NODE_LEAF);
+    pool.mixedFrom = std::min(pool.mixedFrom, staticBricks_);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, c.nodePool.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BRICK_COUNTER, brickCounter.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_TOUCHED_NODES, touched.id());

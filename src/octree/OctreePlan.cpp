@@ -63,9 +63,11 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   }
   const std::uint64_t nodes = tiles * 8;
   const std::uint64_t nodeBytes = nodes * sizeof(shared::OctreeNode);
-  // As BrickAllocator: one brick per non-empty node of levels 1..L.
-  std::uint64_t bricks = 0;
+  // As BrickAllocator: one brick per non-empty node of levels 1..L, the subdivided nodes'
+  // (levels 1..L-1) first.
+  std::uint64_t bricks = 0, interiorBricks = 0;
   for (int l = 1; l <= L; ++l) bricks += occ(l);
+  for (int l = 1; l < L; ++l) interiorBricks += occ(l);
   // Leaf values, accumulators and injection sums are per voxel, 8 per brick.
   const std::uint64_t perVoxel = SVO_VOXELS_PER_LEAF;
 
@@ -92,6 +94,12 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   const std::uint64_t capacity = std::uint64_t(grid.x) * grid.y * grid.z;
   const std::uint64_t texels = capacity * 27;
   const std::uint64_t usedTexels = bricks * 27;
+  // As RadianceBuilder::prepare: the six directions over the subdivided nodes' layers, the
+  // leaves' colour over theirs (a static build: no mixed layers).
+  const RadianceLayers layers = radianceLayers(grid, std::uint32_t(interiorBricks), 0xFFFFFFFFu);
+  const std::uint64_t layerTexels = std::uint64_t(grid.x) * grid.y * 27;
+  const std::uint64_t directionTexels = layerTexels * layers.directions;
+  const std::uint64_t leafTexels = layerTexels * (grid.z - layers.leafLayer0);
 
   // Named as poolFigures() (src/octree/OctreePipeline.cpp) and radiancePoolFigures()
   // (src/gi/RadiancePool.cpp) name the measured pools.
@@ -101,7 +109,8 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
       {"node positions", nodes * 4, nodes * 4},
       {"brick opacity", texels * 4, usedTexels * 4},
       {"leaf values", capacity * perVoxel * 16, bricks * perVoxel * 16},
-      {"radiance (6 directions)", texels * 6 * 4, usedTexels * 6 * 4},
+      {"radiance (6 directions)", directionTexels * 6 * 4, interiorBricks * 27 * 6 * 4},
+      {"radiance leaf colour", leafTexels * 4, (bricks - interiorBricks) * 27 * 4},
       {"radiance injection", capacity * perVoxel * SVO_INJECTION_WORDS * 4,
        bricks * perVoxel * SVO_INJECTION_WORDS * 4},
   };

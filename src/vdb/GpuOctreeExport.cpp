@@ -152,12 +152,30 @@ OctreeLevels gpuOctreeLevels(const Octree& octree, bool attributes,
     if (radiance->grid != pool.grid) {
       throw VdbError("the radiance pool does not match the brick pool (prepare it again)");
     }
+    // The subdivided nodes' six directions, in the first layers of the pool.
     for (const gl::Texture& direction : radiance->directions) {
-      const BrickTextureImage image(direction, pool.texels());
+      const BrickTextureImage image(direction, radiance->directionTexels());
       std::vector<std::size_t> next(std::size_t(depth) + 1, 0);
       for (const IndexedNode& n : nodes) {
         BrickCentre& c = out.levels[n.node.level].centres[next[n.node.level]++];
+        if (n.node.level == depth) continue;
         c.radiance += glm::vec3(image.brickSample(n.brick, kBrickCentreSample)) / 6.0f;
+      }
+    }
+    // The leaves' colour times their opacity, averaged over the six directions (two per axis):
+    // the texture holds the colour times the isotropic opacity (docs/cone-tracing.md).
+    {
+      const BrickTextureImage colour(radiance->leafColour, radiance->leafTexels());
+      const BrickTextureImage opacity(pool.textures.opacity, pool.texels());
+      const glm::uvec3 first(0, 0, radiance->leafLayer0 * 3);
+      std::vector<std::size_t> next(std::size_t(depth) + 1, 0);
+      for (const IndexedNode& n : nodes) {
+        BrickCentre& c = out.levels[n.node.level].centres[next[n.node.level]++];
+        if (n.node.level != depth) continue;
+        const glm::uvec3 centre = shared::svoUnpackBrick(n.brick) * 3u + 1u;
+        const glm::vec4 a = opacity.texel(centre);
+        c.radiance = a.w > 0.0f ? glm::vec3(colour.texel(centre - first)) * ((a.x + a.y + a.z) / (3.0f * a.w))
+                                : glm::vec3(0.0f);
       }
     }
     out.radiance = true;
