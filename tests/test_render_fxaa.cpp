@@ -117,6 +117,30 @@ TEST_CASE("render: the anti-aliasing leaves flat areas alone and blends a step b
       for (int x : {0, 5, 6, 9, 10, 15}) CHECK(value(gpu, x, y) == value(step, x, y));
     }
   }
+  SECTION("a long step: the search along the edge blends by the distance to its end") {
+    // Dark above, bright below; the edge is between rows 3 and 4 for x < 16 and moves up one
+    // row at x = 16 (rows 3 and below bright there).
+    ImageRgb8 step = filled(32, 8, 0);
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 32; ++x)
+        if (y >= (x < 16 ? 4 : 3)) set(step, x, y, 255);
+    // Row 3, x = 15: the last dark pixel before the step. Its 3x3 rule: the edge across y, the
+    // bright neighbour south, mean L/2 so t = 1/2 and weight (1/2)^2 x 0.75 = 0.1875. The search
+    // finds no end westwards within 8 pixels (distance 9) and the end one pixel east, where the
+    // straddling pair's mean luma is L against the pixel's pair's L/2: weight 0.5 - 1 / (1 + 9)
+    // = 0.4, 102 of 255. At x = 14 the end is 2 away: 0.5 - 2/11 = 0.318 (81; its own rule
+    // 0.0504); at x = 13, 0.5 - 3/12 = 0.25 (64); at x = 5 no end lies within 8 either way, so
+    // the 3x3 rule's 0.0504 stays (13).
+    const ImageRgb8 gpu = onGpu(step);
+    const ImageRgb8 cpu = fxaaReference(step);
+    for (const ImageRgb8* image : {&gpu, &cpu}) {
+      CHECK(value(*image, 15, 3) == 102);
+      CHECK(value(*image, 14, 3) == 81);
+      CHECK(value(*image, 13, 3) == 64);
+      CHECK(value(*image, 5, 3) == 13);
+    }
+    CHECK(largestDifference(gpu, cpu) <= 1);
+  }
   SECTION("a one-pixel staircase and a lone pixel: the GPU agrees with the CPU reference") {
     ImageRgb8 stairs = filled(24, 24, 20);
     for (int y = 0; y < 24; ++y)

@@ -29,7 +29,33 @@ void main() {
              : b.neighbour == SVO_FXAA_WEST  ? cw
              : b.neighbour == SVO_FXAA_EAST  ? ce
                                              : c;
-  vec3 result = mix(c, other, b.weight);
+  float weight = b.weight;
+  if (b.neighbour != SVO_FXAA_NONE) {
+    // Follow the edge both ways for its ends: along x for a neighbour above or below.
+    ivec2 across = b.neighbour == SVO_FXAA_NORTH ? ivec2(0, 1)
+                 : b.neighbour == SVO_FXAA_SOUTH ? ivec2(0, -1)
+                 : b.neighbour == SVO_FXAA_WEST  ? ivec2(-1, 0)
+                                                 : ivec2(1, 0);
+    ivec2 along = across.y != 0 ? ivec2(1, 0) : ivec2(0, 1);
+    float m = svoFxaaLuma(c), l = svoFxaaLuma(other);
+    float edge = 0.5 * (m + l), threshold = 0.25 * abs(l - m);
+    int dist[2] = int[2](SVO_FXAA_SEARCH_STEPS + 1, SVO_FXAA_SEARCH_STEPS + 1);
+    float delta[2] = float[2](0.0, 0.0);
+    for (int side = 0; side < 2; ++side) {
+      ivec2 step = side == 0 ? -along : along;
+      for (int k = 1; k <= SVO_FXAA_SEARCH_STEPS; ++k) {
+        ivec2 q = px + k * step;
+        float d = 0.5 * (svoFxaaLuma(at(q, size)) + svoFxaaLuma(at(q + across, size))) - edge;
+        if (abs(d) >= threshold) {
+          dist[side] = k;
+          delta[side] = d;
+          break;
+        }
+      }
+    }
+    weight = max(weight, svoFxaaEndWeight(m, l, dist[0], delta[0], dist[1], delta[1]));
+  }
+  vec3 result = mix(c, other, weight);
   // Rounded here: the store's own float-to-unorm conversion may truncate.
   imageStore(outputImage, px, vec4(floor(clamp(result, 0.0, 1.0) * 255.0 + 0.5) / 255.0, 1.0));
 }

@@ -2,9 +2,12 @@
 // an edge is found from the luma of a pixel's 3x3 neighbourhood, and the pixel is blended
 // with the neighbour across it by how much the pixel stands out from its neighbourhood's
 // mean (a sub-pixel feature or a staircase step stands out; a pixel inside a smooth gradient
-// does not). One pass, no search along the edge for its ends (FXAA's "quality" part), so long,
-// nearly axis-aligned edges are smoothed less than FXAA would. Shared by shaders/render/
-// fxaa.comp and the CPU reference (src/render/Fxaa.cpp), on sRGB-encoded colour in [0, 1].
+// does not); and, as FXAA's "quality" part, by where it lies on the edge: the edge is followed
+// both ways for up to SVO_FXAA_SEARCH_STEPS pixels to its ends (where the mean luma of the pair
+// of pixels straddling it departs from the pixel's pair by a quarter of their difference), and
+// a pixel near the end on its own side takes more of its neighbour (svoFxaaEndWeight), which
+// smooths long, nearly axis-aligned staircases. Shared by shaders/render/fxaa.comp and the
+// CPU reference (src/render/Fxaa.cpp), on sRGB-encoded colour in [0, 1].
 #ifndef SVO_FXAA_H
 #define SVO_FXAA_H
 #include "shared/common.h"
@@ -18,6 +21,9 @@
 #define SVO_FXAA_RELATIVE_CONTRAST 0.125f
 // The largest share of the neighbour a pixel takes (FXAA's sub-pixel quality 0.75).
 #define SVO_FXAA_SUBPIXEL 0.75f
+
+// Pixels followed along an edge each way for its ends.
+#define SVO_FXAA_SEARCH_STEPS 8
 
 // Neighbours, as FxaaBlend::neighbour names them.
 #define SVO_FXAA_NONE 0
@@ -63,6 +69,24 @@ SVO_INLINE FxaaBlend svoFxaaBlend(float m, float n, float s, float w, float e, f
   float ease = t * t * (3.0f - 2.0f * t);
   b.weight = ease * ease * SVO_FXAA_SUBPIXEL;
   return b;
+}
+
+// The weight of the search along the edge (FXAA's "quality" part) for the pixel with luma m
+// whose neighbour across the edge has luma `across`: distNeg and distPos are the steps to the
+// edge's ends each way (SVO_FXAA_SEARCH_STEPS + 1 where none was found), deltaNeg and deltaPos
+// the straddling pair's mean luma there less the pixel's pair's. The nearer end counts when the
+// edge moves towards the pixel's side there (the pixel is the last of its run); its weight is
+// 0.5 at the end, falling to 0 half-way along the edge. Symmetric in the two ways (a tie takes
+// either end that counts), so the GPU, whose rows run bottom-up, and the CPU agree.
+SVO_INLINE float svoFxaaEndWeight(float m, float across, int distNeg, float deltaNeg, int distPos,
+                                  float deltaPos) {
+  int d = min(distNeg, distPos);
+  if (d > SVO_FXAA_SEARCH_STEPS) return 0.0f;
+  bool darker = m - 0.5f * (m + across) < 0.0f;
+  bool neg = distNeg == d && ((deltaNeg < 0.0f) != darker);
+  bool pos = distPos == d && ((deltaPos < 0.0f) != darker);
+  if (!neg && !pos) return 0.0f;
+  return 0.5f - float(d) / float(distNeg + distPos);
 }
 
 SVO_NAMESPACE_END

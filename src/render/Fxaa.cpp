@@ -54,7 +54,33 @@ ImageRgb8 fxaaReference(const ImageRgb8& image) {
                               : b.neighbour == SVO_FXAA_WEST  ? cw
                               : b.neighbour == SVO_FXAA_EAST  ? ce
                                                               : c;
-      const glm::vec3 r = glm::mix(c, other, b.weight);
+      float weight = b.weight;
+      if (b.neighbour != SVO_FXAA_NONE) {
+        // Follow the edge both ways for its ends (shaders/render/fxaa.comp; north is y - 1 here).
+        const glm::ivec2 across = b.neighbour == SVO_FXAA_NORTH ? glm::ivec2(0, -1)
+                                  : b.neighbour == SVO_FXAA_SOUTH ? glm::ivec2(0, 1)
+                                  : b.neighbour == SVO_FXAA_WEST  ? glm::ivec2(-1, 0)
+                                                                  : glm::ivec2(1, 0);
+        const glm::ivec2 along = across.y != 0 ? glm::ivec2(1, 0) : glm::ivec2(0, 1);
+        const float m = luma(c), l = luma(other);
+        const float edge = 0.5f * (m + l), threshold = 0.25f * std::abs(l - m);
+        int dist[2] = {SVO_FXAA_SEARCH_STEPS + 1, SVO_FXAA_SEARCH_STEPS + 1};
+        float delta[2] = {0.0f, 0.0f};
+        for (int side = 0; side < 2; ++side) {
+          const glm::ivec2 step = side == 0 ? -along : along;
+          for (int k = 1; k <= SVO_FXAA_SEARCH_STEPS; ++k) {
+            const glm::ivec2 q = glm::ivec2(x, y) + k * step;
+            const float d = 0.5f * (luma(at(q.x, q.y)) + luma(at(q.x + across.x, q.y + across.y))) - edge;
+            if (std::abs(d) >= threshold) {
+              dist[side] = k;
+              delta[side] = d;
+              break;
+            }
+          }
+        }
+        weight = std::max(weight, shared::svoFxaaEndWeight(m, l, dist[0], delta[0], dist[1], delta[1]));
+      }
+      const glm::vec3 r = glm::mix(c, other, weight);
       const std::size_t i = (std::size_t(y) * std::size_t(w) + std::size_t(x)) * 3;
       for (int k = 0; k < 3; ++k) {
         out.rgb[i + std::size_t(k)] =
