@@ -38,24 +38,6 @@ RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
     : leaves_(shaders.build("radiance.leaves", {"radiance_leaves.comp"})),
       mipmap_(shaders.build("radiance.mipmap", {"radiance_mipmap.comp"})) {}
 
-namespace {
-
-gl::Texture makeRadianceTexture(const char* name, glm::uvec3 size) {
-  gl::Texture t(name, GL_TEXTURE_3D);
-  glTextureStorage3D(t.id(), 1, GL_R11F_G11F_B10F, GLsizei(size.x), GLsizei(size.y),
-                     GLsizei(size.z));
-  glTextureParameteri(t.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-  glTextureParameteri(t.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R}) {
-    glTextureParameteri(t.id(), wrap, GL_CLAMP_TO_EDGE);
-  }
-  const float zero[4] = {0, 0, 0, 0};
-  glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
-  return t;
-}
-
-}  // namespace
-
 void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
   const BrickPool& bricks = octree.bricks();
   const glm::uvec3 grid = bricks.grid;
@@ -68,9 +50,9 @@ void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
     static const char* names[6] = {"radiance.x+", "radiance.x-", "radiance.y+",
                                    "radiance.y-", "radiance.z+", "radiance.z-"};
     for (int d = 0; d < 6; ++d) {
-      pool.directions[std::size_t(d)] = makeRadianceTexture(names[d], pool.directionTexels());
+      pool.directions[std::size_t(d)] = makePoolTexture(names[d], GL_R11F_G11F_B10F, pool.directionTexels());
     }
-    pool.leafColour = makeRadianceTexture("radiance.leaf", pool.leafTexels());
+    pool.leafColour = makePoolTexture("radiance.leaf", GL_R11F_G11F_B10F, pool.leafTexels());
     // Per voxel: SVO_VOXELS_PER_LEAF per brick.
     pool.injection = gl::Buffer("radiance.injection", std::size_t(octree.bricks().capacity()) *
                                                           SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS *

@@ -59,11 +59,6 @@ RadianceLayers radianceLayers(glm::uvec3 grid, std::uint32_t interiorBricks,
   return r;
 }
 
-BrickAllocator::BrickAllocator(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("brick.allocate", {"brick_allocate.comp"})) {}
-
-namespace {
-
 gl::Texture makePoolTexture(const char* label, GLenum format, glm::uvec3 size) {
   gl::Texture t(label, GL_TEXTURE_3D);
   glTextureStorage3D(t.id(), 1, format, GLsizei(size.x), GLsizei(size.y), GLsizei(size.z));
@@ -76,6 +71,11 @@ gl::Texture makePoolTexture(const char* label, GLenum format, glm::uvec3 size) {
   glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, zero);
   return t;
 }
+
+BrickAllocator::BrickAllocator(const gl::ShaderLibrary& shaders)
+    : program_(shaders.build("brick.allocate", {"brick_allocate.comp"})) {}
+
+namespace {
 
 void makeAttributes(BrickTextures& t, const std::string& prefix, glm::uvec3 size) {
   t.albedo = makePoolTexture((prefix + ".albedo").c_str(), GL_RGBA8, size);

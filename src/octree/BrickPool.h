@@ -84,6 +84,10 @@ struct RadianceLayers {
 RadianceLayers radianceLayers(glm::uvec3 grid, std::uint32_t interiorBricks,
                               std::uint32_t mixedFrom);
 
+// A 3D texture of the pool's kind: `format`, one level, linear filtering clamped to its edge,
+// cleared to zero (the brick textures and the radiance pool's, src/gi/RadiancePool.h).
+gl::Texture makePoolTexture(const char* label, GLenum format, glm::uvec3 size);
+
 // Makes the pool's albedo, normal and emission textures (zero) where it has none.
 void makeAttributeTextures(BrickPool& pool);
 // Releases them (a change of the leaf values makes them stale).
