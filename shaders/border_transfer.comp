@@ -53,8 +53,10 @@ void main() {
   if (!hasBrick(node)) return;
   uint brick = brickNumber(nodes[node].brick);
   for (uint slot = 0u; slot < SVO_VOXELS_PER_LEAF; ++slot) {
+    uint voxel = voxelIndex(brick, slot);
+    if (voxel == SVO_NO_VOXEL) continue;  // an empty voxel of a static build has no slot
     LeafValue v = leafMean(nodes[node].brick, slot);
-    storeLeafValue(brick * SVO_VOXELS_PER_LEAF + slot, v.albedo, v.normal, v.emission.rgb);
+    storeLeafValue(voxel, v.albedo, v.normal, v.emission.rgb);
   }
 }
 #else

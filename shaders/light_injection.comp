@@ -11,6 +11,9 @@
 #include "shared/octree.h"
 #include "shared/brick.h"
 #include "shared/radiance.h"
+#ifndef SVO_DENSE_STORE
+#include "lib/voxel_map.glsl"
+#endif
 
 layout(local_size_x = SVO_GROUP_SIZE) in;
 
@@ -106,9 +109,11 @@ void main() {
     node = tile * 8u + svoChildIndex(leaf, depth, l2);
   }
   if ((nodes[node].child & SVO_NODE_LEAF) == 0u) return;
-  // The sums are per voxel of the leaf.
-  uint base = (svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid) * SVO_VOXELS_PER_LEAF +
-               svoVoxelSlot(q)) * SVO_INJECTION_WORDS;
+  // The sums are per voxel of the leaf; a texel on a voxel without fragments (it sees the
+  // surface in a neighbour's part of the leaf) adds to nothing, as an empty voxel gathers none.
+  uint voxel = voxelIndex(svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid), svoVoxelSlot(q));
+  if (voxel == SVO_NO_VOXEL) return;
+  uint base = voxel * SVO_INJECTION_WORDS;
 #endif  // SVO_DENSE_STORE
   addFloat(base + 3u, irradiance.r);
   addFloat(base + 4u, irradiance.g);

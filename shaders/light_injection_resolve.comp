@@ -119,7 +119,8 @@ void main() {
   uvec3 first = svoUnpackPosition(positions[node]) << SVO_LEAF_VOXEL_SHIFT;
   // Each of the leaf's voxels (empty ones gather nothing: no normal, no opacity).
   for (uint slot = 0u; slot < SVO_VOXELS_PER_LEAF; ++slot) {
-    uint voxel = brick * SVO_VOXELS_PER_LEAF + slot;
+    uint voxel = voxelIndex(brick, slot);
+    if (voxel == SVO_NO_VOXEL) continue;
     uvec3 p = first + uvec3(slot & 1u, (slot >> 1u) & 1u, (slot >> 2u) & 1u);
     OwnValue own = loadLeafValue(voxel);
     resolveVoxel(voxel * SVO_INJECTION_WORDS, own.normal, p, own.albedo.a > 0.0);

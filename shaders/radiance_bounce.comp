@@ -33,7 +33,8 @@ void main() {
   uint brick = svoBrickIndex(svoUnpackBrick(nodes[node].brick), brickGrid);
   uvec3 first = svoUnpackPosition(positions[node]) << SVO_LEAF_VOXEL_SHIFT;
   for (uint slot = 0u; slot < SVO_VOXELS_PER_LEAF; ++slot) {
-    uint voxel = brick * SVO_VOXELS_PER_LEAF + slot;
+    uint voxel = voxelIndex(brick, slot);
+    if (voxel == SVO_NO_VOXEL) continue;
     OwnValue own = loadLeafValue(voxel);
     vec3 e = vec3(0.0);
     if (own.normal.a > 0.0) {

@@ -145,6 +145,7 @@ std::vector<Injected> injectedPerLeaf(const Traced& t) {
   const std::vector<shared::OctreeNode> nodes = t.voxels.octree.downloadNodes();
   const std::vector<Location> where = locateNodes(nodes);
   const glm::uvec3 grid = t.voxels.octree.bricks().grid;
+  const std::vector<glm::uvec2> voxelMap = readVoxelMap(t.voxels.octree.bricks());
   const std::vector<std::uint32_t> sums =
       t.radiance.injection.read<std::uint32_t>(t.radiance.injection.size() / sizeof(std::uint32_t));
   // Each leaf's 2x2x2 voxels, by voxel position.
@@ -155,7 +156,9 @@ std::vector<Injected> injectedPerLeaf(const Traced& t) {
     for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
       const glm::ivec3 v = 2 * where[n].position +
                            glm::ivec3(int(slot & 1u), int((slot >> 1u) & 1u), int((slot >> 2u) & 1u));
-      at(v) = fromSums(sums, (brick * SVO_VOXELS_PER_LEAF + slot) * SVO_INJECTION_WORDS);
+      const std::uint32_t index = shared::svoVoxelIndex(voxelMap.at(brick), slot);
+      if (index == SVO_NO_VOXEL) continue;  // an empty voxel has no sums
+      at(v) = fromSums(sums, std::size_t(index) * SVO_INJECTION_WORDS);
     }
   }
   return out;

@@ -116,6 +116,14 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
   const BrickTextures tex = readBricks(pool);
   const std::vector<std::uint32_t> leafValues =
       pool.leafValues.read<std::uint32_t>(pool.leafValues.size() / sizeof(std::uint32_t));
+  // A static build's voxel map gives the occupied voxels, and only them, one slot each.
+  const std::vector<glm::uvec2> voxelMap = readVoxelMap(pool);
+  REQUIRE(voxelMap.size() == pool.capacity());
+  CHECK_FALSE(pool.slotsPerBrick);
+  CHECK(pool.voxelSlots == ref.occupiedCount(depth));
+  CHECK(pool.leafValues.size() == std::uint64_t(pool.voxelSlots) * SVO_LEAF_VALUE_WORDS * 4);
+  std::set<std::uint32_t> slotsSeen;
+  static const std::uint32_t kNoValues[SVO_LEAF_VALUE_WORDS] = {};
   std::size_t leaves = 0, voxels = 0, mismatched = 0, duplicatesChecked = 0, duplicatesDiffer = 0;
   double albedoErr = 0.0, normalErr = 0.0, emissionErr = 0.0, borderErr = 0.0;
   std::map<std::uint32_t, std::uint32_t> leafBrick;  // packed position -> brick word
@@ -137,8 +145,14 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
     for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
       const glm::uvec3 q = glm::uvec3(2 * p) + glm::uvec3(slot & 1u, (slot >> 1u) & 1u, slot >> 2u);
       const ReferenceOctree::VoxelValue* voxel = ref.findVoxel(shared::svoPackPosition(q));
-      const std::uint32_t* w = &leafValues[(std::size_t(number) * SVO_VOXELS_PER_LEAF + slot) *
-                                           SVO_LEAF_VALUE_WORDS];
+      const std::uint32_t index = shared::svoVoxelIndex(voxelMap[number], slot);
+      if ((index != SVO_NO_VOXEL) != (voxel != nullptr)) ++mismatched;  // a slot iff occupied
+      if (index != SVO_NO_VOXEL && (index >= pool.voxelSlots || !slotsSeen.insert(index).second)) {
+        ++mismatched;  // out of range, or a slot given twice
+        continue;
+      }
+      const std::uint32_t* w =
+          index == SVO_NO_VOXEL ? kNoValues : &leafValues[std::size_t(index) * SVO_LEAF_VALUE_WORDS];
       const glm::vec4 albedo = glm::unpackUnorm4x8(w[0]);
       if (voxel == nullptr) {
         mismatched += albedo != glm::vec4(0.0f);  // an empty voxel's words are 0
@@ -256,7 +270,7 @@ TEST_CASE("a brick pool over its limit names the bytes and the deepest depth tha
   static BrickAllocator bricks(test::shaderLibrary());
   Profiler profiler(false);
   neighbours.run(b.octree, profiler);
-  const std::uint64_t limit = 1 << 20;
+  const std::uint64_t limit = 1 << 19;
   std::uint64_t sum = 0;
   int deepest = 0;
   // A tree of leaf level l is depth l + 1 (a leaf holds 2x2x2 voxels).
@@ -292,7 +306,8 @@ TEST_CASE("a frame's octree holds opacity bricks and leaf values only; attribute
   std::map<std::string, std::uint64_t> before;
   for (const PoolFigure& f : poolFigures(v)) before[f.name] = f.allocatedBytes;
   CHECK(before.count("brick albedo") == 0);
-  CHECK(before.at("leaf values") == std::uint64_t(pool.capacity()) * SVO_VOXELS_PER_LEAF * 16);
+  CHECK(before.at("leaf values") == std::uint64_t(v.octree.voxelCount()) * 16);
+  CHECK(before.at("voxel map") == std::uint64_t(pool.capacity()) * 8);
   CHECK(before.at("brick opacity") == std::uint64_t(pool.capacity()) * 27 * 4);
 
   const auto readOpacity = [&] {

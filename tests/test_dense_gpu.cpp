@@ -50,6 +50,8 @@ TEST_CASE("the dense store's voxels are the octree's voxels", "[gl][dense]") {
   // The octree keeps each voxel's own value in its leaf values (a leaf holds 2x2x2 voxels).
   const std::vector<std::uint32_t> values =
       bricks.leafValues.read<std::uint32_t>(bricks.leafValues.size() / sizeof(std::uint32_t));
+  const std::vector<glm::uvec2> voxelMap = readVoxelMap(bricks);
+  static const std::uint32_t kNoValues[SVO_LEAF_VALUE_WORDS] = {};
   std::size_t voxels = 0, leaves = 0, differing = 0;
   for (const IndexedNode& node : enumerateNodePoolIndexed(b.octree.downloadNodes(), b.octree.depth())) {
     if ((node.node.flags & SVO_NODE_LEAF) == 0) continue;
@@ -59,8 +61,10 @@ TEST_CASE("the dense store's voxels are the octree's voxels", "[gl][dense]") {
     for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
       const glm::uvec3 p = 2u * leaf + glm::uvec3(slot & 1u, (slot >> 1u) & 1u, slot >> 2u);
       const int x = int(p.x), y = int(p.y), z = int(p.z);
-      const std::uint32_t* w =
-          &values[(std::size_t(brick) * SVO_VOXELS_PER_LEAF + slot) * SVO_LEAF_VALUE_WORDS];
+      const std::uint32_t slotIndex = shared::svoVoxelIndex(voxelMap.at(brick), slot);
+      const std::uint32_t* w = slotIndex == SVO_NO_VOXEL
+                                   ? kNoValues
+                                   : &values[std::size_t(slotIndex) * SVO_LEAF_VALUE_WORDS];
       const glm::vec4 own[3] = {glm::unpackUnorm4x8(w[0]), glm::unpackUnorm4x8(w[1]),
                                 glm::vec4(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x, 1.0f)};
       const bool occupied = index[std::size_t(x + n * (y + n * z))] != 0u;

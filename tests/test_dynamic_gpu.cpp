@@ -65,7 +65,7 @@ TEST_CASE(
   Profiler profiler(false);
   Octree octree = builder.build(staticList, profiler);
   // The static values, built once; every update then brings only what it touches up to date.
-  pipeline.buildValues(octree, {&staticList}, profiler);
+  pipeline.buildValues(octree, {&staticList}, profiler, VoxelSlots::PerBrick);
   DynamicOctree dynamic(test::shaderLibrary(), builder);
   dynamic.setStatic(octree);
   const std::uint32_t staticTiles = octree.tilesUsed();

@@ -99,7 +99,8 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
   CHECK(c.fragments < 2 * 256);
 
   // Its pools: the leaves (2x2x2 voxels) are the 64 cells of level 3, so 1 + 4 + 16 tiles and
-  // 4 + 16 + 64 = 84 bricks; the leaf values and injection sums are per voxel, 8 per brick.
+  // 4 + 16 + 64 = 84 bricks; the leaf values and injection sums are per occupied voxel (256),
+  // the voxel map 8 bytes per brick.
   const OctreePlan plan = planOctree(c, 1023, std::uint64_t(1) << 30);
   CHECK(plan.bricks == 4 + 16 + 64);
   const auto pool = [&](const std::string& name) {
@@ -117,7 +118,12 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
   // The fragment list lives for the build only: no frame keeps it.
   for (const PoolFigure& f : plan.frame) CHECK(f.name != "fragment list");
   CHECK(pool("brick opacity").usedBytes == 84u * 27 * 4);
-  CHECK(pool("leaf values").usedBytes == 84u * 8 * 16);
+  CHECK(pool("leaf values").usedBytes == 256u * 16);
+  CHECK(pool("leaf values").allocatedBytes == 256u * 16);
+  CHECK(pool("radiance injection").allocatedBytes == 256u * 7 * 4);
+  CHECK(pool("voxel map").allocatedBytes == 84u * 8);
+  // The build's accumulators stay 8 per brick (a voxel's found from its brick number alone).
+  CHECK(pool("leaf accumulators").allocatedBytes == 84u * 8 * 13 * 4);
   // Six directions for the 20 subdivided nodes, one colour for the 64 leaves.
   CHECK(pool("radiance (6 directions)").usedBytes == 20u * 27 * 24);
   CHECK(pool("radiance leaf colour").usedBytes == 64u * 27 * 4);
@@ -160,7 +166,7 @@ TEST_CASE("planDepth keeps a depth that fits, refuses one that does not, picks w
   request.depth = "7";
   CHECK_THROWS_WITH(planDepth("test", scene, soup, request, StoreKind::Octree),
                     Catch::Contains("at depth 7 (128^3) needs a peak of") &&
-                        Catch::Contains("the largest pool: radiance injection") &&
+                        Catch::Contains("the largest pool: radiance (6 directions)") &&
                         Catch::Contains("the deepest depth that fits is 5 (32^3") &&
                         Catch::Contains("--budget-mib"));
   // The Cornell box fits 1 MiB at 16^3 (0.44 MiB). A scene whose fragment list alone passes it

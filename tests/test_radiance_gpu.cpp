@@ -54,7 +54,8 @@ struct Pools {
   Volume opacity;
   std::vector<shared::OctreeNode> nodes;
   std::vector<std::map<std::uint32_t, std::uint32_t>> at;  // per level: packed position -> node
-  std::vector<std::uint32_t> leafValues;                   // SVO_LEAF_VALUE_WORDS per voxel
+  std::vector<std::uint32_t> leafValues;                   // SVO_LEAF_VALUE_WORDS per voxel slot
+  std::vector<glm::uvec2> voxelMap;                        // per brick (shared/brick.h)
   glm::uvec3 brickGrid{0};
 
   // Texel origin of the brick of the node at cell q of `level`; x < 0 without one.
@@ -99,10 +100,10 @@ std::pair<glm::vec3, float> voxelOwn(const Pools& g, int leafLevel, glm::ivec3 v
   if (glm::any(glm::lessThan(v, glm::ivec3(0)))) return {glm::vec3(0.0f), 0.0f};
   const glm::ivec3 b = g.brick(leafLevel, v >> 1);
   if (b.x < 0) return {glm::vec3(0.0f), 0.0f};
-  const std::size_t voxel =
-      std::size_t(shared::svoBrickIndex(glm::uvec3(b / 3), g.brickGrid)) * SVO_VOXELS_PER_LEAF +
-      shared::svoVoxelSlot(glm::uvec3(v));
-  const std::uint32_t* w = &g.leafValues[voxel * SVO_LEAF_VALUE_WORDS];
+  const std::uint32_t voxel = shared::svoVoxelIndex(
+      g.voxelMap.at(shared::svoBrickIndex(glm::uvec3(b / 3), g.brickGrid)), shared::svoVoxelSlot(glm::uvec3(v)));
+  if (voxel == SVO_NO_VOXEL) return {glm::vec3(0.0f), 0.0f};  // an empty voxel has no slot
+  const std::uint32_t* w = &g.leafValues[std::size_t(voxel) * SVO_LEAF_VALUE_WORDS];
   const glm::vec3 e(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x);
   return {e, glm::unpackUnorm4x8(w[0]).w};
 }
@@ -193,6 +194,7 @@ TEST_CASE("radiance leaves, border transfer and directional mipmap equal their C
   g.brickGrid = v.octree.bricks().grid;
   g.leafValues = v.octree.bricks().leafValues.read<std::uint32_t>(
       v.octree.bricks().leafValues.size() / sizeof(std::uint32_t));
+  g.voxelMap = readVoxelMap(v.octree.bricks());
   g.nodes = v.octree.downloadNodes();
   const int L = v.octree.depth();
   REQUIRE(L == depth - 1);

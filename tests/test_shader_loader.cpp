@@ -129,6 +129,7 @@ std::vector<PassProgram> passPrograms() {
       {{"octree_restore.comp"}, {}},
       {{"brick_allocate.comp"}, {}},
       {{"brick_writer_accumulate.comp"}, {}},
+      {{"voxel_map.comp"}, {}},
       {{"border_transfer.comp"}, {}},
       {{"border_transfer.comp"}, list},
       {{"border_transfer.comp"}, centres},

@@ -1,10 +1,11 @@
 // The leaf values buffer (shared/brick.h, SVO_LEAF_VALUE_WORDS): each leaf voxel's own value,
-// rounded as its brick textures would hold it, by voxel index (brick number *
-// SVO_VOXELS_PER_LEAF + svoVoxelSlot). The border transfer writes it
+// rounded as its brick textures would hold it, by voxel index (lib/voxel_map.glsl: the
+// occupied voxels only, or 8 per brick). The border transfer writes it
 // from the leaf write's accumulators; the border transfer's second step, the radiance passes
 // and the attribute bricks read it.
 #include "shared/bindings.h"
 #include "shared/brick.h"
+#include "lib/voxel_map.glsl"
 
 #ifndef SVO_LEAF_VALUES_ACCESS
 #define SVO_LEAF_VALUES_ACCESS readonly
@@ -57,13 +58,14 @@ void storeLeafValue(uint voxel, vec4 albedo, vec4 normal, vec3 emission) {
 
 // The voxel index (loadLeafValue) of voxel r (-1..2 per axis, relative to the leaf's first
 // voxel) in the 4x4x4 voxels around a leaf, from the brick origins of the 27 leaves around it
-// (gatherAround's order) in a brick grid of `grid` bricks; -1 where that leaf has no brick (the voxel is empty).
+// (gatherAround's order) in a brick grid of `grid` bricks; -1 where that leaf has no brick or
+// the voxel no slot (the voxel is empty).
 int voxelAround(ivec3 around[27], ivec3 r, uvec3 grid) {
   ivec3 leaf = (r + 2) / 2 - 1;  // -1, 0, 0, 1 for r = -1, 0, 1, 2
   ivec3 origin = around[(leaf.x + 1) + 3 * (leaf.y + 1) + 9 * (leaf.z + 1)];
   if (origin.x < 0) return -1;
-  uint brick = svoBrickIndex(uvec3(origin) / SVO_BRICK_SIZE, grid);
-  return int(brick * SVO_VOXELS_PER_LEAF + svoVoxelSlot(uvec3(r + 2)));
+  uint index = voxelIndex(svoBrickIndex(uvec3(origin) / SVO_BRICK_SIZE, grid), svoVoxelSlot(uvec3(r + 2)));
+  return index == SVO_NO_VOXEL ? -1 : int(index);
 }
 // Index of voxel r (-1..2 per axis) in arrays of the 64 voxels around a leaf.
 int around64(ivec3 r) { return (r.x + 1) + 4 * (r.y + 1) + 16 * (r.z + 1); }

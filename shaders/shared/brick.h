@@ -45,6 +45,18 @@ SVO_INLINE uint svoBrickIndex(uvec3 c, uvec3 g) { return c.x + g.x * (c.y + g.y 
 // The slot (0..7, x | y << 1 | z << 2) of voxel position v in its leaf.
 SVO_INLINE uint svoVoxelSlot(uvec3 v) { return (v.x & 1u) | ((v.y & 1u) << 1u) | ((v.z & 1u) << 2u); }
 
+// The voxel map (BrickPool::voxelMap): per brick, (base, mask). Bit s of the mask says that
+// voxel slot s of the brick's leaf has values; its index in the leaf values and the injection
+// sums is then base + the number of set bits below s. A static build keeps the occupied
+// voxels only (the mask from the leaf write, the bases handed out in the pass
+// voxel_map.comp); an octree that dynamic updates change keeps 8 per brick (base = brick * 8,
+// mask 0xFF), so that a voxel filled later has its slot. SVO_NO_VOXEL: the voxel has none.
+#define SVO_NO_VOXEL 0xFFFFFFFFu
+#define SVO_VOXEL_MAP_WORDS 2u
+SVO_INLINE uint svoVoxelIndex(uvec2 entry, uint slot) {
+  return ((entry.y >> slot) & 1u) == 0u ? SVO_NO_VOXEL : entry.x + uint(bitCount(entry.y & ((1u << slot) - 1u)));
+}
+
 // Rounds to the nearest RGBA8 value before an image store: GL lets the store's own
 // float-to-unorm conversion truncate (llvmpipe does), which would bias every level down.
 SVO_INLINE vec4 svoQuantizeUnorm8(vec4 v) {

@@ -20,6 +20,7 @@
 SVO_NAMESPACE_BEGIN
 using uint = std::uint32_t;
 using glm::abs;
+using glm::bitCount;
 using glm::clamp;
 using glm::cross;
 using glm::dot;

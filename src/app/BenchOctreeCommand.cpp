@@ -158,7 +158,7 @@ int runBenchOctree(const BenchOctreeArgs& args) {
           const FragmentList staticList =
               voxelize.run(staticGeometry, grid, VoxelMode::Conservative, p);
           Octree octree = builder.build(staticList, p);
-          pipeline.buildValues(octree, {&staticList}, p);
+          pipeline.buildValues(octree, {&staticList}, p, VoxelSlots::PerBrick);
           DynamicOctree dynamic(shaders, builder);
           dynamic.setStatic(octree);
           // The dense store's static part, from the same static fragments.
@@ -198,7 +198,7 @@ int runBenchOctree(const BenchOctreeArgs& args) {
                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1)
                     .count();
             Octree full = builder.build(allList, p);
-            pipeline.buildValues(full, {&allList}, p);
+            pipeline.buildValues(full, {&allList}, p, VoxelSlots::Occupied);
             glFinish();
             auto t2 = std::chrono::steady_clock::now();
             // Dense: the block re-voxelized into the grid (the same list), the store refilled

@@ -47,7 +47,7 @@ int runVoxelize(const VoxelizeArgs& args) {
   OctreeBuilder builder(shaders);
   Octree octree = builder.build(list, profiler);
   OctreePipeline pipeline(shaders);
-  pipeline.buildValues(octree, {&list}, profiler);
+  pipeline.buildValues(octree, {&list}, profiler, VoxelSlots::Occupied);
 
   std::printf("triangles        %zu\n", soup.size());
   std::printf("voxel fragments  %u (%.2f MiB)\n", list.count, double(list.bytes()) / 1048576.0);

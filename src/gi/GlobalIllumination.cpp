@@ -102,7 +102,7 @@ void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& p
     }
     voxels_.fragmentCount = fragments.count;
     voxels_.octree = builder_->build(fragments, profiler);
-    pipeline_.buildValues(voxels_.octree, {&fragments}, profiler);
+    pipeline_.buildValues(voxels_.octree, {&fragments}, profiler, VoxelSlots::PerBrick);
     dynamic_ = std::make_unique<DynamicOctree>(*shaders_, *builder_);
     dynamic_->setStatic(voxels_.octree);
   }

@@ -43,6 +43,7 @@ InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,
     glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_LIGHT_PARAMS, params_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, radiance.injection.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_VOXEL_MAP, octree.bricks().voxelMap.id());
     const GLboolean layered = view.faces == 6 ? GL_TRUE : GL_FALSE;
     glBindImageTexture(SVO_IMG_LIGHT_POSITION, view.position.id(), 0, layered, 0, GL_READ_ONLY,
                        GL_RGBA32F);
@@ -70,6 +71,7 @@ InjectionStats LightInjection::run(const Octree& octree, RadiancePool& radiance,
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, radiance.injection.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES,
                      octree.bricks().leafValues.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_VOXEL_MAP, octree.bricks().voxelMap.id());
     glBindTextureUnit(SVO_TEX_SHADOW_MAP, view.depth ? view.depth.id() : 0);
     dispatchLevelNodes(octree, octree.depth(), resolve);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);

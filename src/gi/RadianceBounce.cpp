@@ -20,6 +20,7 @@ void RadianceBounce::gather(const Octree& octree, RadiancePool& pool, const Cone
                      octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, pool.injection.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES, bricks.leafValues.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_VOXEL_MAP, bricks.voxelMap.id());
     dispatchLevelNodes(octree, octree.depth(), program_);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
   }

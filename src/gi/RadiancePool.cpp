@@ -31,7 +31,8 @@ std::vector<PoolFigure> radiancePoolFigures(const RadiancePool& pool, const Bric
   return {{"radiance (6 directions)", textures, interior * 27 * 6 * 4},
           {"radiance leaf colour", measuredTextureBytes(pool.leafColour), leaves * 27 * 4},
           {"radiance injection", pool.injection.size(),
-           std::uint64_t(bricks.used) * SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS * 4}};
+           (bricks.slotsPerBrick ? std::uint64_t(bricks.used) * SVO_VOXELS_PER_LEAF : bricks.voxelSlots) *
+               SVO_INJECTION_WORDS * 4}};
 }
 
 RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
@@ -43,7 +44,7 @@ void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
   const glm::uvec3 grid = bricks.grid;
   const RadianceLayers layers = radianceLayers(grid, bricks.interiorBricks, bricks.mixedFrom);
   if (grid != pool.grid || !pool.directions[0] || layers.directions != pool.directionLayers ||
-      layers.leafLayer0 != pool.leafLayer0) {
+      layers.leafLayer0 != pool.leafLayer0 || bricks.voxelSlots != pool.injectionSlots) {
     pool.grid = grid;
     pool.directionLayers = layers.directions;
     pool.leafLayer0 = layers.leafLayer0;
@@ -53,10 +54,11 @@ void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
       pool.directions[std::size_t(d)] = makePoolTexture(names[d], GL_R11F_G11F_B10F, pool.directionTexels());
     }
     pool.leafColour = makePoolTexture("radiance.leaf", GL_R11F_G11F_B10F, pool.leafTexels());
-    // Per voxel: SVO_VOXELS_PER_LEAF per brick.
-    pool.injection = gl::Buffer("radiance.injection", std::size_t(octree.bricks().capacity()) *
-                                                          SVO_VOXELS_PER_LEAF * SVO_INJECTION_WORDS *
-                                                          sizeof(int));
+    // Per voxel slot of the voxel map (the occupied voxels, or 8 per brick).
+    pool.injectionSlots = bricks.voxelSlots;
+    pool.injection = gl::Buffer("radiance.injection",
+                                std::size_t(std::max<std::uint32_t>(bricks.voxelSlots, 1)) *
+                                    SVO_INJECTION_WORDS * sizeof(int));
     gl::checkErrors("radiance.allocate");
   }
   pool.injection.clearToZero();
@@ -82,6 +84,7 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
                      octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, pool.injection.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES, bricks.leafValues.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_VOXEL_MAP, bricks.voxelMap.id());
     glUniform1i(leaves_.uniform("leafLayerTexel0"), GLint(pool.leafLayer0 * 3));
     glBindImageTexture(SVO_IMG_RADIANCE_LEAF, pool.leafColour.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY,
                        GL_R11F_G11F_B10F);

@@ -28,7 +28,8 @@ namespace svo {
 struct RadiancePool {
   std::array<gl::Texture, 6> directions;  // R11F_G11F_B10F, X+, X-, Y+, Y-, Z+, Z-
   gl::Texture leafColour;                 // R11F_G11F_B10F: the leaves' radiance per opacity
-  gl::Buffer injection;                   // SVO_INJECTION_WORDS ints per voxel (8 per brick)
+  gl::Buffer injection;                   // SVO_INJECTION_WORDS ints per voxel slot (BrickPool::voxelMap)
+  std::uint32_t injectionSlots = 0;       // the voxel slots the injection sums were made for
   glm::uvec3 grid{0};                     // bricks per axis (the brick pool's)
   std::uint32_t directionLayers = 0;      // brick layers (z) the direction textures hold
   std::uint32_t leafLayer0 = 0;           // the first brick layer the colour texture holds

@@ -43,6 +43,7 @@ void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level,
   }
   // The first step writes the leaf values, the second reads them.
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_VALUES, pool.leafValues.id());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_VOXEL_MAP, pool.voxelMap.id());
   pool.textures.bindImages(SVO_IMG_BRICK_ALBEDO, GL_WRITE_ONLY);
 }
 

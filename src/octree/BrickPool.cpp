@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -89,14 +90,29 @@ BrickTextures makeTextures(const std::string& prefix, glm::uvec3 size) {
   return t;
 }
 
-gl::Buffer makeLeafValues(std::uint64_t capacity) {
-  gl::Buffer b("bricks.leaf_values", std::size_t(std::max<std::uint64_t>(capacity, 1)) *
-                                         SVO_VOXELS_PER_LEAF * SVO_LEAF_VALUE_WORDS * 4);
+}  // namespace
+
+gl::Buffer makeLeafValues(std::uint64_t slots) {
+  gl::Buffer b("bricks.leaf_values",
+               std::size_t(std::max<std::uint64_t>(slots, 1)) * SVO_LEAF_VALUE_WORDS * 4);
   b.clearToZero();
   return b;
 }
 
-}  // namespace
+gl::Buffer makePerBrickVoxelMap(std::uint32_t capacity) {
+  std::vector<glm::uvec2> map(std::max<std::uint32_t>(capacity, 1));
+  for (std::uint32_t b = 0; b < capacity; ++b) map[b] = glm::uvec2(b * SVO_VOXELS_PER_LEAF, 0xFFu);
+  return gl::Buffer("bricks.voxel_map", map.size() * sizeof(glm::uvec2), map.data());
+}
+
+std::vector<glm::uvec2> readVoxelMap(const BrickPool& pool) {
+  if (!pool.voxelMap || pool.capacity() == 0) return {};
+  const std::vector<std::uint32_t> words =
+      pool.voxelMap.read<std::uint32_t>(std::size_t(pool.capacity()) * SVO_VOXEL_MAP_WORDS);
+  std::vector<glm::uvec2> map(pool.capacity());
+  for (std::size_t b = 0; b < map.size(); ++b) map[b] = glm::uvec2(words[2 * b], words[2 * b + 1]);
+  return map;
+}
 
 void makeAttributeTextures(BrickPool& pool) {
   if (pool.textures.hasAttributes()) return;
@@ -179,8 +195,15 @@ bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
   const glm::uvec3 oldTexels = pool.texels();
   const glm::uvec3 grid(pool.grid.x, pool.grid.y, std::uint32_t(z));
   BrickTextures textures = makeTextures("bricks", grid * 3u);
+  if (!pool.slotsPerBrick) {
+    throw std::logic_error(
+        "growBrickPool: the pool keeps slots for its occupied voxels only; an octree that "
+        "dynamic updates change needs VoxelSlots::PerBrick");
+  }
   // Attribute bricks are not grown: they would be stale after the update that grows the pool.
-  gl::Buffer leafValues = makeLeafValues(std::uint64_t(grid.x) * grid.y * grid.z);
+  const std::uint32_t newCapacity = grid.x * grid.y * grid.z;
+  gl::Buffer leafValues = makeLeafValues(std::uint64_t(newCapacity) * SVO_VOXELS_PER_LEAF);
+  gl::Buffer voxelMap = makePerBrickVoxelMap(newCapacity);
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory growing the brick pool to " +
                                 std::to_string(capacity * BrickAllocator::kBytesPerBrick) +
@@ -191,6 +214,8 @@ bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
                            GLsizeiptr(pool.leafValueBytes()));
   pool.textures = std::move(textures);
   pool.leafValues = std::move(leafValues);
+  pool.voxelMap = std::move(voxelMap);
+  pool.voxelSlots = newCapacity * SVO_VOXELS_PER_LEAF;
   pool.grid = grid;
   return true;
 }
@@ -234,11 +259,11 @@ void BrickAllocator::run(Octree& octree, Profiler& profiler, std::uint64_t limit
   BrickPool pool;
   pool.grid = grid;
   pool.textures = makeTextures("bricks", pool.texels());
-  pool.leafValues = makeLeafValues(pool.capacity());
+  // The leaf values and the voxel map come with the leaf write (BrickWriter), which knows the
+  // occupied voxels.
   if (glGetError() == GL_OUT_OF_MEMORY) {
     throw OctreeAllocationError("octree: out of GPU memory allocating the brick pool of " +
-                                std::to_string(pool.opacityBytes() + pool.leafValueBytes()) +
-                                " bytes");
+                                std::to_string(pool.opacityBytes()) + " bytes");
   }
   const std::uint32_t zero[2] = {0, 0};
   gl::Buffer counter("bricks.counter", sizeof zero, zero);

@@ -4,12 +4,14 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "gl/Handles.h"
 #include "gl/ShaderLoader.h"
 #include "gl/Profiler.h"
+#include "shared/brick.h"
 
 namespace svo {
 
@@ -44,10 +46,16 @@ struct BrickPool {
   std::uint32_t interiorBricks = 0;
   std::uint32_t mixedFrom = 0xFFFFFFFFu;
   BrickTextures textures;  // the pool the cone tracer samples
-  // Each leaf voxel's own values, SVO_LEAF_VALUE_WORDS uints per voxel, SVO_VOXELS_PER_LEAF
-  // voxels per brick (shared/brick.h): what the radiance passes and the attribute bricks are
-  // made from.
+  // Each leaf voxel's own values, SVO_LEAF_VALUE_WORDS uints per voxel slot (shared/brick.h):
+  // what the radiance passes and the attribute bricks are made from. Made by the leaf write
+  // (BrickWriter), with the voxel map.
   gl::Buffer leafValues;
+  // Per brick, SVO_VOXEL_MAP_WORDS uints (base, mask): where its voxels' slots are
+  // (shared/brick.h, svoVoxelIndex). A static build gives slots to the occupied voxels only;
+  // one that dynamic updates change (`slotsPerBrick`) gives every brick 8.
+  gl::Buffer voxelMap;
+  std::uint32_t voxelSlots = 0;  // slots in the leaf values (and the radiance injection sums)
+  bool slotsPerBrick = false;
 
   [[nodiscard]] std::uint32_t capacity() const { return grid.x * grid.y * grid.z; }
   [[nodiscard]] glm::uvec3 texels() const { return grid * 3u; }
@@ -57,12 +65,29 @@ struct BrickPool {
   [[nodiscard]] std::uint64_t normalBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t emissionBytes() const { return texelCount() * 4; }
   [[nodiscard]] std::uint64_t opacityBytes() const { return texelCount() * 4; }
-  [[nodiscard]] std::uint64_t leafValueBytes() const { return std::uint64_t(capacity()) * 8 * 16; }
+  [[nodiscard]] std::uint64_t leafValueBytes() const {
+    return std::uint64_t(voxelSlots) * SVO_LEAF_VALUE_WORDS * 4;
+  }
+  [[nodiscard]] std::uint64_t voxelMapBytes() const {
+    return std::uint64_t(capacity()) * SVO_VOXEL_MAP_WORDS * 4;
+  }
   [[nodiscard]] std::uint64_t usedTexels() const { return std::uint64_t(used) * 27; }
   [[nodiscard]] double utilization() const {
     return capacity() == 0 ? 0.0 : double(used) / double(capacity());
   }
 };
+
+// How the leaf write gives the voxels their slots (BrickPool::voxelMap): the occupied voxels
+// only (a static octree), or 8 per brick (an octree that dynamic updates change: a voxel they
+// fill later needs its slot).
+enum class VoxelSlots { Occupied, PerBrick };
+
+// A leaf values buffer of `slots` voxel slots (at least one), zero.
+gl::Buffer makeLeafValues(std::uint64_t slots);
+// The voxel map of a pool of `capacity` bricks with 8 slots per brick: brick b's are 8b..8b+7.
+gl::Buffer makePerBrickVoxelMap(std::uint32_t capacity);
+// The pool's voxel map, read back (one (base, mask) per brick).
+std::vector<glm::uvec2> readVoxelMap(const BrickPool& pool);
 
 // The smallest brick grid (each side at most `maxPerAxis`) that holds `count` bricks:
 // fewest wasted bricks (a waste of up to count / 256 counting as none), then the most cubic.
@@ -108,9 +133,10 @@ class BrickAllocator {
   // naming the bytes when the pool does not fit the driver's 3D texture size.
   void run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes = 0);
 
-  // Bytes of one brick as a frame holds it: its opacity texture's 27 samples and its 8 voxels'
-  // leaf values (the attribute textures, 27 * (4 + 4 + 4) more, only on demand).
-  static constexpr std::uint64_t kBytesPerBrick = 27 * 4 + 8 * 16;
+  // Bytes of one brick as a frame holds it: its opacity texture's 27 samples and its voxel
+  // map entry (the leaf values are per occupied voxel, 16 bytes each; the attribute textures,
+  // 27 * (4 + 4 + 4) more, only on demand).
+  static constexpr std::uint64_t kBytesPerBrick = 27 * 4 + SVO_VOXEL_MAP_WORDS * 4;
   static constexpr std::uint64_t kAttributeBytesPerBrick = 27 * (4 + 4 + 4);
 
  private:

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gl/ShaderLoader.h"
+#include "octree/BrickPool.h"
 #include "octree/Octree.h"
 #include "gl/Profiler.h"
 #include "voxelize/VoxelizePass.h"
@@ -20,10 +21,12 @@ class BrickWriter {
   explicit BrickWriter(const gl::ShaderLibrary& shaders);
 
   // Needs the node pool and the bricks allocated; fills octree.leafAccumulators()
-  // (SVO_ACCUMULATOR_WORDS ints per voxel, SVO_VOXELS_PER_LEAF voxels per brick) and counts
-  // the occupied voxels (Octree::voxelCount). Every list's fragments go into the same
-  // accumulators (a static and a dynamic list, say).
-  void run(Octree& octree, const std::vector<const FragmentList*>& lists, Profiler& profiler);
+  // (SVO_ACCUMULATOR_WORDS ints per voxel, SVO_VOXELS_PER_LEAF voxels per brick), counts
+  // the occupied voxels (Octree::voxelCount) and makes the pool's voxel map and its leaf
+  // values (zero) with a slot for each occupied voxel (shaders/voxel_map.comp) or 8 per brick.
+  // Every list's fragments go into the same accumulators (a static and a dynamic list, say).
+  void run(Octree& octree, const std::vector<const FragmentList*>& lists, Profiler& profiler,
+           VoxelSlots slots = VoxelSlots::Occupied);
 
   // A dynamic update's piece: adds (sign +1) or takes out again (sign -1) one list's
   // fragments in the existing accumulators.
@@ -31,6 +34,7 @@ class BrickWriter {
 
  private:
   gl::Program accumulate_;
+  gl::Program voxelMap_;
   gl::Buffer voxelCount_;  // one uint: the voxels the accumulations made occupied
 };
 

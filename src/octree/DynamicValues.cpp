@@ -1,5 +1,7 @@
 #include "octree/DynamicValues.h"
 
+#include <stdexcept>
+
 #include <algorithm>
 #include <string>
 
@@ -40,6 +42,12 @@ DynamicValues::DynamicValues(const gl::ShaderLibrary& shaders)
       allocate_(shaders.build("dynamic.bricks", {"brick_allocate.comp"})) {}
 
 void DynamicValues::setStatic(const Octree& octree, std::uint32_t staticTiles) {
+  if (!octree.bricks().slotsPerBrick) {
+    // A voxel the dynamic geometry fills later needs its slot in the leaf values.
+    throw std::logic_error(
+        "DynamicValues: the static octree's leaf values have slots for its occupied voxels only; "
+        "build them with VoxelSlots::PerBrick");
+  }
   staticTiles_ = staticTiles;
   staticBricks_ = octree.bricks().used;
   marks_ = gl::Buffer("dynamic.marks", (octree.nodeCount() + 31) / 32 * 4);

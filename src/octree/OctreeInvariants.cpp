@@ -92,6 +92,18 @@ void checkOctree(const Octree& o, const char* after) {
                                                                 SVO_ACCUMULATOR_WORDS * 4) {
     broken(after, "leaf accumulators for fewer bricks than the grid's " + n(o.bricks().capacity()));
   }
+  const BrickPool& b = o.bricks();
+  if (b.voxelMap && b.voxelMap.size() < b.voxelMapBytes()) {
+    broken(after, "a voxel map for fewer bricks than the grid's " + n(b.capacity()));
+  }
+  if (b.leafValues && b.leafValues.size() < b.leafValueBytes()) {
+    broken(after, "leaf values for " + n(b.leafValues.size() / (SVO_LEAF_VALUE_WORDS * 4)) +
+                      " voxels, the voxel map gives out " + n(b.voxelSlots));
+  }
+  if (b.slotsPerBrick && b.voxelSlots != std::uint64_t(b.capacity()) * SVO_VOXELS_PER_LEAF) {
+    broken(after, n(b.voxelSlots) + " voxel slots in a pool of 8 per brick for " +
+                      n(b.capacity()) + " bricks");
+  }
 }
 
 }  // namespace svo

@@ -21,7 +21,7 @@ SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid
     const FragmentList fragments = voxelize_.run(geometry, grid, mode, profiler);
     v.fragmentCount = fragments.count;
     v.octree = builder_.build(fragments, profiler, options);
-    buildValues(v.octree, {&fragments}, profiler, options);
+    buildValues(v.octree, {&fragments}, profiler, VoxelSlots::Occupied, options);
   }  // the fragment list goes here
   // Only the build needs these. The node positions stay: every border transfer needs them
   // (the radiance's after each light injection too).
@@ -30,10 +30,11 @@ SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid
 }
 
 void OctreePipeline::buildValues(Octree& octree, const std::vector<const FragmentList*>& lists,
-                                 Profiler& profiler, const OctreeBuildOptions& options) {
+                                 Profiler& profiler, VoxelSlots slots,
+                                 const OctreeBuildOptions& options) {
   neighbours_.run(octree, profiler);
   bricks_.run(octree, profiler, options.brickPoolLimitBytes);
-  writer_.run(octree, lists, profiler);
+  writer_.run(octree, lists, profiler, slots);
   border_.run(octree, octree.depth(), profiler);
   mipmapper_.run(octree, profiler);
 }
@@ -57,7 +58,12 @@ std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   pools.push_back({"node positions", o.nodePositions().size(),
                    std::uint64_t(o.tilesUsed()) * 8 * sizeof(std::uint32_t)});
   pools.push_back({"brick opacity", measuredTextureBytes(b.textures.opacity), b.usedTexels() * 4});
-  pools.push_back({"leaf values", b.leafValues.size(), std::uint64_t(b.used) * SVO_VOXELS_PER_LEAF * 16});
+  // Per voxel slot: the occupied voxels (a static build; all used) or 8 per brick (a dynamic
+  // scene's; those of the bricks handed out used).
+  pools.push_back({"voxel map", b.voxelMap.size(), std::uint64_t(b.used) * SVO_VOXEL_MAP_WORDS * 4});
+  pools.push_back({"leaf values", b.leafValues.size(),
+                   (b.slotsPerBrick ? std::uint64_t(b.used) * SVO_VOXELS_PER_LEAF : b.voxelSlots) *
+                       SVO_LEAF_VALUE_WORDS * 4});
   if (b.textures.hasAttributes()) {
     // Made on demand (OctreePipeline::attributes); no frame needs them.
     pools.push_back(

@@ -34,9 +34,10 @@ class OctreePipeline {
 
   // Everything after the node pool: neighbours, bricks, the leaf write of all `lists`
   // (e.g. the static and the dynamic fragments), the border transfer and the mipmap. Keeps
-  // the build-only buffers (a dynamic update needs them); build() frees them.
+  // the build-only buffers (a dynamic update needs them); build() frees them. `slots`: the
+  // occupied voxels only, or 8 per brick for an octree that dynamic updates will change.
   void buildValues(Octree& octree, const std::vector<const FragmentList*>& lists,
-                   Profiler& profiler, const OctreeBuildOptions& options = {});
+                   Profiler& profiler, VoxelSlots slots, const OctreeBuildOptions& options = {});
 
   // Makes the albedo, normal and emission bricks of every level, which no frame reads (the
   // VDB export, the demo's voxel view and the tests do), from the leaf values the octree

@@ -68,8 +68,10 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   std::uint64_t bricks = 0, interiorBricks = 0;
   for (int l = 1; l <= L; ++l) bricks += occ(l);
   for (int l = 1; l < L; ++l) interiorBricks += occ(l);
-  // Leaf values, accumulators and injection sums are per voxel, 8 per brick.
+  // The leaf write's accumulators are per voxel, 8 per brick; the leaf values and the
+  // injection sums per occupied voxel (a static build's voxel map).
   const std::uint64_t perVoxel = SVO_VOXELS_PER_LEAF;
+  const std::uint64_t voxels = occ(D);
 
   if (fragmentBytes > maxBufferBytes) {
     throw OctreePlanError("the fragment list needs " + std::to_string(fragmentBytes) +
@@ -108,11 +110,13 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
       {"neighbour pool", nodes * 6 * 4, nodes * 6 * 4},
       {"node positions", nodes * 4, nodes * 4},
       {"brick opacity", texels * 4, usedTexels * 4},
-      {"leaf values", capacity * perVoxel * 16, bricks * perVoxel * 16},
+      {"voxel map", capacity * SVO_VOXEL_MAP_WORDS * 4, bricks * SVO_VOXEL_MAP_WORDS * 4},
+      {"leaf values", std::max<std::uint64_t>(voxels, 1) * SVO_LEAF_VALUE_WORDS * 4,
+       voxels * SVO_LEAF_VALUE_WORDS * 4},
       {"radiance (6 directions)", directionTexels * 6 * 4, interiorBricks * 27 * 6 * 4},
       {"radiance leaf colour", leafTexels * 4, (bricks - interiorBricks) * 27 * 4},
-      {"radiance injection", capacity * perVoxel * SVO_INJECTION_WORDS * 4,
-       bricks * perVoxel * SVO_INJECTION_WORDS * 4},
+      {"radiance injection", std::max<std::uint64_t>(voxels, 1) * SVO_INJECTION_WORDS * 4,
+       voxels * SVO_INJECTION_WORDS * 4},
   };
   std::uint64_t countBits = 0;
   for (int l = 1; l < D; ++l) countBits += std::uint64_t(1) << (3 * l);
@@ -125,8 +129,10 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
       {"leaf accumulators", accumulatorBytes, bricks * perVoxel * SVO_ACCUMULATOR_WORDS * 4},
   };
   // The build's phases, in order; each holds what is allocated at once.
-  // The opacity bricks and the leaf values (the attribute bricks are made only on demand).
-  const std::uint64_t brickBytes = texels * 4 + capacity * perVoxel * 16;
+  // The opacity bricks, the voxel map and the leaf values (the attribute bricks are made only
+  // on demand).
+  const std::uint64_t brickBytes = texels * 4 + capacity * SVO_VOXEL_MAP_WORDS * 4 +
+                                   std::max<std::uint64_t>(voxels, 1) * SVO_LEAF_VALUE_WORDS * 4;
   const std::uint64_t phases[] = {
       fragmentBytes + countBytes,                                        // count step
       fragmentBytes + nodeBytes + nodes * 4 + widest * 4,                // node levels

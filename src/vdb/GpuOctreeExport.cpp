@@ -50,19 +50,21 @@ OctreeLevels::Level voxelLevel(const Octree& octree, const std::vector<IndexedNo
         "the GPU octree has no leaf values, which its voxels (the finest level) come from "
         "(build its values first)");
   }
-  const std::size_t words = std::size_t(pool.capacity()) * SVO_VOXELS_PER_LEAF * SVO_LEAF_VALUE_WORDS;
+  const std::vector<glm::uvec2> voxelMap = readVoxelMap(pool);
+  const std::size_t words = std::size_t(pool.voxelSlots) * SVO_LEAF_VALUE_WORDS;
   const std::vector<std::uint32_t> leafValues = pool.leafValues.read<std::uint32_t>(words);
   std::vector<float> injection;
-  if (radiance != nullptr && radiance->injection) {
-    injection = radiance->injection.read<float>(std::size_t(pool.capacity()) * SVO_VOXELS_PER_LEAF *
-                                                SVO_INJECTION_WORDS);
+  if (radiance != nullptr && radiance->injection && radiance->injectionSlots == pool.voxelSlots) {
+    injection = radiance->injection.read<float>(std::size_t(pool.voxelSlots) * SVO_INJECTION_WORDS);
   }
   for (const IndexedNode& n : nodes) {
     if (n.node.level != L || (n.node.flags & SVO_NODE_LEAF) == 0u) continue;
     const glm::uvec3 first = shared::svoUnpackPosition(n.node.position) * 2u;
     const std::uint32_t brick = shared::svoBrickIndex(shared::svoUnpackBrick(n.brick), pool.grid);
     for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
-      const std::size_t voxel = std::size_t(brick) * SVO_VOXELS_PER_LEAF + slot;
+      const std::uint32_t index = shared::svoVoxelIndex(voxelMap.at(brick), slot);
+      if (index == SVO_NO_VOXEL) continue;  // no fragment in this voxel
+      const std::size_t voxel = index;
       const std::uint32_t* w = &leafValues[voxel * SVO_LEAF_VALUE_WORDS];
       const glm::vec4 albedo = glm::unpackUnorm4x8(w[0]);
       if (albedo.w <= 0.0f) continue;  // no fragment in this voxel
