@@ -159,7 +159,7 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
         continue;
       }
       ++voxels;
-      const glm::vec3 emission(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x);
+      const glm::vec3 emission = shared::svoUnpackR11G11B10F(w[2]);
       for (int k = 0; k < 3; ++k) {
         albedoErr = std::max(albedoErr, std::abs(double(albedo[k]) - voxel->albedo[k]));
         emissionErr = std::max(emissionErr, std::abs(double(emission[k]) - voxel->emission[k]) /
@@ -306,7 +306,7 @@ TEST_CASE("a frame's octree holds opacity bricks and leaf values only; attribute
   std::map<std::string, std::uint64_t> before;
   for (const PoolFigure& f : poolFigures(v)) before[f.name] = f.allocatedBytes;
   CHECK(before.count("brick albedo") == 0);
-  CHECK(before.at("leaf values") == std::uint64_t(v.octree.voxelCount()) * 16);
+  CHECK(before.at("leaf values") == std::uint64_t(v.octree.voxelCount()) * 12);
   CHECK(before.at("voxel map") == std::uint64_t(pool.capacity()) * 8);
   CHECK(before.at("brick opacity") == std::uint64_t(pool.capacity()) * 27 * 4);
 

@@ -66,7 +66,7 @@ TEST_CASE("the dense store's voxels are the octree's voxels", "[gl][dense]") {
                                    ? kNoValues
                                    : &values[std::size_t(slotIndex) * SVO_LEAF_VALUE_WORDS];
       const glm::vec4 own[3] = {glm::unpackUnorm4x8(w[0]), glm::unpackUnorm4x8(w[1]),
-                                glm::vec4(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x, 1.0f)};
+                                glm::vec4(shared::svoUnpackR11G11B10F(w[2]), 1.0f)};
       const bool occupied = index[std::size_t(x + n * (y + n * z))] != 0u;
       if (own[0].w <= 0.0f) {
         differing += occupied ? 1 : 0;  // an empty voxel of a leaf is empty in the dense store

@@ -118,8 +118,8 @@ TEST_CASE("the count of a plane across the grid is known in closed form", "[cpu]
   // The fragment list lives for the build only: no frame keeps it.
   for (const PoolFigure& f : plan.frame) CHECK(f.name != "fragment list");
   CHECK(pool("brick opacity").usedBytes == 84u * 27 * 4);
-  CHECK(pool("leaf values").usedBytes == 256u * 16);
-  CHECK(pool("leaf values").allocatedBytes == 256u * 16);
+  CHECK(pool("leaf values").usedBytes == 256u * 12);
+  CHECK(pool("leaf values").allocatedBytes == 256u * 12);
   CHECK(pool("radiance injection").allocatedBytes == 256u * 7 * 4);
   CHECK(pool("voxel map").allocatedBytes == 84u * 8);
   // The build's accumulators stay 8 per brick (a voxel's found from its brick number alone).

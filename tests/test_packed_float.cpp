@@ -136,6 +136,24 @@ TEST_CASE("the R11G11B10F quantizer rounds to the nearest value the format holds
   CHECK(worst[0] > std::ldexp(1.0, -8));  // the sweep reaches the bound's neighbourhood
 }
 
+TEST_CASE("a quantized R11G11B10F value packs into one word and back exactly", "[cpu]") {
+  // The leaf values keep a voxel's emission as the format's bits (shared/brick.h).
+  std::size_t checked = 0, differ = 0;
+  for (const glm::vec4& x : testValues(100000)) {
+    const glm::vec3 q = shared::svoQuantizeR11G11B10F(glm::vec3(x));
+    const glm::vec3 back = shared::svoUnpackR11G11B10F(shared::svoPackR11G11B10F(q));
+    ++checked;
+    if (back != q && differ++ < 5) UNSCOPED_INFO(q.x << ", " << q.y << ", " << q.z << " -> " << back.x << ", " << back.y << ", " << back.z);
+  }
+  CHECK(differ == 0);
+  CHECK(checked == 100000);
+  // The channels' places: red bits 0..10, green 11..21, blue 22..31 (1.0 = exponent 15).
+  CHECK(shared::svoPackR11G11B10F(glm::vec3(1.0f, 0.0f, 0.0f)) == 15u << 6u);
+  CHECK(shared::svoPackR11G11B10F(glm::vec3(0.0f, 1.0f, 0.0f)) == (15u << 6u) << 11u);
+  CHECK(shared::svoPackR11G11B10F(glm::vec3(0.0f, 0.0f, 1.0f)) == (15u << 5u) << 22u);
+  CHECK(shared::svoPackR11G11B10F(glm::vec3(65024.0f, 65024.0f, 64512.0f)) == 0xF7FDFFBFu);
+}
+
 TEST_CASE("the GLSL R11G11B10F quantizer gives the C++ bits and the image store keeps them",
           "[gl][layout]") {
   gl::Program p = test::shaderLibrary().build("test.packed_float", {"test/packed_float.comp"});
@@ -178,9 +196,23 @@ TEST_CASE("the GLSL R11G11B10F quantizer gives the C++ bits and the image store 
       }
     }
   }
+  // The leaf values' packing of the format (svoPackR11G11B10F) gives GL's own texel bits.
+  std::vector<std::uint32_t> texels(values.size());
+  glGetTextureImage(image.id(), 0, GL_RGB, GL_UNSIGNED_INT_10F_11F_11F_REV,
+                    GLsizei(texels.size() * sizeof(std::uint32_t)), texels.data());
+  gl::checkErrors("test.packed_float bits");
+  std::size_t bitsDiffer = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const std::uint32_t packed = shared::svoPackR11G11B10F(shared::svoQuantizeR11G11B10F(glm::vec3(values[i])));
+    if (packed != texels[i] && bitsDiffer++ < 5) {
+      UNSCOPED_INFO(values[i].x << ", " << values[i].y << ", " << values[i].z << ": packed " << packed
+                                << ", GL's texel " << texels[i]);
+    }
+  }
   std::printf("[packed float gl] %zu values x 3 channels (%zu non-zero): GLSL differs from C++ "
-              "in %zu, the store changes %zu\n",
-              values.size(), nonZero, shaderDiffers, storeDiffers);
+              "in %zu, the store changes %zu, the packed bits differ from GL's texels in %zu\n",
+              values.size(), nonZero, shaderDiffers, storeDiffers, bitsDiffer);
+  CHECK(bitsDiffer == 0);
   CHECK(nonZero > values.size() * 2);
   CHECK(shaderDiffers == 0);
   CHECK(storeDiffers == 0);

@@ -104,7 +104,7 @@ std::pair<glm::vec3, float> voxelOwn(const Pools& g, int leafLevel, glm::ivec3 v
       g.voxelMap.at(shared::svoBrickIndex(glm::uvec3(b / 3), g.brickGrid)), shared::svoVoxelSlot(glm::uvec3(v)));
   if (voxel == SVO_NO_VOXEL) return {glm::vec3(0.0f), 0.0f};  // an empty voxel has no slot
   const std::uint32_t* w = &g.leafValues[std::size_t(voxel) * SVO_LEAF_VALUE_WORDS];
-  const glm::vec3 e(glm::unpackHalf2x16(w[2]), glm::unpackHalf2x16(w[3]).x);
+  const glm::vec3 e = shared::svoUnpackR11G11B10F(w[2]);
   return {e, glm::unpackUnorm4x8(w[0]).w};
 }
 

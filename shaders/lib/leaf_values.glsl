@@ -38,7 +38,7 @@ OwnValue loadLeafValue(uint voxel) {
   // last bit), and the border transfer's sums must be the CPU reference's.
   o.albedo = svoQuantizeUnorm8(unpackUnorm4x8(leafValues[base]));
   o.normal = svoQuantizeUnorm8(unpackUnorm4x8(leafValues[base + 1u]));
-  o.emission = vec4(unpackHalf2x16(leafValues[base + 2u]), unpackHalf2x16(leafValues[base + 3u]).x, 0.0);
+  o.emission = vec4(svoUnpackR11G11B10F(leafValues[base + 2u]), 0.0);
   o.opacity = vec4(o.albedo.a);
   return o;
 }
@@ -51,8 +51,7 @@ void storeLeafValue(uint voxel, vec4 albedo, vec4 normal, vec3 emission) {
   vec3 e = svoQuantizeR11G11B10F(emission);
   leafValues[base] = packUnorm4x8(svoQuantizeUnorm8(albedo));
   leafValues[base + 1u] = packUnorm4x8(svoQuantizeUnorm8(normal));
-  leafValues[base + 2u] = packHalf2x16(e.xy);
-  leafValues[base + 3u] = packHalf2x16(vec2(e.z, 0.0));
+  leafValues[base + 2u] = svoPackR11G11B10F(e);
 }
 #endif
 

@@ -28,11 +28,10 @@
 // Per-voxel leaf value (each of a leaf's 8 voxels, kept for the whole octree's life): what the
 // radiance passes and the attribute bricks are made from once the build's accumulators are
 // gone. Words: [0] albedo rgb * opacity, opacity (packUnorm4x8 of the RGBA8-rounded mean);
-// [1] (normal * 0.5 + 0.5) * opacity, opacity (the same); [2] emission r, g * opacity and
-// [3] emission b * opacity (packHalf2x16 of the R11G11B10F-rounded value, which a half float
-// holds exactly: the same 5 exponent bits, more mantissa bits). Empty voxels' and interior
-// bricks' words are 0.
-#define SVO_LEAF_VALUE_WORDS 4u
+// [1] (normal * 0.5 + 0.5) * opacity, opacity (the same); [2] emission rgb * opacity, the
+// GL_R11F_G11F_B10F bits of the rounded value (svoPackR11G11B10F: exact). An empty voxel of an
+// octree with 8 slots per brick has 0 words (a static build's has no slot: the voxel map).
+#define SVO_LEAF_VALUE_WORDS 3u
 
 SVO_NAMESPACE_BEGIN
 
@@ -86,6 +85,20 @@ SVO_INLINE float svoQuantizeUfloat(float x, uint mantissaBits, float maxValue) {
 SVO_INLINE vec3 svoQuantizeR11G11B10F(vec3 v) {
   return vec3(svoQuantizeUfloat(v.x, 6u, 65024.0f), svoQuantizeUfloat(v.y, 6u, 65024.0f),
               svoQuantizeUfloat(v.z, 5u, 64512.0f));
+}
+
+// The GL_R11F_G11F_B10F bits of v, which svoQuantizeR11G11B10F has rounded (so exact): a half
+// float has the same 5 exponent bits and more mantissa bits, so each channel is its half's bits
+// without the sign and the low 4 (red, green) or 5 (blue) mantissa bits, which are 0.
+SVO_INLINE uint svoPackR11G11B10F(vec3 v) {
+  uint r = (packHalf2x16(vec2(v.x, 0.0f)) >> 4u) & 0x7FFu;
+  uint g = (packHalf2x16(vec2(v.y, 0.0f)) >> 4u) & 0x7FFu;
+  uint b = (packHalf2x16(vec2(v.z, 0.0f)) >> 5u) & 0x3FFu;
+  return r | (g << 11u) | (b << 22u);
+}
+SVO_INLINE vec3 svoUnpackR11G11B10F(uint w) {
+  return vec3(unpackHalf2x16((w & 0x7FFu) << 4u).x, unpackHalf2x16(((w >> 11u) & 0x7FFu) << 4u).x,
+              unpackHalf2x16(((w >> 22u) & 0x3FFu) << 5u).x);
 }
 
 SVO_NAMESPACE_END

@@ -134,7 +134,7 @@ class BrickAllocator {
   void run(Octree& octree, Profiler& profiler, std::uint64_t limitBytes = 0);
 
   // Bytes of one brick as a frame holds it: its opacity texture's 27 samples and its voxel
-  // map entry (the leaf values are per occupied voxel, 16 bytes each; the attribute textures,
+  // map entry (the leaf values are per occupied voxel, 12 bytes each; the attribute textures,
   // 27 * (4 + 4 + 4) more, only on demand).
   static constexpr std::uint64_t kBytesPerBrick = 27 * 4 + SVO_VOXEL_MAP_WORDS * 4;
   static constexpr std::uint64_t kAttributeBytesPerBrick = 27 * (4 + 4 + 4);

@@ -74,8 +74,7 @@ OctreeLevels::Level voxelLevel(const Octree& octree, const std::vector<IndexedNo
         v.centre.albedo = albedo;
         v.centre.normal = glm::unpackUnorm4x8(w[1]);
         // As the emission texture reads back: rgb, alpha 1.
-        const glm::vec2 rg = glm::unpackHalf2x16(w[2]);
-        v.centre.emission = glm::vec4(rg, glm::unpackHalf2x16(w[3]).x, 1.0f);
+        v.centre.emission = glm::vec4(shared::svoUnpackR11G11B10F(w[2]), 1.0f);
         if (!injection.empty()) {
           const float* e = &injection[voxel * SVO_INJECTION_WORDS];
           const glm::vec3 irradiance = glm::vec3(e[0], e[1], e[2]) + glm::vec3(e[3], e[4], e[5]);
