@@ -1,6 +1,9 @@
 // Finding nodes next to a node: along the neighbour pointers, or by descent from the root.
 // Declares the NodePool, NeighbourPool and NodePositions buffers (shared/bindings.h); needs
-// the uniforms depth and nodeCount.
+// the uniforms depth and nodeCount, and neighbourPointers: 1 where the octree keeps its
+// neighbour pool (the build, an octree that dynamic updates change), 0 where it has released
+// it (a finished static build: docs/octree.md, "Neighbours"), so that every node is found by
+// descent; the nodes found are the same either way.
 #include "shared/bindings.h"
 #include "shared/octree.h"
 #include "shared/voxel_fragment.h"
@@ -17,6 +20,7 @@ layout(std430, binding = SVO_BIND_NODE_POSITIONS) readonly restrict buffer NodeP
 
 uniform uint depth;
 uniform uint nodeCount;
+uniform int neighbourPointers;
 
 uint neighbourOf(uint node, uint axis, int delta) {
   if (delta == 0 || node == SVO_NO_NEIGHBOUR) return node;
@@ -47,10 +51,42 @@ uint findNode(uint level, ivec3 q) {
 // (already found, by a pointer or a descent), so the steps along the pointers are shared; a
 // node that no such step reaches (cells that touch only diagonally across empty space) is
 // found by descent from the root. A corner costs one pointer read, not one per axis order.
+// Without the neighbour pool: the 27 cells lie under at most 2 x 2 x 2 parents, each found
+// once by descent; a cell is then its parent's child (as octree_neighbours.comp builds the
+// pointers: a node exists where its parent is subdivided).
+void gatherByDescent(uint node, uint level, ivec3 own, out uint around[27]) {
+  if (level <= 1u) {
+    for (int n = 0; n < 27; ++n) around[n] = findNode(level, own + ivec3(n % 3, (n / 3) % 3, n / 9) - 1);
+    around[13] = node;
+    return;
+  }
+  ivec3 lo = (own - 1) >> 1;  // the lowest parent cell (sign-extending: -1 outside the grid)
+  uint parents[8];
+  for (int b = 0; b < 8; ++b) parents[b] = findNode(level - 1u, lo + ivec3(b & 1, (b >> 1) & 1, (b >> 2) & 1));
+  int side = 1 << level;
+  for (int n = 0; n < 27; ++n) {
+    ivec3 q = own + ivec3(n % 3, (n / 3) % 3, n / 9) - 1;
+    around[n] = SVO_NO_NEIGHBOUR;
+    if (any(lessThan(q, ivec3(0))) || any(greaterThanEqual(q, ivec3(side)))) continue;
+    ivec3 b = (q >> 1) - lo;
+    uint parent = parents[b.x + 2 * b.y + 4 * b.z];
+    if (parent == SVO_NO_NEIGHBOUR) continue;
+    uint word = nodes[parent].child;
+    uint tile = word & SVO_NODE_CHILD_MASK;
+    if ((word & SVO_NODE_SUBDIVIDE) == 0u || tile == 0u || tile * 8u >= nodeCount) continue;
+    around[n] = tile * 8u + svoChildIndex(uvec3(q) << (depth - level), depth, level - 1u);
+  }
+  around[13] = node;
+}
+
 void gatherNeighbourhood(uint node, uint level, out uint around[27]) {
+  ivec3 own = ivec3(svoUnpackPosition(positions[node]));
+  if (neighbourPointers == 0) {
+    gatherByDescent(node, level, own, around);
+    return;
+  }
   for (int n = 0; n < 27; ++n) around[n] = SVO_NO_NEIGHBOUR;
   around[13] = node;
-  ivec3 own = ivec3(svoUnpackPosition(positions[node]));
   for (int k = 1; k <= 3; ++k) {
     for (int n = 0; n < 27; ++n) {
       ivec3 delta = ivec3(n % 3, (n / 3) % 3, n / 9) - 1;

@@ -80,6 +80,7 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
                      octree.neighbourPool().id());
+    glUniform1i(leaves_.uniform("neighbourPointers"), octree.neighbourPool() ? 1 : 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
                      octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_INJECTION, pool.injection.id());
@@ -101,6 +102,7 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
                        octree.neighbourPool().id());
+      glUniform1i(mipmap_.uniform("neighbourPointers"), octree.neighbourPool() ? 1 : 0);
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
                        octree.nodePositions().id());
       // The level above the leaves reads their colour times their opacity.

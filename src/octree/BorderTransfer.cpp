@@ -35,6 +35,7 @@ void BorderTransfer::bind(const gl::Program& program, Octree& octree, int level,
   glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL, octree.neighbourPool().id());
+  glUniform1i(program.uniform("neighbourPointers"), octree.neighbourPool() ? 1 : 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS, octree.nodePositions().id());
   glUniform3ui(program.uniform("brickGrid"), pool.grid.x, pool.grid.y, pool.grid.z);
   if (accumulators) {

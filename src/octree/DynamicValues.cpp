@@ -249,6 +249,7 @@ DynamicValueStats DynamicValues::finishUpdate(Octree& octree, const FragmentList
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
                      octree.neighbourPool().id());
+    glUniform1i(lists_.uniform("neighbourPointers"), octree.neighbourPool() ? 1 : 0);
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
                      octree.nodePositions().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_MARKS, marks_.id());

@@ -24,8 +24,13 @@ SparseVoxels OctreePipeline::build(const GpuGeometry& geometry, const Grid& grid
     buildValues(v.octree, {&fragments}, profiler, VoxelSlots::Occupied, options);
   }  // the fragment list goes here
   // Only the build needs these. The node positions stay: every border transfer needs them
-  // (the radiance's after each light injection too).
-  v.octree.edit("the build's end", [](Octree::Contents& c) { c.leafAccumulators.reset(); });
+  // (the radiance's after each light injection too). Without the neighbour pool the passes
+  // that read a node's neighbourhood find it by descent (lib/octree_neighbours.glsl): a static
+  // octree needs no pointers once built (an octree that dynamic updates change keeps them).
+  v.octree.edit("the build's end", [](Octree::Contents& c) {
+    c.leafAccumulators.reset();
+    c.neighbourPool.reset();
+  });
   return v;
 }
 
@@ -53,8 +58,10 @@ std::vector<PoolFigure> poolFigures(const SparseVoxels& v) {
   // Allocated: the buffers' sizes and the textures' sizes as the driver reports them;
   // used: the tiles and bricks handed out.
   pools.push_back({"node pool", o.nodePool().size(), o.nodePoolUsedBytes()});
-  pools.push_back({"neighbour pool", o.neighbourPoolBytes(),
-                   std::uint64_t(o.tilesUsed()) * 8 * 6 * sizeof(std::uint32_t)});
+  if (o.neighbourPool()) {  // a finished static build has released it
+    pools.push_back({"neighbour pool", o.neighbourPoolBytes(),
+                     std::uint64_t(o.tilesUsed()) * 8 * 6 * sizeof(std::uint32_t)});
+  }
   pools.push_back({"node positions", o.nodePositions().size(),
                    std::uint64_t(o.tilesUsed()) * 8 * sizeof(std::uint32_t)});
   pools.push_back({"brick opacity", measuredTextureBytes(b.textures.opacity), b.usedTexels() * 4});

@@ -107,7 +107,6 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   // (src/gi/RadiancePool.cpp) name the measured pools.
   plan.frame = {
       {"node pool", nodeBytes, nodeBytes},
-      {"neighbour pool", nodes * 6 * 4, nodes * 6 * 4},
       {"node positions", nodes * 4, nodes * 4},
       {"brick opacity", texels * 4, usedTexels * 4},
       {"voxel map", capacity * SVO_VOXEL_MAP_WORDS * 4, bricks * SVO_VOXEL_MAP_WORDS * 4},
@@ -125,6 +124,7 @@ OctreePlan planOctree(const SceneCounts& counts, std::uint32_t maxBricksPerAxis,
   plan.buildOnly = {
       {"fragment list", fragmentBytes, fragmentBytes},
       {"count step bits", countBytes, countBytes},
+      {"neighbour pool", nodes * 6 * 4, nodes * 6 * 4},
       {"flagged nodes", widest * 4, widest * 4},
       {"leaf accumulators", accumulatorBytes, bricks * perVoxel * SVO_ACCUMULATOR_WORDS * 4},
   };
