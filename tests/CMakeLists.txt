@@ -381,14 +381,15 @@ svo_cli_test("reference rejects an output folder that is a file" "cpu;cli;refere
   "error: --out-dir: .*CMakeLists[.]txt is a file, expected a folder" --
   $<TARGET_FILE:svo> reference --out-dir ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 
-# The speed-accuracy study: a small sweep (two depths, one setting at a time) against a noisy
-# reference at 32x32 writes its JSON, CSV, report and charts; a second test reads them back.
+# The speed-accuracy study: a small sweep (two depths, one setting at a time, the indirect
+# light at full and half resolution) against a noisy reference at 32x32 writes its JSON, CSV,
+# report and charts; a second test reads them back.
 svo_cli_test("study writes its data, report and charts" "gl;cli;study" ok
   "wrote .*study-small/chart-indirect-diffuse[.]png" --
   $<TARGET_FILE:svo> study --depths 4,5 --width 32 --height 32 --reference-rse 0.05
   --out-dir ${SVO_CLI_OUT}/study-small --cache-dir ${SVO_CLI_OUT}/reference-cache)
 add_test(NAME "cli: the study's files hold every configuration"
-  COMMAND /usr/bin/python3 -c "import csv,json,sys; d=json.load(open(sys.argv[1])); c=d['configurations']; assert len(c) == 28, len(c); assert all('indirect-diffuse' in x['errors'] and x['frame_ms'] > 0 for x in c); assert sum(x['parameters']['store'] == 'dense' for x in c) == 14; assert len(d['store_ratios']) == 14 and all(r['passes']['cones'] > 0 for r in d['store_ratios']); rows=list(csv.DictReader(open(sys.argv[2]))); assert len(rows) >= 28 * 4, len(rows); md=open(sys.argv[3]).read(); assert 'D5 7c' in md and 'dense 32' in md; print('ok', len(c), 'configurations', len(rows), 'rows')"
+  COMMAND /usr/bin/python3 -c "import csv,json,sys; d=json.load(open(sys.argv[1])); c=d['configurations']; assert len(c) == 32, len(c); assert all('indirect-diffuse' in x['errors'] and x['frame_ms'] > 0 for x in c); assert sum(x['parameters']['store'] == 'dense' for x in c) == 16; assert sum(x['parameters']['indirect_scale'] == 2 for x in c) == 4; assert len(d['store_ratios']) == 16 and all(r['passes']['cones'] > 0 for r in d['store_ratios']); rows=list(csv.DictReader(open(sys.argv[2]))); assert len(rows) >= 32 * 4, len(rows); md=open(sys.argv[3]).read(); assert 'D5 7c' in md and 'dense 32' in md and '/2' in md; print('ok', len(c), 'configurations', len(rows), 'rows')"
   ${SVO_CLI_OUT}/study-small/study.json ${SVO_CLI_OUT}/study-small/study.csv
   ${SVO_CLI_OUT}/study-small/study.md)
 set_tests_properties("cli: the study's files hold every configuration" PROPERTIES

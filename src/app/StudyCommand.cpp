@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <stdexcept>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +22,7 @@
 #include "gl/Context.h"
 #include "reference/ReferenceCompare.h"
 #include "reference/ReferenceCache.h"
+#include "render/CompositePass.h"
 #include "report/OutputFiles.h"
 #include "scene/SceneDefaults.h"
 #include "voxelize/Grid.h"
@@ -29,6 +31,67 @@ namespace svo::app {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The cone pass's parts as the frame shows them: where they were traced at a lower resolution
+// (--indirect-scales), upsampled by the composite itself (edge-aware, as in the total), run
+// once per part with every other input 0, a unit albedo, and the part's weight alone.
+class PartUpsampler {
+ public:
+  PartUpsampler(const gl::ShaderLibrary& shaders, int width, int height)
+      : pass_(shaders),
+        black_(frameTexture("study.parts.black", GL_RGBA16F, width, height, 0.0f)),
+        white_(frameTexture("study.parts.white", GL_RGBA16F, width, height, 1.0f)),
+        linear_(frameTexture("study.parts.linear", GL_RGBA32F, width, height, 0.0f)),
+        display_(frameTexture("study.parts.display", GL_RGBA8, width, height, 0.0f)),
+        width_(width),
+        height_(height) {}
+
+  // "indirect-diffuse", "glossy" or "ao" of `in` (the renderer's resolved inputs).
+  ImageF part(const std::string& name, const IndirectInputs& in, const GBuffer& g,
+              const CompositeSettings& frame) {
+    CompositeInputs c;
+    c.direct = &black_;
+    c.emission = &black_;
+    c.albedo = &white_;
+    c.position = &g.position;
+    c.normal = &g.normal;
+    c.indirect.diffuse = &black_;
+    c.indirect.glossy = &black_;
+    c.indirect.ao = &white_;
+    CompositeSettings s;
+    s.direct = s.indirectDiffuse = s.glossy = s.ao = 0.0f;
+    s.edgeAwareUpsample = frame.edgeAwareUpsample;
+    if (name == "indirect-diffuse") {
+      c.indirect.diffuse = in.diffuse;
+      s.indirectDiffuse = 1.0f;
+    } else if (name == "glossy") {
+      c.indirect.glossy = in.glossy;
+      s.glossy = 1.0f;
+    } else {
+      c.direct = &white_;  // ao x (1 x direct): the ao alone
+      c.indirect.ao = in.ao;
+      s.direct = 1.0f;
+      s.ao = 1.0f;
+    }
+    Profiler profiler(false);
+    pass_.run(c, s, linear_, display_, width_, height_, profiler);
+    return readTexture(linear_);
+  }
+
+ private:
+  static gl::Texture frameTexture(const char* label, GLenum format, int width, int height,
+                                  float value) {
+    gl::Texture t(label, GL_TEXTURE_2D);
+    glTextureStorage2D(t.id(), 1, format, width, height);
+    const float texel[4] = {value, value, value, 1.0f};
+    glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, texel);
+    return t;
+  }
+
+  CompositePass pass_;
+  gl::Texture black_, white_, linear_, display_;
+  int width_, height_;
+};
 
 // Nearest-neighbour resampling of a part traced at a lower resolution to the frame's size.
 ImageF resampleNearest(const ImageF& in, int width, int height) {
@@ -127,6 +190,12 @@ CLI::App* addStudyCommand(CLI::App& cli, StudyArgs& args) {
       ->capture_default_str();
   cmd->add_flag("!--no-skip-off", args.grid.skipOff,
                 "Do not measure with empty-space skipping off");
+  cmd->add_option("--indirect-scales", args.grid.indirectScales,
+                  "Indirect scales N: the cones traced at the image size / N and upsampled "
+                  "edge-aware, as render's --indirect-scale (1 to 8)")
+      ->check(CLI::Range(1, 8))
+      ->delimiter(',')
+      ->capture_default_str();
   cmd->add_option("--grid", args.grid.grid,
                   "axes: one setting at a time around 7 cones, 60 deg, step 0.5, skipping, at "
                   "every depth; full: every combination")
@@ -238,6 +307,7 @@ int runStudy(const StudyArgs& args) {
                        {"seconds", ref.images.seconds}, {"bounces", rs.bounces},
                        {"folder", ref.folder.string()}, {"noise", noise}};
   Batch batch("study");
+  std::unique_ptr<PartUpsampler> upsampler;  // made at the first configuration traced smaller
   int builtDepth = -1;
   StoreKind builtStore = StoreKind::Octree;
   const auto start = std::chrono::steady_clock::now();
@@ -278,11 +348,38 @@ int runStudy(const StudyArgs& args) {
       const IndirectInputs in = renderer.resolvedIndirect();
       std::map<std::string, ImageF> parts;
       parts["direct"] = readTexture(renderer.direct());
-      parts["indirect-diffuse"] =
-          resampleNearest(readTexture(*in.diffuse), args.width, args.height);
-      parts["glossy"] = resampleNearest(readTexture(*in.glossy), args.width, args.height);
-      parts["ao"] = resampleNearest(readTexture(*in.ao), args.width, args.height);
+      for (const char* name : {"indirect-diffuse", "glossy", "ao"}) {
+        const gl::Texture* t = std::string(name) == "glossy" ? in.glossy
+                               : std::string(name) == "ao"   ? in.ao
+                                                             : in.diffuse;
+        if (c.indirectScale > 1) {
+          // As the total shows it: the composite's own upsampling.
+          if (!upsampler) upsampler = std::make_unique<PartUpsampler>(shaders, args.width, args.height);
+          parts[name] = upsampler->part(name, in, renderer.gbuffer(), settings.composite);
+        } else {
+          parts[name] = resampleNearest(readTexture(*t), args.width, args.height);
+        }
+      }
       parts["total"] = readTexture(renderer.linear());
+      {
+        // The parts are what the total is made of: emission + direct + albedo x diffuse +
+        // glossy (the study's composite has no AO), pixel for pixel, at every scale.
+        const ImageF emission = readTexture(renderer.gbuffer().emission);
+        const ImageF albedo = readTexture(renderer.gbuffer().albedo);
+        const ImageF& total = parts["total"];
+        double worst = 0.0;
+        for (std::size_t k = 0; k < total.rgba.size(); ++k) {
+          if (k % 4 == 3) continue;
+          const double sum = double(emission.rgba[k]) + double(parts["direct"].rgba[k]) +
+                             double(albedo.rgba[k]) * double(parts["indirect-diffuse"].rgba[k]) +
+                             double(parts["glossy"].rgba[k]);
+          worst = std::max(worst, std::abs(sum - double(total.rgba[k])) / (std::abs(sum) + 1e-3));
+        }
+        if (!(worst <= 1e-4)) {
+          throw std::logic_error("the parts do not add up to the total (relative difference " +
+                                 std::to_string(worst) + ")");
+        }
+      }
       const ImageF positions = readTexture(renderer.gbuffer().position);
       // A geometric edge: the mesh changes, or the surface point jumps by more than 5% of the
       // camera's distance to the scene (a silhouette within one mesh).

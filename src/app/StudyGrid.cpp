@@ -12,7 +12,8 @@ std::string StudyConfig::settingsId() const {
   char text[96];
   std::snprintf(text, sizeof text, "d%d-c%s-a%.0f-s%.2f-%s", depth, coneSet.c_str(),
                 double(aperture), double(step), skip ? "skip" : "noskip");
-  return text;
+  // Full resolution keeps the ids it always had (cached images and reports name them).
+  return indirectScale > 1 ? std::string(text) + "-x" + std::to_string(indirectScale) : std::string(text);
 }
 
 std::string StudyConfig::id() const {
@@ -21,8 +22,9 @@ std::string StudyConfig::id() const {
 
 std::string StudyConfig::label() const {
   char text[96];
-  std::snprintf(text, sizeof text, "%sc %.0f\u00b0 s%.2g%s", coneSet.c_str(), double(aperture),
-                double(step), skip ? "" : " no-skip");
+  std::snprintf(text, sizeof text, "%sc %.0f\u00b0 s%.2g%s%s", coneSet.c_str(), double(aperture),
+                double(step), skip ? "" : " no-skip",
+                indirectScale > 1 ? (" /" + std::to_string(indirectScale)).c_str() : "");
   return (store == StoreKind::Dense ? storeFamily(store, depth) + " "
                                     : "D" + std::to_string(depth) + " ") +
          text;
@@ -35,7 +37,7 @@ std::string StudyConfig::family() const {
 nlohmann::json StudyConfig::parameters() const {
   return {{"store", storeName(store)}, {"depth", depth}, {"cones", coneSet},
           {"aperture", aperture},      {"step", step},   {"skip", skip},
-          {"ao_falloff", aoFalloff}};
+          {"ao_falloff", aoFalloff},   {"indirect_scale", indirectScale}};
 }
 
 IndirectSettings StudyConfig::indirect() const {
@@ -46,6 +48,7 @@ IndirectSettings StudyConfig::indirect() const {
   f.stepFactor = step;
   f.skipEmpty = skip;
   f.aoFalloff = aoFalloff;
+  f.indirectScale = indirectScale;
   return indirectSettingsOf(f);
 }
 
@@ -55,6 +58,14 @@ std::vector<StudyConfig> studyConfigs(const StudyGridArgs& args) {
     throw std::invalid_argument("--cones, --apertures, --steps: expected at least one value each");
   }
   for (const std::string& c : args.coneSets) (void)parseConeSet(c);  // throws naming it
+  if (args.indirectScales.empty()) {
+    throw std::invalid_argument("--indirect-scales: expected at least one scale");
+  }
+  for (int s : args.indirectScales) {
+    if (s < 1 || s > 8) {
+      throw std::invalid_argument("--indirect-scales: " + std::to_string(s) + ", expected 1 to 8");
+    }
+  }
   if (args.stores.empty()) throw std::invalid_argument("--store: expected octree, dense or both");
   std::vector<StoreKind> stores;
   for (const std::string& s : args.stores) stores.push_back(parseStoreKind(s));
@@ -93,17 +104,25 @@ std::vector<StudyConfig> studyConfigs(const StudyGridArgs& args) {
           v.skip = false;
           add(v);
         }
+        for (int s : args.indirectScales) {
+          StudyConfig v = base;
+          v.indirectScale = s;
+          add(v);
+        }
       } else if (args.grid == "full") {
         for (const std::string& c : args.coneSets) {
           for (float a : args.apertures) {
             for (float s : args.steps) {
               for (int k = 0; k < (args.skipOff ? 2 : 1); ++k) {
-                StudyConfig v = base;
-                v.coneSet = c;
-                v.aperture = a;
-                v.step = s;
-                v.skip = k == 0;
-                add(v);
+                for (int n : args.indirectScales) {
+                  StudyConfig v = base;
+                  v.coneSet = c;
+                  v.aperture = a;
+                  v.step = s;
+                  v.skip = k == 0;
+                  v.indirectScale = n;
+                  add(v);
+                }
               }
             }
           }
