@@ -32,8 +32,12 @@ layout(binding = SVO_TEX_RADIANCE_OPACITY) uniform sampler3D opacityPool;
 layout(binding = SVO_TEX_RADIANCE_LEAF) uniform sampler3D leafColour;
 
 uniform uint level;
-uniform int childrenAreLeaves;  // 1 at the level above the leaves
 uniform int leafLayerTexel0;    // the pool's z texel where the leaf colour texture starts
+// SVO_CHILDREN_ARE_LEAVES: the variant for the level above the leaves, whose children hold one
+// colour: each lattice point's isotropic opacity is fetched once with its directional ones
+// (not once per axis), and the + and - directions of an axis read the same values, so the
+// variant keeps no second value array (its arrays stay smaller than the other variant's, which
+// matters on llvmpipe: docs/benchmarks.md).
 
 // Radiance of direction d at texel t (the six samplers by name).
 vec3 fetchRadiance(int d, ivec3 t) {
@@ -49,12 +53,19 @@ vec3 fetchRadiance(int d, ivec3 t) {
 
 ivec3 texel[SVO_LATTICE_POINTS];
 vec3 alpha[SVO_LATTICE_POINTS];
+#ifdef SVO_CHILDREN_ARE_LEAVES
+float iso[SVO_LATTICE_POINTS];
+#endif
 // The lattice points that the two directions along an axis read: those one step before or
 // after a sample along the axis (odd coordinate on the axis, k = 0..3 for -1, 1, 3, 5), any
 // on the other two (i, j = 0..6 for -1..5); index k + 4 (i + 7 j). Their radiance in the +
 // and the - direction, and their opacity along the axis.
 vec3 valueP[196];
+#ifdef SVO_CHILDREN_ARE_LEAVES
+#define valueN valueP  // a leaf's radiance is the same both ways along an axis
+#else
 vec3 valueN[196];
+#endif
 float alphaAxis[196];
 // Rows filtered across u, per direction: sample m (0..2) along the axis, su (0..2) along u,
 // lattice j along v; index m + 3 (su + 3 j).
@@ -87,7 +98,11 @@ void main() {
     ivec3 p = latticePoint(a);
     bool onRow = ((p.x & 1) | (p.y & 1) | (p.z & 1)) != 0;
     texel[a] = onRow ? latticeTexel(p) : ivec3(-1);
-    alpha[a] = texel[a].x < 0 ? vec3(0.0) : texelFetch(opacityPool, texel[a], 0).xyz;
+    vec4 o = texel[a].x < 0 ? vec4(0.0) : texelFetch(opacityPool, texel[a], 0);
+    alpha[a] = o.xyz;
+#ifdef SVO_CHILDREN_ARE_LEAVES
+    iso[a] = o.w;
+#endif
   }
   // The two directions along an axis share their points and opacities.
   for (int axis = 0; axis < 3; ++axis) {
@@ -96,16 +111,13 @@ void main() {
       int a = latticeIndex(onAxes(axis, u, v, 2 * (c % 4) - 1, (c / 4) % 7 - 1, c / 28 - 1));
       ivec3 t = texel[a];
       alphaAxis[c] = alpha[a][axis];
-      if (childrenAreLeaves != 0) {
-        float iso = t.x < 0 ? 0.0 : texelFetch(opacityPool, t, 0).w;
-        vec3 leaf = iso > 0.0 ? texelFetch(leafColour, t - ivec3(0, 0, leafLayerTexel0), 0).rgb * (alphaAxis[c] / iso)
-                              : vec3(0.0);
-        valueP[c] = leaf;
-        valueN[c] = leaf;
-        continue;
-      }
+#ifdef SVO_CHILDREN_ARE_LEAVES
+      valueP[c] = iso[a] > 0.0 ? texelFetch(leafColour, t - ivec3(0, 0, leafLayerTexel0), 0).rgb * (alphaAxis[c] / iso[a])
+                               : vec3(0.0);
+#else
       valueP[c] = t.x < 0 ? vec3(0.0) : fetchRadiance(2 * axis, t);
       valueN[c] = t.x < 0 ? vec3(0.0) : fetchRadiance(2 * axis + 1, t);
+#endif
     }
     // The rows through the samples' lattice positions (sample m on the axis, every lattice
     // position across it), composed front to back (+: from point m to m + 1; -: back), then

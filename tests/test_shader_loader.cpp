@@ -146,6 +146,7 @@ std::vector<PassProgram> passPrograms() {
       {{"light_injection.comp"}, {{"SVO_DENSE_STORE", "1"}, {"SVO_CUBE", "1"}}},
       {{"radiance_leaves.comp"}, {}},
       {{"radiance_mipmap.comp"}, {}},
+      {{"radiance_mipmap.comp"}, {{"SVO_CHILDREN_ARE_LEAVES", "1"}}},
       {{"radiance_bounce.comp"}, {}},
       {{"cone_trace.comp"}, {}},
       {{"cone_trace.comp"}, dense},

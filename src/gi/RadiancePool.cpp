@@ -37,7 +37,9 @@ std::vector<PoolFigure> radiancePoolFigures(const RadiancePool& pool, const Bric
 
 RadianceBuilder::RadianceBuilder(const gl::ShaderLibrary& shaders)
     : leaves_(shaders.build("radiance.leaves", {"radiance_leaves.comp"})),
-      mipmap_(shaders.build("radiance.mipmap", {"radiance_mipmap.comp"})) {}
+      mipmap_(shaders.build("radiance.mipmap", {"radiance_mipmap.comp"})),
+      mipmapAboveLeaves_(shaders.build("radiance.mipmap.above_leaves", {"radiance_mipmap.comp"},
+                                       {{"SVO_CHILDREN_ARE_LEAVES", "1"}})) {}
 
 void RadianceBuilder::prepare(const Octree& octree, RadiancePool& pool) {
   const BrickPool& bricks = octree.bricks();
@@ -95,24 +97,24 @@ void RadianceBuilder::run(const Octree& octree, RadiancePool& pool, Profiler& pr
   for (int level = D - 1; level >= 1; --level) {
     {
       auto s = profiler.scope("radiance.mipmap.level" + std::to_string(level));
-      mipmap_.use();
-      glUniform1ui(mipmap_.uniform("level"), GLuint(level));
-      glUniform1ui(mipmap_.uniform("depth"), GLuint(D));
-      glUniform1ui(mipmap_.uniform("nodeCount"), GLuint(octree.nodeCount()));
+      // The level above the leaves reads their colour times their opacity.
+      const gl::Program& program = level == D - 1 ? mipmapAboveLeaves_ : mipmap_;
+      program.use();
+      glUniform1ui(program.uniform("level"), GLuint(level));
+      glUniform1ui(program.uniform("depth"), GLuint(D));
+      glUniform1ui(program.uniform("nodeCount"), GLuint(octree.nodeCount()));
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POOL, octree.nodePool().id());
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NEIGHBOUR_POOL,
                        octree.neighbourPool().id());
-      glUniform1i(mipmap_.uniform("neighbourPointers"), octree.neighbourPool() ? 1 : 0);
+      glUniform1i(program.uniform("neighbourPointers"), octree.neighbourPool() ? 1 : 0);
       glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_NODE_POSITIONS,
                        octree.nodePositions().id());
-      // The level above the leaves reads their colour times their opacity.
-      glUniform1i(mipmap_.uniform("childrenAreLeaves"), level == D - 1 ? 1 : 0);
-      glUniform1i(mipmap_.uniform("leafLayerTexel0"), GLint(pool.leafLayer0 * 3));
+      glUniform1i(program.uniform("leafLayerTexel0"), GLint(pool.leafLayer0 * 3));
       pool.bindSamplers(SVO_TEX_RADIANCE_XP);
       glBindTextureUnit(SVO_TEX_RADIANCE_LEAF, pool.leafColour.id());
       glBindTextureUnit(SVO_TEX_RADIANCE_OPACITY, bricks.textures.opacity.id());
       pool.bindImages(SVO_IMG_RADIANCE_XP, GL_WRITE_ONLY);
-      dispatchLevelNodes(octree, level, mipmap_);
+      dispatchLevelNodes(octree, level, program);
       glMemoryBarrier(GL_SHADER_IMAGE_ACCESS_BARRIER_BIT | GL_TEXTURE_FETCH_BARRIER_BIT);
     }
   }

@@ -72,6 +72,7 @@ class RadianceBuilder {
  private:
   gl::Program leaves_;
   gl::Program mipmap_;
+  gl::Program mipmapAboveLeaves_;  // the level above the leaves (SVO_CHILDREN_ARE_LEAVES)
 };
 
 }  // namespace svo
