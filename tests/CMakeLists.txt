@@ -498,14 +498,15 @@ endif()
 # Where the indirect light's error comes from (svo cone-check): on a closed box of uniform
 # emission and no reflection, every ray and every cone sees radiance 1, so the ray-cast
 # hemisphere and cone-model estimates are exactly 1 (the cone model to the float weights,
-# 1e-6). The cone tracer's own value there, a known shortfall, is measured by "a point inside
+# 1e-6), so the cone model's per-point mean relative error is 0, and the tracer's is at least
+# its mean's relative error (|mean - 1| <= mean |x - 1|). The cone tracer's own value there, a known shortfall, is measured by "a point inside
 # a closed emissive box gathers the walls' radiance" in svo_tests.
 svo_cli_test("cone-check writes its table and JSON" "gl;cli;accuracy" ok
   "all +[0-9]+ +1[.]0000 +1[.]0000 " --
   $<TARGET_FILE:svo> cone-check ${CMAKE_CURRENT_SOURCE_DIR}/data/cone-check/emissive-box.json
   --stride 16 --cone-rays 64 --hemisphere-rays 64 --json ${SVO_CLI_OUT}/cone-check-box.json)
 add_test(NAME "cli: cone-check: the ray-cast estimates are exact in the emissive box"
-  COMMAND /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=list(d['surfaces'].values()) + [d['all']]; assert len(s) >= 4 and d['all']['points'] > 0; bad=[x for x in s if abs(x['hemisphere'] - 1) > 1e-9 or abs(x['cone_model'] - 1) > 1e-6 or not all(abs(c['truth_radiance'] - 1) < 1e-9 and abs(c['truth_hit_fraction'] - 1) < 1e-9 for c in x['cones'])]; assert not bad, bad; assert abs(sum(c['weight'] for c in d['all']['cones']) - 3.14159265) < 1e-4; print('exact on', d['all']['points'], 'points; tracer', d['all']['tracer'])"
+  COMMAND /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=list(d['surfaces'].values()) + [d['all']]; assert len(s) >= 4 and d['all']['points'] > 0; bad=[x for x in s if abs(x['hemisphere'] - 1) > 1e-9 or abs(x['cone_model'] - 1) > 1e-6 or not all(abs(c['truth_radiance'] - 1) < 1e-9 and abs(c['truth_hit_fraction'] - 1) < 1e-9 for c in x['cones'])]; assert not bad, bad; assert abs(sum(c['weight'] for c in d['all']['cones']) - 3.14159265) < 1e-4; bad=[x for x in s if x['cone_model_mean_relative_error'] > 1e-6 or x['tracer_mean_relative_error'] < abs(x['tracer'] - 1) / 1.01 - 1e-9]; assert not bad, bad; print('exact on', d['all']['points'], 'points; tracer', d['all']['tracer'])"
   ${SVO_CLI_OUT}/cone-check-box.json)
 set_tests_properties("cli: cone-check: the ray-cast estimates are exact in the emissive box"
   PROPERTIES LABELS "gl;cli;accuracy" DEPENDS "cli: cone-check writes its table and JSON" TIMEOUT 60)

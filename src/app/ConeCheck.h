@@ -17,6 +17,10 @@ namespace svo::app {
 struct ConeCheckSums {
   int points = 0;
   double hemisphere = 0.0, coneModel = 0.0, tracer = 0.0;
+  // Sums of |x - hemisphere| / (hemisphere + f), f = 1% of the mean hemisphere over all
+  // points (the study's mean relative error, docs/accuracy.md): per point, the cone model's
+  // and the tracer's error against the hemisphere.
+  double coneModelRelError = 0.0, tracerRelError = 0.0;
   std::vector<double> truthL, truthHit, tracerL, tracerOpacity;  // per cone of the set
 
   [[nodiscard]] double mean(double sum) const { return points > 0 ? sum / points : 0.0; }

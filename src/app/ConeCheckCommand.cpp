@@ -70,7 +70,7 @@ struct PointResult {
   std::vector<double> truthL, truthHit, tracerL, tracerOpacity;  // per cone of the set
 };
 
-void addPoint(ConeCheckSums& s, const PointResult& r) {
+void addPoint(ConeCheckSums& s, const PointResult& r, double relFloor) {
   if (s.truthL.empty()) {
     s.truthL.assign(r.truthL.size(), 0.0);
     s.truthHit = s.tracerL = s.tracerOpacity = s.truthL;
@@ -79,6 +79,8 @@ void addPoint(ConeCheckSums& s, const PointResult& r) {
   s.hemisphere += r.hemisphere;
   s.coneModel += r.coneModel;
   s.tracer += r.tracer;
+  s.coneModelRelError += std::abs(r.coneModel - r.hemisphere) / (r.hemisphere + relFloor);
+  s.tracerRelError += std::abs(r.tracer - r.hemisphere) / (r.hemisphere + relFloor);
   for (std::size_t c = 0; c < r.truthL.size(); ++c) {
     s.truthL[c] += r.truthL[c];
     s.truthHit[c] += r.truthHit[c];
@@ -114,16 +116,19 @@ nlohmann::json sumsJson(const ConeCheckSums& s, const std::vector<Cone>& cones) 
           {"cone_set_ratio", s.hemisphere > 0.0 ? s.coneModel / s.hemisphere : 0.0},
           {"voxel_ratio", s.coneModel > 0.0 ? s.tracer / s.coneModel : 0.0},
           {"total_ratio", s.hemisphere > 0.0 ? s.tracer / s.hemisphere : 0.0},
+          {"cone_model_mean_relative_error", s.coneModelRelError / n},
+          {"tracer_mean_relative_error", s.tracerRelError / n},
           {"cones", perCone}};
 }
 
 void printSums(const std::string& name, const ConeCheckSums& s, bool perCone) {
   const double n = std::max(s.points, 1);
-  std::printf("%-16s %6d %10.4f %10.4f %10.4f   %6.3f %6.3f %6.3f\n", name.c_str(), s.points,
-              s.hemisphere / n, s.coneModel / n, s.tracer / n,
+  std::printf("%-16s %6d %10.4f %10.4f %10.4f   %6.3f %6.3f %6.3f   %5.1f%% %5.1f%%\n",
+              name.c_str(), s.points, s.hemisphere / n, s.coneModel / n, s.tracer / n,
               s.hemisphere > 0.0 ? s.coneModel / s.hemisphere : 0.0,
               s.coneModel > 0.0 ? s.tracer / s.coneModel : 0.0,
-              s.hemisphere > 0.0 ? s.tracer / s.hemisphere : 0.0);
+              s.hemisphere > 0.0 ? s.tracer / s.hemisphere : 0.0,
+              100.0 * s.coneModelRelError / n, 100.0 * s.tracerRelError / n);
   if (!perCone) return;
   for (std::size_t c = 0; c < s.truthL.size(); ++c) {
     std::printf("    cone %zu: radiance rays %.4f tracer %.4f | hit fraction %.2f, opacity %.2f\n",
@@ -309,13 +314,17 @@ ConeCheckResult measureConeCheck(Scene scene, Camera camera, const ConeCheckArgs
   ConeCheckResult out;
   out.depth = depth;
   out.cones = cones;
+  double hemisphereMean = 0.0;
+  for (const PointResult& r : results) hemisphereMean += r.hemisphere;
+  hemisphereMean /= double(results.size());
+  const double relFloor = 0.01 * hemisphereMean;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const int mesh = points[i].mesh;
     const std::string name = mesh >= 0 && std::size_t(mesh) < scene.meshes.size()
                                  ? scene.meshes[std::size_t(mesh)].name
                                  : std::string("?");
-    addPoint(out.byMesh[name], results[i]);
-    addPoint(out.all, results[i]);
+    addPoint(out.byMesh[name], results[i], relFloor);
+    addPoint(out.all, results[i], relFloor);
   }
   return out;
 }
@@ -328,8 +337,9 @@ int runConeCheck(const ConeCheckArgs& args) {
   const std::vector<Cone>& cones = result.cones;
   std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s cones %.0f deg:\n",
               depth, args.store.c_str(), args.coneSet.c_str(), double(args.apertureDegrees));
-  std::printf("%-16s %6s %10s %10s %10s   %6s %6s %6s\n", "surface", "points", "hemisphere",
-              "cone model", "tracer", "set", "voxels", "total");
+  std::printf("%-16s %6s %10s %10s %10s   %6s %6s %6s   %6s %6s\n", "surface", "points",
+              "hemisphere", "cone model", "tracer", "set", "voxels", "total", "set MRE",
+              "MRE");
   nlohmann::json surfacesJson = nlohmann::json::object();
   for (const auto& [name, s] : result.byMesh) {
     printSums(name, s, args.perCone);
@@ -337,7 +347,8 @@ int runConeCheck(const ConeCheckArgs& args) {
   }
   printSums("all", result.all, args.perCone);
   std::printf("(set = cone model / hemisphere: the cone set's error; voxels = tracer / cone "
-              "model: the voxel store's)\n");
+              "model: the voxel store's; set MRE and MRE: the per-point mean relative error of "
+              "the cone model and of the tracer against the hemisphere)\n");
   if (!args.json.empty()) {
     const nlohmann::json j{{"scene", scene.source},
                            {"depth", depth},
