@@ -124,7 +124,7 @@ bool writeAll(int fd, const std::string& bytes) {
   return true;
 }
 
-[[maybe_unused]] std::uint64_t addressSpaceNow() {
+std::uint64_t addressSpaceNow() {
   long pages = 0;
   if (FILE* f = std::fopen("/proc/self/statm", "r")) {
     if (std::fscanf(f, "%ld", &pages) != 1) pages = 0;
@@ -147,12 +147,13 @@ bool writeAll(int fd, const std::string& bytes) {
   ::alarm(seconds);
   rlimit cpu{seconds, seconds};
   ::setrlimit(RLIMIT_CPU, &cpu);
-#ifndef SVO_ASAN  // AddressSanitizer reserves terabytes of shadow address space
+  // The budget comes on top of the address space the process holds now, which under
+  // AddressSanitizer includes its terabytes of reserved shadow and allocator space: the
+  // limit then bounds what the reader maps beyond them, as it does without it.
   const std::uint64_t budget =
       detail::kVdbReaderBaseBytes + detail::kVdbReaderBytesPerFileByte * fileBytes;
   rlimit as{addressSpaceNow() + budget, addressSpaceNow() + budget};
   ::setrlimit(RLIMIT_AS, &as);
-#endif
   std::string answer;
   try {
     answer = encode(detail::readVdbInProcess(path, level));
