@@ -13,7 +13,7 @@ layout(std430, binding = SVO_BIND_LEAF_ACCUMULATORS) readonly restrict buffer Le
   int accumulators[];
 };
 layout(std430, binding = SVO_BIND_VOXEL_MAP) writeonly restrict buffer VoxelMap { uvec2 voxelMap[]; };
-layout(std430, binding = SVO_BIND_BRICK_COUNTER) restrict buffer SlotCounter { uint slots; };
+layout(std430, binding = SVO_BIND_VOXEL_SLOT_COUNTER) restrict buffer SlotCounter { uint slots; };
 
 uniform uint brickCount;  // the pool's capacity
 

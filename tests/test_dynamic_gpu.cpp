@@ -11,6 +11,7 @@
 #include "octree/OctreePipeline.h"
 #include "octree/ReferenceBricks.h"
 #include "octree/DynamicOctree.h"
+#include "octree/DynamicValues.h"
 #include "octree/NodePool.h"
 #include "octree/OctreeBuilder.h"
 #include "octree/OctreeNeighbours.h"
@@ -157,4 +158,31 @@ TEST_CASE(
   CHECK(values.maxErr[3] <= 1.0 / 255.0 + 1e-6);
   CHECK(double(values.differing) <= 1e-3 * double(values.compared * 16));
   CHECK(maxTouched > 0);  // the block shares nodes with the floor
+}
+
+// A static build gives slots to the occupied voxels only (VoxelSlots::Occupied): a voxel that a
+// dynamic update fills later would have none, so the dynamic values and the pool's growth
+// refuse such an octree by name instead of writing past its leaf values.
+TEST_CASE("dynamic updates refuse an octree whose voxel slots are the occupied voxels only",
+          "[gl][dynamic]") {
+  static OctreeBuilder builder(test::shaderLibrary());
+  static OctreePipeline pipeline(test::shaderLibrary());
+  const Scene scene = loadDefaultScene();
+  const Grid grid = makeGrid(scene, 5);
+  FragmentList list;
+  (void)voxelize(scene, MeshFilter::Static, grid, &list);
+  Profiler profiler(false);
+  Octree octree = builder.build(list, profiler);
+  pipeline.buildValues(octree, {&list}, profiler, VoxelSlots::Occupied);
+  REQUIRE_FALSE(octree.bricks().slotsPerBrick);
+  DynamicValues values(test::shaderLibrary());
+  CHECK_THROWS_AS(values.setStatic(octree, octree.tilesUsed()), std::logic_error);
+  CHECK_THROWS_WITH(values.setStatic(octree, octree.tilesUsed()),
+                    Catch::Contains("VoxelSlots::PerBrick"));
+
+  BrickPool compact;
+  compact.grid = glm::uvec3(4, 4, 1);
+  CHECK_FALSE(growBrickPool(compact, 8));  // no growth asked for: nothing to refuse
+  CHECK_THROWS_WITH(growBrickPool(compact, 64), Catch::Contains("VoxelSlots::PerBrick"));
+  CHECK(compact.capacity() == 16);  // refused before anything was made
 }

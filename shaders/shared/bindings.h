@@ -31,6 +31,7 @@
 #define SVO_BIND_INJECTION 16         // Injection: the radiance injection accumulators
 #define SVO_BIND_LEAF_VALUES 17       // LeafValues: each leaf's own values (shared/brick.h)
 #define SVO_BIND_VOXEL_MAP 18         // VoxelMap: each brick's voxel slots (shared/brick.h)
+#define SVO_BIND_VOXEL_SLOT_COUNTER 19  // SlotCounter: voxel_map.comp's slots handed out
 
 // Buffers of single passes (their numbers overlap the octree's in other programs).
 #define SVO_BIND_VOXELIZE_PARAMS 0   // voxelize: uniform block VoxelizeParamsBlock

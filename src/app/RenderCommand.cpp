@@ -19,6 +19,7 @@
 #include "gi/GlobalIllumination.h"
 #include "gl/ShaderLoader.h"
 #include "render/Image.h"
+#include "render/PartUpsampler.h"
 #include "render/Renderer.h"
 #include "render/ToneMap.h"
 #include "gl/Checks.h"
@@ -77,23 +78,6 @@ const char* lightTypeName(LightType t) {
 
 glm::vec3 vec3Of(const std::vector<float>& v) {
   return {v[0], v[1], v[2]};
-}
-
-// Nearest-neighbour resampling of an indirect input (any size) to the frame size.
-ImageF resample(const ImageF& in, int width, int height) {
-  if (in.width == width && in.height == height) return in;
-  ImageF out{width, height, std::vector<float>(std::size_t(width) * std::size_t(height) * 4)};
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const int sx = std::min(in.width - 1, x * in.width / width);
-      const int sy = std::min(in.height - 1, y * in.height / height);
-      const glm::vec4 v = in.at(sx, sy);
-      for (int k = 0; k < 4; ++k)
-        out.rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(k)] =
-            v[k];
-    }
-  }
-  return out;
 }
 
 struct PendingPng {
@@ -211,9 +195,12 @@ int runRender(const RenderArgs& args) {
     if (!args.partsDir.empty()) {
       const IndirectInputs in = renderer.resolvedIndirect();
       parts[0] = readTexture(renderer.direct());
-      parts[1] = resample(readTexture(*in.diffuse), args.width, args.height);
-      parts[2] = resample(readTexture(*in.glossy), args.width, args.height);
-      parts[3] = resample(readTexture(*in.ao), args.width, args.height);
+      // As the total shows them: traced smaller (--indirect-scale), upsampled by the
+      // composite itself (render/PartUpsampler.h).
+      PartUpsampler upsampler(shaders, args.width, args.height);
+      parts[1] = upsampler.part("indirect-diffuse", in, renderer.gbuffer(), settings.composite);
+      parts[2] = upsampler.part("glossy", in, renderer.gbuffer(), settings.composite);
+      parts[3] = upsampler.part("ao", in, renderer.gbuffer(), settings.composite);
       normal = readTexture(renderer.gbuffer().normal);
       albedo = readTexture(renderer.gbuffer().albedo);
     }

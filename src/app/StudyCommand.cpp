@@ -23,6 +23,7 @@
 #include "reference/ReferenceCompare.h"
 #include "reference/ReferenceCache.h"
 #include "render/CompositePass.h"
+#include "render/PartUpsampler.h"
 #include "report/OutputFiles.h"
 #include "scene/SceneDefaults.h"
 #include "voxelize/Grid.h"
@@ -32,84 +33,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The cone pass's parts as the frame shows them: where they were traced at a lower resolution
-// (--indirect-scales), upsampled by the composite itself (edge-aware, as in the total), run
-// once per part with every other input 0, a unit albedo, and the part's weight alone.
-class PartUpsampler {
- public:
-  PartUpsampler(const gl::ShaderLibrary& shaders, int width, int height)
-      : pass_(shaders),
-        black_(frameTexture("study.parts.black", GL_RGBA16F, width, height, 0.0f)),
-        white_(frameTexture("study.parts.white", GL_RGBA16F, width, height, 1.0f)),
-        linear_(frameTexture("study.parts.linear", GL_RGBA32F, width, height, 0.0f)),
-        display_(frameTexture("study.parts.display", GL_RGBA8, width, height, 0.0f)),
-        width_(width),
-        height_(height) {}
-
-  // "indirect-diffuse", "glossy" or "ao" of `in` (the renderer's resolved inputs).
-  ImageF part(const std::string& name, const IndirectInputs& in, const GBuffer& g,
-              const CompositeSettings& frame) {
-    CompositeInputs c;
-    c.direct = &black_;
-    c.emission = &black_;
-    c.albedo = &white_;
-    c.position = &g.position;
-    c.normal = &g.normal;
-    c.indirect.diffuse = &black_;
-    c.indirect.glossy = &black_;
-    c.indirect.ao = &white_;
-    CompositeSettings s;
-    s.direct = s.indirectDiffuse = s.glossy = s.ao = 0.0f;
-    s.edgeAwareUpsample = frame.edgeAwareUpsample;
-    if (name == "indirect-diffuse") {
-      c.indirect.diffuse = in.diffuse;
-      s.indirectDiffuse = 1.0f;
-    } else if (name == "glossy") {
-      c.indirect.glossy = in.glossy;
-      s.glossy = 1.0f;
-    } else {
-      c.direct = &white_;  // ao x (1 x direct): the ao alone
-      c.indirect.ao = in.ao;
-      s.direct = 1.0f;
-      s.ao = 1.0f;
-    }
-    Profiler profiler(false);
-    pass_.run(c, s, linear_, display_, width_, height_, profiler);
-    return readTexture(linear_);
-  }
-
- private:
-  static gl::Texture frameTexture(const char* label, GLenum format, int width, int height,
-                                  float value) {
-    gl::Texture t(label, GL_TEXTURE_2D);
-    glTextureStorage2D(t.id(), 1, format, width, height);
-    const float texel[4] = {value, value, value, 1.0f};
-    glClearTexImage(t.id(), 0, GL_RGBA, GL_FLOAT, texel);
-    return t;
-  }
-
-  CompositePass pass_;
-  gl::Texture black_, white_, linear_, display_;
-  int width_, height_;
-};
-
-// Nearest-neighbour resampling of a part traced at a lower resolution to the frame's size.
-ImageF resampleNearest(const ImageF& in, int width, int height) {
-  if (in.width == width && in.height == height) return in;
-  ImageF out{width, height, std::vector<float>(std::size_t(width) * std::size_t(height) * 4)};
-  for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      const int sx = std::min(in.width - 1, x * in.width / width);
-      const int sy = std::min(in.height - 1, y * in.height / height);
-      for (int c = 0; c < 4; ++c) {
-        out.rgba[(std::size_t(y) * std::size_t(width) + std::size_t(x)) * 4 + std::size_t(c)] =
-            in.rgba[(std::size_t(sy) * std::size_t(in.width) + std::size_t(sx)) * 4 +
-                    std::size_t(c)];
-      }
-    }
-  }
-  return out;
-}
 
 std::string minutes(double seconds) {
   char text[32];
@@ -307,7 +230,7 @@ int runStudy(const StudyArgs& args) {
                        {"seconds", ref.images.seconds}, {"bounces", rs.bounces},
                        {"folder", ref.folder.string()}, {"noise", noise}};
   Batch batch("study");
-  std::unique_ptr<PartUpsampler> upsampler;  // made at the first configuration traced smaller
+  std::unique_ptr<PartUpsampler> upsampler;  // made at the first configuration
   int builtDepth = -1;
   StoreKind builtStore = StoreKind::Octree;
   const auto start = std::chrono::steady_clock::now();
@@ -348,17 +271,10 @@ int runStudy(const StudyArgs& args) {
       const IndirectInputs in = renderer.resolvedIndirect();
       std::map<std::string, ImageF> parts;
       parts["direct"] = readTexture(renderer.direct());
+      // As the total shows them: at a lower resolution, the composite's own upsampling.
+      if (!upsampler) upsampler = std::make_unique<PartUpsampler>(shaders, args.width, args.height);
       for (const char* name : {"indirect-diffuse", "glossy", "ao"}) {
-        const gl::Texture* t = std::string(name) == "glossy" ? in.glossy
-                               : std::string(name) == "ao"   ? in.ao
-                                                             : in.diffuse;
-        if (c.indirectScale > 1) {
-          // As the total shows it: the composite's own upsampling.
-          if (!upsampler) upsampler = std::make_unique<PartUpsampler>(shaders, args.width, args.height);
-          parts[name] = upsampler->part(name, in, renderer.gbuffer(), settings.composite);
-        } else {
-          parts[name] = resampleNearest(readTexture(*t), args.width, args.height);
-        }
+        parts[name] = upsampler->part(name, in, renderer.gbuffer(), settings.composite);
       }
       parts["total"] = readTexture(renderer.linear());
       {
@@ -366,15 +282,9 @@ int runStudy(const StudyArgs& args) {
         // glossy (the study's composite has no AO), pixel for pixel, at every scale.
         const ImageF emission = readTexture(renderer.gbuffer().emission);
         const ImageF albedo = readTexture(renderer.gbuffer().albedo);
-        const ImageF& total = parts["total"];
-        double worst = 0.0;
-        for (std::size_t k = 0; k < total.rgba.size(); ++k) {
-          if (k % 4 == 3) continue;
-          const double sum = double(emission.rgba[k]) + double(parts["direct"].rgba[k]) +
-                             double(albedo.rgba[k]) * double(parts["indirect-diffuse"].rgba[k]) +
-                             double(parts["glossy"].rgba[k]);
-          worst = std::max(worst, std::abs(sum - double(total.rgba[k])) / (std::abs(sum) + 1e-3));
-        }
+        const double worst = partsSumError(emission, parts["direct"], albedo,
+                                           parts["indirect-diffuse"], parts["glossy"],
+                                           parts["total"]);
         if (!(worst <= 1e-4)) {
           throw std::logic_error("the parts do not add up to the total (relative difference " +
                                  std::to_string(worst) + ")");

@@ -181,6 +181,11 @@ void copyTextures(const BrickTextures& from, const BrickTextures& to, glm::uvec3
 
 bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
   if (capacity <= pool.capacity()) return false;
+  if (!pool.slotsPerBrick) {
+    throw std::logic_error(
+        "growBrickPool: the pool keeps slots for its occupied voxels only; an octree that "
+        "dynamic updates change needs VoxelSlots::PerBrick");
+  }
   const std::uint64_t plane = std::uint64_t(pool.grid.x) * pool.grid.y;
   const std::uint64_t z = (capacity + plane - 1) / plane;
   const std::uint32_t maxPerAxis = maxBricksPerAxis();
@@ -195,11 +200,6 @@ bool growBrickPool(BrickPool& pool, std::uint64_t capacity) {
   const glm::uvec3 oldTexels = pool.texels();
   const glm::uvec3 grid(pool.grid.x, pool.grid.y, std::uint32_t(z));
   BrickTextures textures = makeTextures("bricks", grid * 3u);
-  if (!pool.slotsPerBrick) {
-    throw std::logic_error(
-        "growBrickPool: the pool keeps slots for its occupied voxels only; an octree that "
-        "dynamic updates change needs VoxelSlots::PerBrick");
-  }
   // Attribute bricks are not grown: they would be stale after the update that grows the pool.
   const std::uint32_t newCapacity = grid.x * grid.y * grid.z;
   gl::Buffer leafValues = makeLeafValues(std::uint64_t(newCapacity) * SVO_VOXELS_PER_LEAF);

@@ -67,7 +67,7 @@ void BrickWriter::run(Octree& octree, const std::vector<const FragmentList*>& li
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_LEAF_ACCUMULATORS,
                      octree.leafAccumulators().id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_VOXEL_MAP, map.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_BRICK_COUNTER, counter.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, SVO_BIND_VOXEL_SLOT_COUNTER, counter.id());
     gl::dispatchThreads(pool.capacity());
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     slotCount = counter.read<std::uint32_t>(1)[0];
