@@ -532,15 +532,20 @@ add_test(NAME "cli: stability: the rays see no leak, the cones less through thic
 set_tests_properties("cli: stability: the rays see no leak, the cones less through thicker walls, and the cases per surface"
   PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
 # The motion case: four positions of the cube, each measured, the panel's points fixed.
-add_test(NAME "cli: stability: the motion case measures every surface at every step"
+add_test(NAME "cli: stability: the motion cases measure every surface at every step"
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability_motion_check.py
           ${SVO_CLI_OUT}/stability.json 4)
-set_tests_properties("cli: stability: the motion case measures every surface at every step"
+set_tests_properties("cli: stability: the motion cases measure every surface at every step"
   PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
 svo_cli_test("stability rejects a motion case without a mover, naming it" "gl;cli;stability" fail
   "motion-no-mover[.]json: a motion case needs meshes named mover" --
   $<TARGET_FILE:svo> stability --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/data/stability-motion-bad
   --store octree --stride 32 --cone-rays 16 --json ${SVO_CLI_OUT}/stability-bad.json)
+svo_cli_test("stability rejects a light motion case with a directional light, naming it"
+  "gl;cli;stability" fail
+  "motion-light-directional[.]json: a light motion case needs point or spot lights only" --
+  $<TARGET_FILE:svo> stability --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/data/stability-motion-light-bad
+  --store octree --stride 32 --cone-rays 16 --json ${SVO_CLI_OUT}/stability-light-bad.json)
 svo_cli_test("stability rejects a missing scenes folder" "cpu;cli;stability" fail
   "--scenes-dir: .*no-such-folder is not a folder" --
   $<TARGET_FILE:svo> stability --scenes-dir ${SVO_CLI_OUT}/no-such-folder)

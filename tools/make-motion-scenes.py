@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the motion case of `svo stability` into scenes/stability (docs/stability.md):
+"""Writes the motion cases of `svo stability` into scenes/stability (docs/stability.md):
 
   motion-cube.json   a bright cube three voxels wide standing on a floor under a low ceiling
                      panel, lit from the side; `svo stability` moves every mesh whose name
@@ -7,6 +7,11 @@
                      receiver's one-bounce E/pi at every step, rays against cones: the rays
                      change smoothly, the cones jump where the cube crosses voxel boundaries
                      (flicker under motion).
+  motion-light.json  a floor, a back wall and a ceiling panel lit by a point light that
+                     `svo stability` moves along +x in steps of 1/8 voxel (every light of a
+                     motion-light*.json file moves): the true light on every surface changes
+                     smoothly; what the cones add to that change comes from the light's
+                     injection into the voxels.
 
 Depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-motion-scenes.py [DIR]
 """
@@ -47,3 +52,22 @@ scene = {
 
 with open(os.path.join(out_dir, "motion-cube.json"), "w") as f:
     json.dump(scene, f, indent=1)
+
+# The light motion case: the same grid; the light hangs between the floor and the panel and
+# moves along +x; the camera sees the floor, the back wall and the panel from the front.
+wall_z, ph = 0.62, 0.3
+light_scene = {
+    "description": "Stability case (motion of the light): a floor, a back wall and a ceiling panel lit by a point light; svo stability moves every light of a motion-light*.json file along +x by 1/8 voxel per step. Written by tools/make-motion-scenes.py.",
+    "materials": materials,
+    "meshes": [
+        quad("floor", "white", [[0.1, 0.0, 0.0], [0.1, 0.0, wall_z], [0.9, 0.0, wall_z], [0.9, 0.0, 0.0]]),
+        quad("back_wall", "white", [[0.1, 0.0, wall_z], [0.1, 0.45, wall_z], [0.9, 0.45, wall_z], [0.9, 0.0, wall_z]]),
+        quad("panel", "white", [[0.2, ph, 0.2], [0.8, ph, 0.2], [0.8, ph, wall_z], [0.2, ph, wall_z]]),
+    ],
+    "lights": [{"type": "point", "position": [0.47, 0.16, 0.4], "color": [1, 1, 1], "intensity": 0.05}],
+    "camera": {"position": [0.5, 0.2, -0.55], "target": [0.5, 0.15, 0.4], "up": [0, 1, 0], "fov_y_degrees": 50},
+    "voxels": {"bounds": {"min": [lo, lo, lo], "max": [hi, hi, hi]}, "depth": depth},
+}
+
+with open(os.path.join(out_dir, "motion-light.json"), "w") as f:
+    json.dump(light_scene, f, indent=1)

@@ -6,9 +6,10 @@
 //     they gather in the left room, is the leak;
 //   - per-surface cases: scenes/stability/case-*.json (an open box lit from outside, a step
 //     with concave corners): each surface's one-bounce E/pi from the cones against the rays';
-//   - motion: scenes/stability/motion-*.json, whose meshes named mover* move along +x by 1/8
-//     voxel per step; each other surface's one-bounce E/pi at every step, rays and cones, and
-//     how much each changes from step to step (flicker).
+//   - motion: scenes/stability/motion-*.json, whose meshes named mover* (or, in
+//     motion-light*.json, whose lights) move along +x by 1/8 voxel per step; each other
+//     surface's one-bounce E/pi at every step, rays and cones, and how much each changes from
+//     step to step (flicker).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -99,15 +100,28 @@ std::vector<fs::path> motionCases(const fs::path& dir) {
 
 bool isMover(const std::string& mesh) { return mesh.rfind("mover", 0) == 0; }
 
+// motion-light*.json moves its lights instead of meshes named mover*.
+bool movesLights(const fs::path& file) {
+  return file.filename().string().rfind("motion-light", 0) == 0;
+}
+
 // The motion case's step: 1/8 of a leaf voxel of the scene's own grid (its voxel bounds, made
-// cubic, over 2^depth). Throws naming the file when the scene has no bounds or no mover.
+// cubic, over 2^depth). Throws naming the file when the scene has no bounds or nothing to move
+// (no mesh named mover*; in motion-light*.json, no point or spot light).
 float motionStep(const Scene& scene, const fs::path& file) {
   if (!scene.voxels.bounds) {
     throw std::invalid_argument(file.string() + ": a motion case needs voxels.bounds (its step is "
                                 "1/8 of a voxel of that grid)");
   }
-  if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
-                   [](const Mesh& m) { return isMover(m.name); })) {
+  if (movesLights(file)) {
+    if (scene.lights.empty() ||
+        std::any_of(scene.lights.begin(), scene.lights.end(),
+                    [](const Light& l) { return l.type == LightType::Directional; })) {
+      throw std::invalid_argument(file.string() + ": a light motion case needs point or spot "
+                                  "lights only (a directional light has no position to move)");
+    }
+  } else if (std::none_of(scene.meshes.begin(), scene.meshes.end(),
+                          [](const Mesh& m) { return isMover(m.name); })) {
     throw std::invalid_argument(file.string() + ": a motion case needs meshes named mover*");
   }
   const glm::vec3 size = scene.voxels.bounds->max - scene.voxels.bounds->min;
@@ -265,9 +279,11 @@ int runStability(const StabilityArgs& args) {
   for (std::size_t f = 0; f < motionFiles.size(); ++f) {
     const fs::path& file = motionFiles[f];
     const auto& [scene, step] = motionScenes[f];
-    std::printf("\n%s: one-bounce E/pi per surface while mover* moves %d steps of 1/8 voxel "
+    const bool lights = movesLights(file);
+    std::printf("\n%s: one-bounce E/pi per surface while %s %d steps of 1/8 voxel "
                 "(%.3g mm);\nstep change = mean |E(k+1) - E(k)| / mean E, max = the largest\n",
-                file.filename().string().c_str(), args.motionSteps, double(step) * 1000.0);
+                file.filename().string().c_str(), lights ? "the lights move" : "mover* moves",
+                args.motionSteps, double(step) * 1000.0);
     std::printf("%-10s %-7s %7s %10s %10s %10s %10s %9s %9s\n", "surface", "store", "points",
                 "rays", "cones", "rays step", "cones step", "rays max", "cones max");
     for (const std::string& store : args.stores) {
@@ -281,8 +297,12 @@ int runStability(const StabilityArgs& args) {
         Scene moved = scene;
         const glm::mat4 shift =
             glm::translate(glm::mat4(1.0f), glm::vec3(float(k) * step, 0.0f, 0.0f));
-        for (Mesh& m : moved.meshes) {
-          if (isMover(m.name)) m.transform = shift * m.transform;
+        if (lights) {
+          for (Light& l : moved.lights) l.position.x += float(k) * step;
+        } else {
+          for (Mesh& m : moved.meshes) {
+            if (isMover(m.name)) m.transform = shift * m.transform;
+          }
         }
         const ConeCheckResult r = measure(moved, store, args);
         depth = r.depth;
@@ -311,6 +331,7 @@ int runStability(const StabilityArgs& args) {
                           {"cones_max_change", fc.maxStep}};
       }
       motionRows.push_back({{"scene", file.filename().string()},
+                            {"moves", lights ? "lights" : "meshes"},
                             {"store", store},
                             {"depth", depth},
                             {"steps", args.motionSteps},
