@@ -179,7 +179,8 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
       "stability",
       "Where voxel cone tracing fails, measured against ray casting, both stores: light leaking "
       "through walls from a quarter of a voxel to four voxels thick, an open box lit from "
-      "outside, concave corners, the furnace, flicker under motion (docs/stability.md)");
+      "outside, concave corners, the furnace, flicker while an object or the light moves "
+      "(docs/stability.md)");
   cmd->add_option("--scenes-dir", args.scenesDir, "Folder of the stability scenes")
       ->capture_default_str();
   cmd->add_option("--store", args.stores, "Voxel stores to measure (octree, dense)")
@@ -193,7 +194,7 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
       ->check(CLI::Range(16, 1 << 20))
       ->capture_default_str();
   cmd->add_option("--motion-steps", args.motionSteps,
-                  "Motion case: positions of the moving object, 1/8 voxel apart")
+                  "Motion cases: positions of the moving object or light, 1/8 voxel apart")
       ->check(CLI::Range(2, 256))
       ->capture_default_str();
   cmd->add_option("--json", args.json, "Write the table as JSON");
