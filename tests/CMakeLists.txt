@@ -521,13 +521,14 @@ svo_cli_test("cone-check refuses its scene as the JSON output" "cpu;cli;accuracy
 
 # Stability (svo stability): light leaking through walls a quarter of a voxel to four voxels
 # thick. The right room's one-bounce light is 0 by construction, so the rays' leak must be
-# exactly 0; the cones' leak is measured (docs/stability.md), and a wall of four voxels must
-# leak less than one of a quarter. In the furnace case every surface's rays see exactly 1.
+# exactly 0; in the furnace case every surface's rays see exactly 1. The cones' leak and their
+# per-surface light are held to bounds set from their measurement (tests/stability_cases_check.py
+# says each and why).
 svo_cli_test("stability measures light leaking" "gl;cli;stability" ok "wrote .*stability[.]json" --
   $<TARGET_FILE:svo> stability --scenes-dir ${PROJECT_SOURCE_DIR}/scenes/stability --store octree
   --stride 16 --cone-rays 32 --motion-steps 4 --json ${SVO_CLI_OUT}/stability.json)
 add_test(NAME "cli: stability: the rays see no leak, the cones less through thicker walls, and the cases per surface"
-  COMMAND /usr/bin/python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['leak']; assert len(r) == 5, len(r); assert all(x['right_rays'] == 0.0 and x['left_rays'] > 0 and x['left_tracer'] > 0 for x in r), r; assert [x['wall_voxels'] for x in r] == [0.25, 0.5, 1, 2, 4]; assert r[-1]['leak'] < r[0]['leak'], r; c=json.load(open(sys.argv[1]))['cases']; assert sorted(x['scene'] for x in c) == ['case-corner-step.json', 'case-furnace.json', 'case-open-box.json', 'case-thin-fence.json'], c; assert all(abs(v['rays'] - 1) < 1e-9 for x in c if x['scene'] == 'case-furnace.json' for v in x['surfaces'].values()), c; assert all(len(x['surfaces']) >= (2 if x['scene'] == 'case-thin-fence.json' else 3) and all(v['points'] > 0 and v['rays'] > 0 and v['cones'] > 0 for v in x['surfaces'].values()) for x in c), c; print(' '.join('%g: %.1f%%' % (x['wall_voxels'], 100 * x['leak']) for x in r))"
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/stability_cases_check.py
   ${SVO_CLI_OUT}/stability.json)
 set_tests_properties("cli: stability: the rays see no leak, the cones less through thicker walls, and the cases per surface"
   PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
