@@ -17,7 +17,10 @@ it is, not where it should be.
   - the open box lit from outside: 0.56-0.85; at least 0.45, at most 1.05;
   - concave corners (glow): the floor in front of the step 1.86, the back wall 1.30; at most
     2.3 and 1.6;
-  - the thin fence: the floor 1.24, the back wall 0.73; at most 1.5, at least 0.6."""
+  - the thin fence: the floor 1.24, the back wall 0.73; at most 1.5, at least 0.6.
+The small emitter (case-small-emitter.json) is only checked for being measured: its emitter
+fills 0.3% of a cone, so the suite's 32 rays per point mostly miss it (the rays' estimate is 0
+on most surfaces); its figures come from the run in docs/stability.md, with 8,192 rays."""
 import json
 import sys
 
@@ -33,13 +36,14 @@ assert by_wall[4] < by_wall[2] < by_wall[1] < by_wall[0.25], by_wall
 
 cases = {x["scene"]: x["surfaces"] for x in data["cases"]}
 assert sorted(cases) == ["case-corner-step.json", "case-furnace.json", "case-open-box.json",
-                         "case-thin-fence.json"], sorted(cases)
+                         "case-small-emitter.json", "case-thin-fence.json"], sorted(cases)
 for name, surfaces in cases.items():
     assert len(surfaces) >= (2 if name == "case-thin-fence.json" else 3), (name, surfaces)
     for s, v in surfaces.items():
-        assert v["points"] > 0 and v["rays"] > 0 and v["cones"] > 0, (name, s, v)
+        assert v["points"] > 0 and v["cones"] > 0, (name, s, v)
+        assert v["rays"] > 0 or name == "case-small-emitter.json", (name, s, v)
 ratio = {name: {s: v["cones"] / v["rays"] for s, v in surfaces.items()}
-         for name, surfaces in cases.items()}
+         for name, surfaces in cases.items() if name != "case-small-emitter.json"}
 for s, v in cases["case-furnace.json"].items():
     assert abs(v["rays"] - 1) < 1e-9, ("furnace rays", s, v["rays"])
     assert 0.55 <= ratio["case-furnace.json"][s] <= 1.0, ("furnace", s, ratio["case-furnace.json"][s])

@@ -12,7 +12,10 @@
                        voxel thick (4 mm) between a lit floor and a back wall; conservative
                        voxelization makes each a whole voxel column, four times its width.
 
-Both at depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-case-scenes.py [DIR]
+  case-small-emitter.json  step banding and cone aliasing: a large open room whose only
+                       light is an emitter two voxels square under its ceiling.
+
+All at depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-case-scenes.py [DIR]
 """
 import json, os, sys
 
@@ -100,8 +103,30 @@ fence = {
     "voxels": voxels,
 }
 
+# A large room (1 m wide and deep, 0.6 m high, open towards the camera) lit only by a small
+# bright emitter under the middle of its ceiling, two voxels square, facing down: wide cones see
+# it as a small part of their footprint, so where the samples fall along a cone decides what they
+# gather of it (step banding, cone aliasing). The scene's point light gives nothing
+# (intensity 0), so that the emitter is the only source and no default light is added.
+e, ey, ew = 0.5, 0.599, voxel
+emitter = {
+    "description": "Stability case (step banding, cone aliasing): a large room open towards the camera whose only light is an emitter two voxels square under the middle of its ceiling, facing down. Written by tools/make-case-scenes.py.",
+    "materials": {"white": white["white"],
+                  "lamp": {"albedo": [0.0, 0.0, 0.0], "emission": [100.0, 100.0, 100.0], "roughness": 1.0}},
+    "meshes": [quad("floor", [[0.0, 0.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 1.0], [1.0, 0.0, 0.0]]),
+               quad("ceiling", [[0.0, 0.6, 0.0], [1.0, 0.6, 0.0], [1.0, 0.6, 1.0], [0.0, 0.6, 1.0]]),
+               quad("back_wall", [[0.0, 0.0, 1.0], [0.0, 0.6, 1.0], [1.0, 0.6, 1.0], [1.0, 0.0, 1.0]]),
+               quad("left_wall", [[0.0, 0.0, 0.0], [0.0, 0.6, 0.0], [0.0, 0.6, 1.0], [0.0, 0.0, 1.0]]),
+               quad("right_wall", [[1.0, 0.0, 0.0], [1.0, 0.0, 1.0], [1.0, 0.6, 1.0], [1.0, 0.6, 0.0]]),
+               {"name": "emitter", "material": "lamp",
+                "quads": [[[e - ew, ey, e - ew], [e + ew, ey, e - ew], [e + ew, ey, e + ew], [e - ew, ey, e + ew]]]}],
+    "lights": [{"type": "point", "position": [0.5, 0.3, 0.5], "color": [1, 1, 1], "intensity": 0.0}],
+    "camera": {"position": [0.5, 0.35, -0.6], "target": [0.5, 0.2, 0.6], "up": [0, 1, 0], "fov_y_degrees": 60},
+    "voxels": voxels,
+}
+
 for name, scene in (("case-open-box.json", open_box), ("case-corner-step.json", step), ("case-furnace.json", furnace),
-                    ("case-thin-fence.json", fence)):
+                    ("case-thin-fence.json", fence), ("case-small-emitter.json", emitter)):
     with open(os.path.join(out_dir, name), "w") as f:
         json.dump(scene, f, indent=1)
         f.write("\n")

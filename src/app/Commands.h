@@ -183,6 +183,7 @@ struct ConeCheckArgs {
   int hemisphereRays = 1024;
   std::string coneSet = "7";
   float apertureDegrees = 60.0f;
+  float stepFactor = 0.5f;  // cone step length / cone diameter (render's --step)
   std::string store = "octree";
   std::uint64_t seed = 1;
   bool perCone = false;

@@ -21,6 +21,7 @@ struct ConeCheckSums {
   // points (the study's mean relative error, docs/accuracy.md): per point, the cone model's
   // and the tracer's error against the hemisphere.
   double coneModelRelError = 0.0, tracerRelError = 0.0;
+  bool relErrorDefined = true;  // false where the hemisphere's mean is 0 (no light at all)
   std::vector<double> truthL, truthHit, tracerL, tracerOpacity;  // per cone of the set
 
   [[nodiscard]] double mean(double sum) const { return points > 0 ? sum / points : 0.0; }

@@ -79,8 +79,12 @@ void addPoint(ConeCheckSums& s, const PointResult& r, double relFloor) {
   s.hemisphere += r.hemisphere;
   s.coneModel += r.coneModel;
   s.tracer += r.tracer;
-  s.coneModelRelError += std::abs(r.coneModel - r.hemisphere) / (r.hemisphere + relFloor);
-  s.tracerRelError += std::abs(r.tracer - r.hemisphere) / (r.hemisphere + relFloor);
+  if (relFloor > 0.0) {
+    s.coneModelRelError += std::abs(r.coneModel - r.hemisphere) / (r.hemisphere + relFloor);
+    s.tracerRelError += std::abs(r.tracer - r.hemisphere) / (r.hemisphere + relFloor);
+  } else {
+    s.relErrorDefined = false;
+  }
   for (std::size_t c = 0; c < r.truthL.size(); ++c) {
     s.truthL[c] += r.truthL[c];
     s.truthHit[c] += r.truthHit[c];
@@ -116,19 +120,25 @@ nlohmann::json sumsJson(const ConeCheckSums& s, const std::vector<Cone>& cones) 
           {"cone_set_ratio", s.hemisphere > 0.0 ? s.coneModel / s.hemisphere : 0.0},
           {"voxel_ratio", s.coneModel > 0.0 ? s.tracer / s.coneModel : 0.0},
           {"total_ratio", s.hemisphere > 0.0 ? s.tracer / s.hemisphere : 0.0},
-          {"cone_model_mean_relative_error", s.coneModelRelError / n},
-          {"tracer_mean_relative_error", s.tracerRelError / n},
+          {"cone_model_mean_relative_error",
+           s.relErrorDefined ? nlohmann::json(s.coneModelRelError / n) : nlohmann::json()},
+          {"tracer_mean_relative_error",
+           s.relErrorDefined ? nlohmann::json(s.tracerRelError / n) : nlohmann::json()},
           {"cones", perCone}};
 }
 
 void printSums(const std::string& name, const ConeCheckSums& s, bool perCone) {
   const double n = std::max(s.points, 1);
-  std::printf("%-16s %6d %10.4f %10.4f %10.4f   %6.3f %6.3f %6.3f   %5.1f%% %5.1f%%\n",
-              name.c_str(), s.points, s.hemisphere / n, s.coneModel / n, s.tracer / n,
+  char errors[64] = "     n/a    n/a";  // no light anywhere: no relative error
+  if (s.relErrorDefined) {
+    std::snprintf(errors, sizeof errors, "%7.1f%% %5.1f%%", 100.0 * s.coneModelRelError / n,
+                  100.0 * s.tracerRelError / n);
+  }
+  std::printf("%-16s %6d %10.4f %10.4f %10.4f   %6.3f %6.3f %6.3f  %s\n", name.c_str(),
+              s.points, s.hemisphere / n, s.coneModel / n, s.tracer / n,
               s.hemisphere > 0.0 ? s.coneModel / s.hemisphere : 0.0,
               s.coneModel > 0.0 ? s.tracer / s.coneModel : 0.0,
-              s.hemisphere > 0.0 ? s.tracer / s.hemisphere : 0.0,
-              100.0 * s.coneModelRelError / n, 100.0 * s.tracerRelError / n);
+              s.hemisphere > 0.0 ? s.tracer / s.hemisphere : 0.0, errors);
   if (!perCone) return;
   for (std::size_t c = 0; c < s.truthL.size(); ++c) {
     std::printf("    cone %zu: radiance rays %.4f tracer %.4f | hit fraction %.2f, opacity %.2f\n",
@@ -169,6 +179,9 @@ CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args) {
   cmd->add_option("--aperture", args.apertureDegrees, frameHelp("--aperture"))
       ->check(frameRange("--aperture"))
       ->capture_default_str();
+  cmd->add_option("--step", args.stepFactor, frameHelp("--step"))
+      ->check(frameRange("--step"))
+      ->capture_default_str();
   cmd->add_option("--store", args.store, "Voxel store: octree or dense")
       ->check(CLI::IsMember({"octree", "dense"}))
       ->capture_default_str();
@@ -205,6 +218,7 @@ ConeCheckResult measureConeCheck(Scene scene, Camera camera, const ConeCheckArgs
   IndirectSettings indirect;
   indirect.cones.set = parseConeSet(args.coneSet);
   indirect.cones.apertureDegrees = args.apertureDegrees;
+  indirect.cones.stepFactor = args.stepFactor;
   gi.frame(renderer, scene, *geometry, camera, indirect, profiler);
   const std::vector<Cone> cones = diffuseCones(indirect.cones.set);
   const double aperture = double(args.apertureDegrees) * kPi / 180.0;
@@ -335,8 +349,10 @@ int runConeCheck(const ConeCheckArgs& args) {
   const ConeCheckResult result = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), args);
   const int depth = result.depth;
   const std::vector<Cone>& cones = result.cones;
-  std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s cones %.0f deg:\n",
-              depth, args.store.c_str(), args.coneSet.c_str(), double(args.apertureDegrees));
+  std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s cones %.0f deg, "
+              "step %.2f:\n",
+              depth, args.store.c_str(), args.coneSet.c_str(), double(args.apertureDegrees),
+              double(args.stepFactor));
   std::printf("%-16s %6s %10s %10s %10s   %6s %6s %6s   %6s %6s\n", "surface", "points",
               "hemisphere", "cone model", "tracer", "set", "voxels", "total", "set MRE",
               "MRE");
@@ -355,6 +371,7 @@ int runConeCheck(const ConeCheckArgs& args) {
                            {"store", args.store},
                            {"cone_set", args.coneSet},
                            {"aperture_degrees", args.apertureDegrees},
+                           {"step_factor", args.stepFactor},
                            {"width", args.width},
                            {"height", args.height},
                            {"stride", args.stride},
