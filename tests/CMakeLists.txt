@@ -506,12 +506,20 @@ svo_cli_test("cone-check writes its table and JSON" "gl;cli;accuracy" ok
   $<TARGET_FILE:svo> cone-check ${CMAKE_CURRENT_SOURCE_DIR}/data/cone-check/emissive-box.json
   --stride 16 --cone-rays 64 --hemisphere-rays 64 --step 0.25 --json ${SVO_CLI_OUT}/cone-check-box.json)
 add_test(NAME "cli: cone-check: the ray-cast estimates are exact in the emissive box"
-  COMMAND /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=list(d['surfaces'].values()) + [d['all']]; assert len(s) >= 4 and d['all']['points'] > 0; bad=[x for x in s if abs(x['hemisphere'] - 1) > 1e-9 or abs(x['cone_model'] - 1) > 1e-6 or not all(abs(c['truth_radiance'] - 1) < 1e-9 and abs(c['truth_hit_fraction'] - 1) < 1e-9 for c in x['cones'])]; assert not bad, bad; assert abs(sum(c['weight'] for c in d['all']['cones']) - 3.14159265) < 1e-4; bad=[x for x in s if x['cone_model_mean_relative_error'] > 1e-6 or x['tracer_mean_relative_error'] < abs(x['tracer'] - 1) / 1.01 - 1e-9]; assert not bad, bad; assert d['step_factor'] == 0.25, d['step_factor']; print('exact on', d['all']['points'], 'points; tracer', d['all']['tracer'])"
+  COMMAND /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); s=list(d['surfaces'].values()) + [d['all']]; assert len(s) >= 4 and d['all']['points'] > 0; bad=[x for x in s if abs(x['hemisphere'] - 1) > 1e-9 or abs(x['cone_model'] - 1) > 1e-6 or not all(abs(c['truth_radiance'] - 1) < 1e-9 and abs(c['truth_hit_fraction'] - 1) < 1e-9 for c in x['cones'])]; assert not bad, bad; assert abs(sum(c['weight'] for c in d['all']['cones']) - 3.14159265) < 1e-4; bad=[x for x in s if x['cone_model_mean_relative_error'] > 1e-6 or x['tracer_mean_relative_error'] < abs(x['tracer'] - 1) / 1.01 - 1e-9]; assert not bad, bad; assert d['step_factor'] == 0.25, d['step_factor']; assert d['voxel_mode'] == 'conservative', d['voxel_mode']; print('exact on', d['all']['points'], 'points; tracer', d['all']['tracer'])"
   ${SVO_CLI_OUT}/cone-check-box.json)
 set_tests_properties("cli: cone-check: the ray-cast estimates are exact in the emissive box"
   PROPERTIES LABELS "gl;cli;accuracy" DEPENDS "cli: cone-check writes its table and JSON" TIMEOUT 60)
 svo_cli_test("cone-check rejects a stride of 0" "cpu;cli;accuracy" fail "--stride: Value 0 not in range 1 to 256" --
   $<TARGET_FILE:svo> cone-check --stride 0)
+svo_cli_test("cone-check measures in the thin voxelization" "gl;cli;accuracy" ok
+  "depth 5, octree store, thin voxelization, 7 cones 60 deg" --
+  $<TARGET_FILE:svo> cone-check ${CMAKE_CURRENT_SOURCE_DIR}/data/cone-check/emissive-box.json
+  --stride 16 --cone-rays 32 --hemisphere-rays 32 --voxel-mode thin)
+svo_cli_test("cone-check rejects an unknown voxel mode" "cpu;cli;accuracy" fail
+  "--voxel-mode: fat not in" -- $<TARGET_FILE:svo> cone-check --voxel-mode fat)
+svo_cli_test("stability rejects an unknown voxel mode" "cpu;cli;stability" fail
+  "--voxel-mode: fat not in" -- $<TARGET_FILE:svo> stability --voxel-mode fat)
 svo_cli_test("cone-check rejects a step of 0" "cpu;cli;accuracy" fail
   "--step: Value 0 not in range 0[.]1" -- $<TARGET_FILE:svo> cone-check --step 0)
 svo_cli_test("cone-check rejects an unknown store" "cpu;cli;accuracy" fail "--store: sparse not in" --

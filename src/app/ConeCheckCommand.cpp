@@ -182,6 +182,11 @@ CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args) {
   cmd->add_option("--step", args.stepFactor, frameHelp("--step"))
       ->check(frameRange("--step"))
       ->capture_default_str();
+  cmd->add_option("--voxel-mode", args.voxelMode,
+                  "Voxelization: conservative (26-separating, the renderer's) or thin "
+                  "(6-separating)")
+      ->check(CLI::IsMember({"conservative", "thin"}))
+      ->capture_default_str();
   cmd->add_option("--store", args.store, "Voxel store: octree or dense")
       ->check(CLI::IsMember({"octree", "dense"}))
       ->capture_default_str();
@@ -209,6 +214,7 @@ ConeCheckResult measureConeCheck(Scene scene, Camera camera, const ConeCheckArgs
   const std::unique_ptr<GpuGeometry> geometry = uploadGeometry(scene, soup, profiler);
   GlobalIllumination gi(shaders);
   const StoreKind store = parseStoreKind(args.store);
+  gi.setVoxelMode(args.voxelMode == "thin" ? VoxelMode::Thin : VoxelMode::Conservative);
   gi.build(scene, *geometry, depth, profiler, store);
   RenderSettings rs;
   rs.width = 64;
@@ -349,10 +355,10 @@ int runConeCheck(const ConeCheckArgs& args) {
   const ConeCheckResult result = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), args);
   const int depth = result.depth;
   const std::vector<Cone>& cones = result.cones;
-  std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s cones %.0f deg, "
-              "step %.2f:\n",
-              depth, args.store.c_str(), args.coneSet.c_str(), double(args.apertureDegrees),
-              double(args.stepFactor));
+  std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s voxelization, %s "
+              "cones %.0f deg, step %.2f:\n",
+              depth, args.store.c_str(), args.voxelMode.c_str(), args.coneSet.c_str(),
+              double(args.apertureDegrees), double(args.stepFactor));
   std::printf("%-16s %6s %10s %10s %10s   %6s %6s %6s   %6s %6s\n", "surface", "points",
               "hemisphere", "cone model", "tracer", "set", "voxels", "total", "set MRE",
               "MRE");
@@ -372,6 +378,7 @@ int runConeCheck(const ConeCheckArgs& args) {
                            {"cone_set", args.coneSet},
                            {"aperture_degrees", args.apertureDegrees},
                            {"step_factor", args.stepFactor},
+                           {"voxel_mode", args.voxelMode},
                            {"width", args.width},
                            {"height", args.height},
                            {"stride", args.stride},

@@ -169,6 +169,7 @@ ConeCheckResult measure(const Scene& scene, const std::string& store, const Stab
   a.coneRays = args.coneRays;
   a.hemisphereRays = args.coneRays;
   a.store = store;
+  a.voxelMode = args.voxelMode;
   return measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), a);
 }
 
@@ -196,6 +197,11 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
   cmd->add_option("--motion-steps", args.motionSteps,
                   "Motion cases: positions of the moving object or light, 1/8 voxel apart")
       ->check(CLI::Range(2, 256))
+      ->capture_default_str();
+  cmd->add_option("--voxel-mode", args.voxelMode,
+                  "Voxelization: conservative (26-separating, the renderer's) or thin "
+                  "(6-separating)")
+      ->check(CLI::IsMember({"conservative", "thin"}))
       ->capture_default_str();
   cmd->add_option("--json", args.json, "Write the table as JSON");
   return cmd;
@@ -341,10 +347,11 @@ int runStability(const StabilityArgs& args) {
     }
   }
   if (!args.json.empty()) {
-    writeFileAtomic(args.json,
-                    nlohmann::json{{"leak", rows}, {"cases", caseRows}, {"motion", motionRows}}
-                            .dump(2) +
-                        "\n");
+    const nlohmann::json out{{"voxel_mode", args.voxelMode},
+                             {"leak", rows},
+                             {"cases", caseRows},
+                             {"motion", motionRows}};
+    writeFileAtomic(args.json, out.dump(2) + "\n");
     std::printf("wrote %s\n", args.json.c_str());
   }
   return 0;

@@ -37,7 +37,7 @@ void GlobalIllumination::build(const Scene& scene, const GpuGeometry& geometry, 
   auto scope = profiler.scope("octree");
   dense_ = DenseStore{};
   store_ = StoreKind::Octree;
-  voxels_ = pipeline_.build(geometry, makeGrid(scene, depth), VoxelMode::Conservative, profiler);
+  voxels_ = pipeline_.build(geometry, makeGrid(scene, depth), voxelMode_, profiler);
   RadianceBuilder::prepare(voxels_.octree, radiance_);
 }
 
@@ -54,12 +54,12 @@ void GlobalIllumination::buildDense(const Scene& scene, const GpuGeometry* geome
   FragmentList fragments;
   DenseBuildOptions options;
   if (!dynamic) {
-    fragments = voxelize_->run(*geometry, grid, VoxelMode::Conservative, profiler);
+    fragments = voxelize_->run(*geometry, grid, voxelMode_, profiler);
   } else {
     const TriangleSoup staticSoup = flatten(scene, MeshFilter::Static);
     if (staticSoup.size() > 0) {
       const GpuGeometry staticGeometry(scene, staticSoup);
-      fragments = voxelize_->run(staticGeometry, grid, VoxelMode::Conservative, profiler);
+      fragments = voxelize_->run(staticGeometry, grid, voxelMode_, profiler);
     } else {
       fragments.grid = grid;
     }
@@ -96,7 +96,7 @@ void GlobalIllumination::buildDynamic(const Scene& scene, int depth, Profiler& p
     const TriangleSoup staticSoup = flatten(scene, MeshFilter::Static);
     if (staticSoup.size() > 0) {
       const GpuGeometry staticGeometry(scene, staticSoup);
-      fragments = voxelize_->run(staticGeometry, grid, VoxelMode::Conservative, profiler);
+      fragments = voxelize_->run(staticGeometry, grid, voxelMode_, profiler);
     } else {
       fragments.grid = grid;
     }
@@ -116,7 +116,7 @@ DynamicUpdateStats GlobalIllumination::updateDynamic(const Scene& scene, Profile
   const TriangleSoup soup = flatten(scene, MeshFilter::Dynamic);
   if (soup.size() > 0) {
     const GpuGeometry geometry(scene, soup);
-    dynamicList_ = voxelize_->run(geometry, grid, VoxelMode::Conservative, profiler);
+    dynamicList_ = voxelize_->run(geometry, grid, voxelMode_, profiler);
   } else {
     dynamicList_ = FragmentList{};
     dynamicList_.grid = grid;

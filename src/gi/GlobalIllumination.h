@@ -43,6 +43,12 @@ class GlobalIllumination {
   GlobalIllumination(const GlobalIllumination&) = delete;
   GlobalIllumination& operator=(const GlobalIllumination&) = delete;
 
+  // The voxelization every later build and dynamic update uses (docs/voxelization.md):
+  // conservative (the default, the renderer's) or thin. A change takes effect at the next
+  // build, buildDynamic or updateDynamic.
+  void setVoxelMode(VoxelMode mode) { voxelMode_ = mode; }
+  [[nodiscard]] VoxelMode voxelMode() const { return voxelMode_; }
+
   // Voxelizes `geometry` and builds the octree at `depth`, and sizes the radiance pool (pass
   // "octree"); or, with StoreKind::Dense, fills the dense store at 2^depth per axis (pass
   // "dense"). The other store is released.
@@ -151,6 +157,7 @@ class GlobalIllumination {
   FragmentList dynamicList_;
   // The dense store (StoreKind::Dense): passes made on first use.
   StoreKind store_ = StoreKind::Octree;
+  VoxelMode voxelMode_ = VoxelMode::Conservative;
   std::unique_ptr<DenseBuilder> denseBuilder_;
   std::unique_ptr<DenseRadiance> denseRadiance_;
   std::unique_ptr<DenseDynamic> denseDynamic_;
