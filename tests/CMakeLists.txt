@@ -404,6 +404,10 @@ svo_cli_test("study rejects an unwritable output folder" "cpu;cli;study" fail
 # Inputs that must give a clear error (issue 17). An output that is also an input is refused
 # before any work and the input is left as it was (each test works on a copy in cli-out).
 set(SVO_ROBUST_SCENE ${CMAKE_CURRENT_SOURCE_DIR}/data/scene/two_shapes.obj)
+svo_cli_test("voxelize rejects an unknown mode, naming the flag and the choices" "cpu;cli;robust"
+  fail "--mode: fat not in [{]conservative,thin[}]" -- $<TARGET_FILE:svo> voxelize -m fat)
+svo_cli_test("voxelize takes its mode in any case" "gl;cli" ok "grid: 32\\^3 voxels .*, thin" --
+  $<TARGET_FILE:svo> voxelize -d 5 -m THIN -o ${SVO_CLI_OUT}/voxelize-thin.png)
 svo_cli_test("voxelize refuses -o equal to the scene" "cpu;cli;robust" fail
   "-o: .*robust-in/v[.]obj is also the scene" --status 1 --
   bash -c "mkdir -p ${SVO_CLI_OUT}/robust-in && cp ${SVO_ROBUST_SCENE} ${CMAKE_CURRENT_SOURCE_DIR}/data/scene/two_shapes.mtl ${SVO_CLI_OUT}/robust-in/ && cp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/v.obj && $<TARGET_FILE:svo> voxelize ${SVO_CLI_OUT}/robust-in/v.obj -o ${SVO_CLI_OUT}/robust-in/v.obj; s=$?; cmp ${SVO_ROBUST_SCENE} ${SVO_CLI_OUT}/robust-in/v.obj && exit $s")
@@ -512,10 +516,22 @@ set_tests_properties("cli: cone-check: the ray-cast estimates are exact in the e
   PROPERTIES LABELS "gl;cli;accuracy" DEPENDS "cli: cone-check writes its table and JSON" TIMEOUT 60)
 svo_cli_test("cone-check rejects a stride of 0" "cpu;cli;accuracy" fail "--stride: Value 0 not in range 1 to 256" --
   $<TARGET_FILE:svo> cone-check --stride 0)
+# The thin voxelization reaches the store the cones trace: on the default Cornell box at 32^3
+# it keeps fewer voxels than the conservative one (slanted faces; docs/stability.md).
 svo_cli_test("cone-check measures in the thin voxelization" "gl;cli;accuracy" ok
-  "depth 5, octree store, thin voxelization, 7 cones 60 deg" --
-  $<TARGET_FILE:svo> cone-check ${CMAKE_CURRENT_SOURCE_DIR}/data/cone-check/emissive-box.json
-  --stride 16 --cone-rays 32 --hemisphere-rays 32 --voxel-mode thin)
+  "depth 5, octree store, thin voxelization [(][0-9]+ voxels[)], 7 cones 60 deg" --
+  $<TARGET_FILE:svo> cone-check -d 5 --stride 32 --cone-rays 16 --hemisphere-rays 16
+  --voxel-mode thin --json ${SVO_CLI_OUT}/cone-check-thin.json)
+svo_cli_test("cone-check measures in the conservative voxelization" "gl;cli;accuracy" ok
+  "depth 5, octree store, conservative voxelization" --
+  $<TARGET_FILE:svo> cone-check -d 5 --stride 32 --cone-rays 16 --hemisphere-rays 16
+  --json ${SVO_CLI_OUT}/cone-check-conservative.json)
+add_test(NAME "cli: cone-check: the thin voxelization keeps fewer voxels of the Cornell box"
+  COMMAND /usr/bin/python3 -c "import json,sys; t=json.load(open(sys.argv[1])); c=json.load(open(sys.argv[2])); assert t['voxel_mode'] == 'thin' and c['voxel_mode'] == 'conservative', (t['voxel_mode'], c['voxel_mode']); assert 0 < t['voxels'] < c['voxels'], (t['voxels'], c['voxels']); print('thin', t['voxels'], 'conservative', c['voxels'])"
+  ${SVO_CLI_OUT}/cone-check-thin.json ${SVO_CLI_OUT}/cone-check-conservative.json)
+set_tests_properties("cli: cone-check: the thin voxelization keeps fewer voxels of the Cornell box"
+  PROPERTIES LABELS "gl;cli;accuracy" TIMEOUT 60
+  DEPENDS "cli: cone-check measures in the thin voxelization;cli: cone-check measures in the conservative voxelization")
 svo_cli_test("cone-check rejects an unknown voxel mode" "cpu;cli;accuracy" fail
   "--voxel-mode: fat not in" -- $<TARGET_FILE:svo> cone-check --voxel-mode fat)
 svo_cli_test("stability rejects an unknown voxel mode" "cpu;cli;stability" fail

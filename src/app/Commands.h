@@ -184,7 +184,7 @@ struct ConeCheckArgs {
   std::string coneSet = "7";
   float apertureDegrees = 60.0f;
   float stepFactor = 0.5f;  // cone step length / cone diameter (render's --step)
-  std::string voxelMode = "conservative";  // or "thin" (docs/voxelization.md)
+  VoxelMode voxelMode = VoxelMode::Conservative;  // app/VoxelModeFlag.h
   std::string store = "octree";
   std::uint64_t seed = 1;
   bool perCone = false;
@@ -200,7 +200,7 @@ struct StabilityArgs {
   int stride = 4;
   int coneRays = 256;
   int motionSteps = 16;  // the motion case: steps of 1/8 voxel (16: two voxels)
-  std::string voxelMode = "conservative";  // or "thin" (docs/voxelization.md)
+  VoxelMode voxelMode = VoxelMode::Conservative;  // app/VoxelModeFlag.h
   std::string json;
 };
 int runStability(const StabilityArgs& args);

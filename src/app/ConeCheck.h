@@ -29,6 +29,7 @@ struct ConeCheckSums {
 
 struct ConeCheckResult {
   int depth = 0;
+  std::uint64_t voxels = 0;  // occupied voxels of the store the cones traced
   std::vector<Cone> cones;
   std::map<std::string, ConeCheckSums> byMesh;  // by mesh name
   ConeCheckSums all;

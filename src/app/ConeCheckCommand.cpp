@@ -30,6 +30,7 @@
 #include "app/ConeCheck.h"
 #include "app/Commands.h"
 #include "app/InputChecks.h"
+#include "app/VoxelModeFlag.h"
 #include "app/SceneSetup.h"
 #include "gi/ConeTracer.h"
 #include "gi/GlobalIllumination.h"
@@ -182,11 +183,7 @@ CLI::App* addConeCheckCommand(CLI::App& cli, ConeCheckArgs& args) {
   cmd->add_option("--step", args.stepFactor, frameHelp("--step"))
       ->check(frameRange("--step"))
       ->capture_default_str();
-  cmd->add_option("--voxel-mode", args.voxelMode,
-                  "Voxelization: conservative (26-separating, the renderer's) or thin "
-                  "(6-separating)")
-      ->check(CLI::IsMember({"conservative", "thin"}))
-      ->capture_default_str();
+  addVoxelModeOption(*cmd, "--voxel-mode", args.voxelMode);
   cmd->add_option("--store", args.store, "Voxel store: octree or dense")
       ->check(CLI::IsMember({"octree", "dense"}))
       ->capture_default_str();
@@ -214,7 +211,7 @@ ConeCheckResult measureConeCheck(Scene scene, Camera camera, const ConeCheckArgs
   const std::unique_ptr<GpuGeometry> geometry = uploadGeometry(scene, soup, profiler);
   GlobalIllumination gi(shaders);
   const StoreKind store = parseStoreKind(args.store);
-  gi.setVoxelMode(args.voxelMode == "thin" ? VoxelMode::Thin : VoxelMode::Conservative);
+  gi.setVoxelMode(args.voxelMode);
   gi.build(scene, *geometry, depth, profiler, store);
   RenderSettings rs;
   rs.width = 64;
@@ -333,6 +330,7 @@ ConeCheckResult measureConeCheck(Scene scene, Camera camera, const ConeCheckArgs
 
   ConeCheckResult out;
   out.depth = depth;
+  out.voxels = store == StoreKind::Dense ? gi.dense().voxelCount : gi.voxels().octree.voxelCount();
   out.cones = cones;
   double hemisphereMean = 0.0;
   for (const PointResult& r : results) hemisphereMean += r.hemisphere;
@@ -355,9 +353,10 @@ int runConeCheck(const ConeCheckArgs& args) {
   const ConeCheckResult result = measureConeCheck(scene, defaultCamera(scene, fitScene(scene)), args);
   const int depth = result.depth;
   const std::vector<Cone>& cones = result.cones;
-  std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s voxelization, %s "
-              "cones %.0f deg, step %.2f:\n",
-              depth, args.store.c_str(), args.voxelMode.c_str(), args.coneSet.c_str(),
+  std::printf("one-bounce indirect E/pi (luminance), depth %d, %s store, %s voxelization "
+              "(%llu voxels), %s cones %.0f deg, step %.2f:\n",
+              depth, args.store.c_str(), voxelModeName(args.voxelMode),
+              static_cast<unsigned long long>(result.voxels), args.coneSet.c_str(),
               double(args.apertureDegrees), double(args.stepFactor));
   std::printf("%-16s %6s %10s %10s %10s   %6s %6s %6s   %6s %6s\n", "surface", "points",
               "hemisphere", "cone model", "tracer", "set", "voxels", "total", "set MRE",
@@ -378,7 +377,8 @@ int runConeCheck(const ConeCheckArgs& args) {
                            {"cone_set", args.coneSet},
                            {"aperture_degrees", args.apertureDegrees},
                            {"step_factor", args.stepFactor},
-                           {"voxel_mode", args.voxelMode},
+                           {"voxel_mode", voxelModeName(args.voxelMode)},
+                           {"voxels", result.voxels},
                            {"width", args.width},
                            {"height", args.height},
                            {"stride", args.stride},

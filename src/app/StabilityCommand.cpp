@@ -27,6 +27,7 @@
 #include "app/Commands.h"
 #include "app/ConeCheck.h"
 #include "app/InputChecks.h"
+#include "app/VoxelModeFlag.h"
 #include "app/SceneSetup.h"
 #include "report/OutputFiles.h"
 #include "scene/SceneDefaults.h"
@@ -114,8 +115,11 @@ float motionStep(const Scene& scene, const fs::path& file) {
                                 "1/8 of a voxel of that grid)");
   }
   if (movesLights(file)) {
-    if (scene.lights.empty() ||
-        std::any_of(scene.lights.begin(), scene.lights.end(),
+    if (scene.lights.empty()) {
+      throw std::invalid_argument(file.string() + ": a light motion case needs a point or spot "
+                                  "light to move; the scene has none");
+    }
+    if (std::any_of(scene.lights.begin(), scene.lights.end(),
                     [](const Light& l) { return l.type == LightType::Directional; })) {
       throw std::invalid_argument(file.string() + ": a light motion case needs point or spot "
                                   "lights only (a directional light has no position to move)");
@@ -198,11 +202,7 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
                   "Motion cases: positions of the moving object or light, 1/8 voxel apart")
       ->check(CLI::Range(2, 256))
       ->capture_default_str();
-  cmd->add_option("--voxel-mode", args.voxelMode,
-                  "Voxelization: conservative (26-separating, the renderer's) or thin "
-                  "(6-separating)")
-      ->check(CLI::IsMember({"conservative", "thin"}))
-      ->capture_default_str();
+  addVoxelModeOption(*cmd, "--voxel-mode", args.voxelMode);
   cmd->add_option("--json", args.json, "Write the table as JSON");
   return cmd;
 }
@@ -347,7 +347,7 @@ int runStability(const StabilityArgs& args) {
     }
   }
   if (!args.json.empty()) {
-    const nlohmann::json out{{"voxel_mode", args.voxelMode},
+    const nlohmann::json out{{"voxel_mode", voxelModeName(args.voxelMode)},
                              {"leak", rows},
                              {"cases", caseRows},
                              {"motion", motionRows}};

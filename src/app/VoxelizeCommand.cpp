@@ -7,6 +7,7 @@
 #include "app/Commands.h"
 #include "app/SceneSetup.h"
 #include "app/VoxelImage.h"
+#include "app/VoxelModeFlag.h"
 #include "gl/Context.h"
 #include "gl/ShaderLoader.h"
 #include "report/OutputFiles.h"
@@ -24,7 +25,7 @@ int runVoxelize(const VoxelizeArgs& args) {
   const Scene scene = loadSceneOrDefault(args.scene);
   const int depth = args.depth > 0 ? args.depth : scene.voxels.depth;
   const Grid grid = makeGrid(scene, depth);
-  const char* modeName = args.mode == VoxelMode::Conservative ? "conservative" : "thin";
+  const char* modeName = voxelModeName(args.mode);
   std::fprintf(stderr, "grid: %d^3 voxels of %.5g, origin (%.4g, %.4g, %.4g), %s\n",
                grid.resolution(), double(grid.voxelSize()), double(grid.origin.x),
                double(grid.origin.y), double(grid.origin.z), modeName);

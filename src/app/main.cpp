@@ -11,14 +11,13 @@
 #include "app/FrameFlags.h"
 #include "app/InputChecks.h"
 #include "app/VdbCli.h"
+#include "app/VoxelModeFlag.h"
 #include "voxelize/Grid.h"
 
 int main(int argc, char** argv) {
   using namespace svo;
   CLI::App cli{"svo: a sparse voxel octree renderer with voxel cone tracing (OpenGL 4.5)"};
   cli.require_subcommand(1);
-  const std::map<std::string, VoxelMode> modes{{"conservative", VoxelMode::Conservative},
-                                               {"thin", VoxelMode::Thin}};
 
   app::VoxelizeArgs vox;
   CLI::App* voxelize = cli.add_subcommand(
@@ -33,8 +32,7 @@ int main(int argc, char** argv) {
                    "Octree depth D: 2^D voxels per axis (default: "
                    "the scene's)")
       ->check(CLI::Range(kMinDepth, kMaxDepth));
-  voxelize->add_option("-m,--mode", vox.mode, "conservative (26-separating) or thin (6-separating)")
-      ->transform(CLI::CheckedTransformer(modes, CLI::ignore_case));
+  app::addVoxelModeOption(*voxelize, "-m,--mode", vox.mode);
   voxelize->add_option("-o,--image", vox.image, "PNG picture of the voxels")->capture_default_str();
   voxelize->add_option("--width", vox.width, "Picture width")
       ->check(CLI::Range(16, 8192))
