@@ -63,7 +63,11 @@ void main() {
 
     VoxelFragment f;
     f.position = svoPackPosition(uvec3(voxel));
-    f.albedo = packUnorm4x8(vec4(albedo, 1.0));
+    // Opacity: the voxel's coverage by the triangle in the conservative mode (the voxels it
+    // only touches get 0); the thin mode's one voxel per column keeps 1.
+    float coverage =
+        params.mode == SVO_MODE_CONSERVATIVE ? svoVoxelCoverage(gV0, gV1, gV2, voxel) : 1.0;
+    f.albedo = packUnorm4x8(vec4(albedo, coverage));
     f.normal = packSnorm4x8(vec4(normal, 0.0));
     f.emission = svoPackRgb9e5(params.emission.rgb);
     fragments[index] = f;

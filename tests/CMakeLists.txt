@@ -564,6 +564,21 @@ add_test(NAME "cli: stability: the motion cases measure every surface at every s
           ${SVO_CLI_OUT}/stability.json 4)
 set_tests_properties("cli: stability: the motion cases measure every surface at every step"
   PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: stability measures light leaking" TIMEOUT 60)
+# The small emitter (case-small-emitter.json): a two-voxel emitter whose edges lie on voxel
+# faces. With 4,096 rays per point the rays' estimate is good to about 2% here (the emitter is
+# 0.3% of a hemisphere). The octree's cones gather 1.02 of the rays' light on all surfaces
+# (docs/stability.md); before the voxels' emission was weighted by their coverage (stop 30)
+# they gathered 4.0, the voxels the emitter only touches emitting its full radiance. Bound
+# 0.75-1.3: the cones' usual shortfall (0.6-0.8 in the other cases) below, and a quarter of the
+# old excess above.
+svo_cli_test("cone-check measures the small emitter" "gl;cli;stability" ok "all +224 " --
+  $<TARGET_FILE:svo> cone-check ${PROJECT_SOURCE_DIR}/scenes/stability/case-small-emitter.json
+  --stride 8 --hemisphere-rays 4096 --cone-rays 64 --json ${SVO_CLI_OUT}/small-emitter.json)
+add_test(NAME "cli: stability: the small emitter's voxels emit its flux"
+  COMMAND /usr/bin/python3 -c "import json,sys; d=json.load(open(sys.argv[1])); a=d['all']; assert a['hemisphere'] > 0 and a['points'] == 224, a; r=a['tracer'] / a['hemisphere']; assert 0.75 <= r <= 1.3, ('small emitter: cones / rays', r); print('cones / rays %.3f' % r)"
+  ${SVO_CLI_OUT}/small-emitter.json)
+set_tests_properties("cli: stability: the small emitter's voxels emit its flux"
+  PROPERTIES LABELS "gl;cli;stability" DEPENDS "cli: cone-check measures the small emitter" TIMEOUT 60)
 svo_cli_test("stability rejects a motion case without a mover, naming it" "gl;cli;stability" fail
   "motion-no-mover[.]json: a motion case needs meshes named mover" --
   $<TARGET_FILE:svo> stability --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/data/stability-motion-bad

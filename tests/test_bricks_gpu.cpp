@@ -140,7 +140,8 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
     }
     const glm::uvec3 origin = shared::svoUnpackBrick(brick) * 3u;
     const glm::ivec3 p(shared::svoUnpackPosition(key));
-    // Each voxel's leaf value: its own exact mean, rounded once (opacity 1: not premultiplied).
+    // Each voxel's leaf value: its own exact value, premultiplied by its opacity (the coverage),
+    // rounded once.
     const std::uint32_t number = shared::svoBrickIndex(shared::svoUnpackBrick(brick), pool.grid);
     for (std::uint32_t slot = 0; slot < SVO_VOXELS_PER_LEAF; ++slot) {
       const glm::uvec3 q = glm::uvec3(2 * p) + glm::uvec3(slot & 1u, (slot >> 1u) & 1u, slot >> 2u);
@@ -160,14 +161,19 @@ void checkBricks(const Scene& scene, int depth, const char* name) {
       }
       ++voxels;
       const glm::vec3 emission = shared::svoUnpackR11G11B10F(w[2]);
+      const double a = double(voxel->opacity);
+      albedoErr = std::max(albedoErr, std::abs(double(albedo.w) - a));
       for (int k = 0; k < 3; ++k) {
-        albedoErr = std::max(albedoErr, std::abs(double(albedo[k]) - voxel->albedo[k]));
-        emissionErr = std::max(emissionErr, std::abs(double(emission[k]) - voxel->emission[k]) /
-                                                std::max(1.0, double(voxel->emission[k])));
+        albedoErr = std::max(albedoErr, std::abs(double(albedo[k]) - voxel->albedo[k] * a));
+        const double e = double(voxel->emission[k]) * a;
+        emissionErr = std::max(emissionErr, std::abs(double(emission[k]) - e) / std::max(1.0, e));
       }
-      const glm::vec3 n = glm::vec3(glm::unpackUnorm4x8(w[1])) * 2.0f - 1.0f;
+      // The encoded normal, (n * 0.5 + 0.5) * opacity, against the reference's, as a distance
+      // between unit vectors (times 2).
+      const glm::vec3 n(glm::unpackUnorm4x8(w[1]));
       if (glm::length(voxel->normal) > 0.5f) {
-        normalErr = std::max(normalErr, double(glm::length(n - voxel->normal)));
+        const glm::vec3 expected = (voxel->normal * 0.5f + 0.5f) * float(a);
+        normalErr = std::max(normalErr, 2.0 * double(glm::length(n - expected)));
       }
     }
     // Every sample against the composition of its 2x2x2 voxels.

@@ -68,13 +68,18 @@ TEST_CASE("the dense store's voxels are the octree's voxels", "[gl][dense]") {
       const glm::vec4 own[3] = {glm::unpackUnorm4x8(w[0]), glm::unpackUnorm4x8(w[1]),
                                 glm::vec4(shared::svoUnpackR11G11B10F(w[2]), 1.0f)};
       const bool occupied = index[std::size_t(x + n * (y + n * z))] != 0u;
-      if (own[0].w <= 0.0f) {
+      // A voxel with fragments has a slot (a static build's voxel map), even one whose
+      // fragments only touch it (coverage 0: its values are 0).
+      if (slotIndex == SVO_NO_VOXEL) {
         differing += occupied ? 1 : 0;  // an empty voxel of a leaf is empty in the dense store
         continue;
       }
       ++voxels;
       CHECK(occupied);
-      const glm::vec4 got[3] = {albedo.at(x, y, z), normal.at(x, y, z), emission.at(x, y, z)};
+      glm::vec4 got[3] = {albedo.at(x, y, z), normal.at(x, y, z), emission.at(x, y, z)};
+      // The dense emission's alpha is the opacity in half floats, the octree's is albedo's.
+      differing += std::abs(got[2].w - own[0].w) > 1e-3f ? 1 : 0;
+      got[2].w = 1.0f;
       for (int a = 0; a < 3; ++a) differing += glm::any(glm::notEqual(got[a], own[a])) ? 1 : 0;
     }
   }
@@ -125,7 +130,17 @@ TEST_CASE("the dense mip levels equal the CPU pre-integration of the level below
 TEST_CASE("the dense occupancy pyramid equals the CPU's", "[gl][dense]") {
   const int depth = 5, n = 1 << depth;
   const test::DenseBuilt b = test::buildDense(cornell(depth), depth, false);
-  const std::vector<std::uint32_t> index = readDenseIntegers(b.store.index, n, 0);
+  std::vector<std::uint32_t> index = readDenseIntegers(b.store.index, n, 0);
+  // A voxel with a slot is occupied where it has opacity: one the surface only touches
+  // (coverage 0) is empty.
+  const DenseLevel albedo = readDenseLevel(b.store.albedo, n, 0);
+  std::size_t touchedOnly = 0;
+  for (std::size_t i = 0; i < index.size(); ++i) {
+    if (index[i] != 0u && albedo.texels[i].w <= 0.0f) {
+      index[i] = 0u;
+      ++touchedOnly;
+    }
+  }
   const auto want = occupancyPyramid(index, depth);
   std::size_t differing = 0, near = 0, occupied = 0;
   for (int level = 0; level <= depth; ++level) {
@@ -136,8 +151,8 @@ TEST_CASE("the dense occupancy pyramid equals the CPU's", "[gl][dense]") {
       occupied += (got[i] & SVO_DENSE_OCCUPIED) != 0u ? 1 : 0;
     }
   }
-  std::printf("[dense] occupancy 32^3..1^3: %zu occupied, %zu near texels, %zu differ\n", occupied,
-              near, differing);
+  std::printf("[dense] occupancy 32^3..1^3: %zu occupied, %zu near texels, %zu differ; %zu voxels "
+              "only touched\n", occupied, near, differing, touchedOnly);
   CHECK(occupied > 0);
   CHECK(near > occupied);
   CHECK(differing == 0);  // exact: bits

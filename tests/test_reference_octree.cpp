@@ -300,34 +300,49 @@ TEST_CASE("ReferenceOctree: rejects bad depths and positions", "[cpu][octree]") 
   CHECK_NOTHROW(ReferenceOctree({fragment(1023, 1023, 1023)}, 10));
 }
 
-TEST_CASE("ReferenceOctree: leaf values are exact means of the fragments", "[cpu][octree]") {
+TEST_CASE("ReferenceOctree: leaf values are the coverage-weighted values of the fragments",
+          "[cpu][octree]") {
+  // A fragment's albedo alpha is its coverage of the voxel (svoVoxelCoverage).
+  const glm::vec4 halfRed(1.0f, 0.0f, 0.0f, 0.5f);
+  const glm::vec4 halfGreen(0.0f, 1.0f, 0.0f, 0.5f);
   const glm::vec4 red(1.0f, 0.0f, 0.0f, 1.0f);
-  const glm::vec4 green(0.0f, 1.0f, 0.0f, 0.0f);
+  const glm::vec4 white(1.0f, 1.0f, 1.0f, 1.0f);
   const std::vector<VoxelFragment> fragments{
-      fragment(3, 4, 5, red, glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(1.0f, 2.0f, 4.0f)),
-      fragment(3, 4, 5, green, glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(3.0f, 0.0f, 0.0f)),
+      fragment(3, 4, 5, halfRed, glm::vec3(1.0f, 0.0f, 0.0f), glm::vec3(1.0f, 2.0f, 4.0f)),
+      fragment(3, 4, 5, halfGreen, glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(3.0f, 0.0f, 0.0f)),
       fragment(9, 9, 9, red, glm::vec3(0.0f, 0.0f, 1.0f)),
       fragment(9, 9, 9, red, glm::vec3(0.0f, 0.0f, -1.0f)),
-      fragment(1, 1, 1, glm::vec4(0.2f, 0.4f, 0.6f, 0.8f), glm::vec3(0.0f, 0.6f, 0.8f))};
+      fragment(1, 1, 1, glm::vec4(0.2f, 0.4f, 0.6f, 0.8f), glm::vec3(0.0f, 0.6f, 0.8f)),
+      // A fragment of a triangle that only touches the voxel (coverage 0) and one that covers
+      // it: the first adds nothing.
+      fragment(5, 1, 1, glm::vec4(0.0f, 0.0f, 1.0f, 0.0f), glm::vec3(0.0f, 0.0f, 1.0f), glm::vec3(50.0f)),
+      fragment(5, 1, 1, white, glm::vec3(1.0f, 0.0f, 0.0f)),
+      // Touched only: present, empty.
+      fragment(7, 1, 1, glm::vec4(1.0f, 1.0f, 1.0f, 0.0f), glm::vec3(0.0f, 1.0f, 0.0f), glm::vec3(8.0f)),
+      // An emitter covering a quarter of a voxel, alone and on a ceiling that covers it all.
+      fragment(1, 7, 1, glm::vec4(0.0f, 0.0f, 0.0f, 0.25f), glm::vec3(0.0f, -1.0f, 0.0f), glm::vec3(8.0f)),
+      fragment(3, 7, 1, glm::vec4(0.0f, 0.0f, 0.0f, 0.25f), glm::vec3(0.0f, -1.0f, 0.0f), glm::vec3(8.0f)),
+      fragment(3, 7, 1, white, glm::vec3(0.0f, -1.0f, 0.0f))};
   const ReferenceOctree tree(fragments, 4);
-  REQUIRE(tree.voxels().size() == 3);
+  REQUIRE(tree.voxels().size() == 7);
   CHECK(tree.voxels()[0].position == pack(1, 1, 1));
-  CHECK(tree.voxels()[1].position == pack(3, 4, 5));
-  CHECK(tree.voxels()[2].position == pack(9, 9, 9));
 
+  // Half and half: the weighted means; the coverage adds up to the whole voxel (capped at 1).
+  // Each weighted value is rounded to an integer step (1/255 of albedo, 1/64 of emission).
   const ReferenceOctree::VoxelValue* mixed = tree.findVoxel(pack(3, 4, 5));
   REQUIRE(mixed != nullptr);
   CHECK(mixed->fragments == 2);
-  CHECK(mixed->albedo.x == 0.5f);
-  CHECK(mixed->albedo.y == 0.5f);
+  CHECK(mixed->albedo.x == Approx(0.5f).margin(1.0 / 255.0));
+  CHECK(mixed->albedo.y == Approx(0.5f).margin(1.0 / 255.0));
   CHECK(mixed->albedo.z == 0.0f);
-  CHECK(mixed->opacity == 0.5f);
+  CHECK(mixed->opacity == 1.0f);
   CHECK(mixed->normal.x == Approx(std::sqrt(0.5)).epsilon(1e-6));
   CHECK(mixed->normal.y == Approx(std::sqrt(0.5)).epsilon(1e-6));
   CHECK(mixed->normal.z == 0.0f);
-  CHECK(glm::length(mixed->normal) == Approx(1.0).epsilon(1e-6));
-  // 1, 2, 4 and 3 are exact in RGB9E5.
-  CHECK(mixed->emission == glm::vec3(2.0f, 1.0f, 2.0f));
+  // (1, 2, 4) / 2 + (3, 0, 0) / 2, over the emitters' coverage (128 + 128) / 255.
+  CHECK(mixed->emission.x == Approx(2.0f).epsilon(0.01));
+  CHECK(mixed->emission.y == Approx(1.0f).epsilon(0.01));
+  CHECK(mixed->emission.z == Approx(2.0f).epsilon(0.01));
 
   const ReferenceOctree::VoxelValue* cancelled = tree.findVoxel(pack(9, 9, 9));
   REQUIRE(cancelled != nullptr);
@@ -337,17 +352,46 @@ TEST_CASE("ReferenceOctree: leaf values are exact means of the fragments", "[cpu
   CHECK(cancelled->opacity == 1.0f);
   CHECK(cancelled->emission == glm::vec3(0.0f));
 
-  // A single fragment: exactly its decoded value (normal renormalised from snorm8).
+  // A single fragment: its decoded value, its coverage as opacity.
   const ReferenceOctree::VoxelValue* single = tree.findVoxel(pack(1, 1, 1));
   REQUIRE(single != nullptr);
   const glm::vec4 a = svo::shared::unpackUnorm4x8(fragments[4].albedo);
   const glm::vec4 n = svo::shared::unpackSnorm4x8(fragments[4].normal);
-  CHECK(single->albedo == glm::vec3(a));
-  CHECK(single->opacity == a.w);
+  CHECK(single->albedo.x == Approx(a.x).margin(1.0 / 255.0));
+  CHECK(single->albedo.y == Approx(a.y).margin(1.0 / 255.0));
+  CHECK(single->albedo.z == Approx(a.z).margin(1.0 / 255.0));
+  CHECK(single->opacity == Approx(a.w).epsilon(1e-6));
   const glm::vec3 expectedNormal(glm::normalize(glm::dvec3(glm::vec3(n))));
-  CHECK(single->normal.y == Approx(expectedNormal.y).epsilon(1e-6));
-  CHECK(single->normal.z == Approx(expectedNormal.z).epsilon(1e-6));
+  CHECK(single->normal.y == Approx(expectedNormal.y).epsilon(1e-3));
+  CHECK(single->normal.z == Approx(expectedNormal.z).epsilon(1e-3));
   CHECK(tree.findVoxel(pack(0, 0, 0)) == nullptr);
+
+  // Touched and covered: the covering fragment's values only.
+  const ReferenceOctree::VoxelValue* touched = tree.findVoxel(pack(5, 1, 1));
+  REQUIRE(touched != nullptr);
+  CHECK(touched->fragments == 2);
+  CHECK(touched->albedo == glm::vec3(1.0f));
+  CHECK(touched->opacity == 1.0f);
+  CHECK(touched->normal == glm::vec3(1.0f, 0.0f, 0.0f));
+  CHECK(touched->emission == glm::vec3(0.0f));
+  // Touched only: the voxel exists and is empty.
+  const ReferenceOctree::VoxelValue* empty = tree.findVoxel(pack(7, 1, 1));
+  REQUIRE(empty != nullptr);
+  CHECK(empty->opacity == 0.0f);
+  CHECK(empty->albedo == glm::vec3(0.0f));
+  CHECK(empty->emission == glm::vec3(0.0f));
+
+  // A quarter-covering emitter emits a quarter of its radiance through the voxel (the
+  // premultiplied emission, emission * opacity), alone or on a ceiling: the surface's flux.
+  const ReferenceOctree::VoxelValue* quarter = tree.findVoxel(pack(1, 7, 1));
+  const ReferenceOctree::VoxelValue* onCeiling = tree.findVoxel(pack(3, 7, 1));
+  REQUIRE(quarter != nullptr);
+  REQUIRE(onCeiling != nullptr);
+  CHECK(quarter->opacity == Approx(64.0 / 255.0));
+  CHECK(quarter->emission.x * quarter->opacity == Approx(8.0 * 64.0 / 255.0).epsilon(0.01));
+  CHECK(onCeiling->opacity == 1.0f);
+  CHECK(onCeiling->emission.x == Approx(8.0 * 64.0 / 255.0).epsilon(0.01));
+  CHECK(onCeiling->albedo.x == Approx(255.0 / 319.0).margin(1.0 / 255.0));
 }
 
 TEST_CASE("ReferenceOctree: a voxelized icosphere keeps the invariants", "[cpu][octree]") {
@@ -368,7 +412,9 @@ TEST_CASE("ReferenceOctree: a voxelized icosphere keeps the invariants", "[cpu][
   CHECK(tree.occupied(depth) == voxels.voxels);
   CHECK(tree.nodes() == denseNodes(fragments, depth));
   for (const ReferenceOctree::VoxelValue& v : tree.voxels()) {
-    CHECK(v.albedo == glm::vec3(svo::shared::unpackUnorm4x8(fragments[0].albedo)));
+    // The coverage-weighted mean of equal fragments (coverage 1): their albedo.
+    CHECK(glm::all(glm::epsilonEqual(v.albedo, glm::vec3(svo::shared::unpackUnorm4x8(fragments[0].albedo)),
+                                     1e-6f)));
     CHECK(v.normal == glm::vec3(0.0f, 0.0f, 1.0f));
   }
 

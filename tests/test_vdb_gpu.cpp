@@ -56,7 +56,9 @@ void checkGpuBounds(const Scene& scene, int depth, const char* name) {
             << check.missingInner << " leaves " << check.leaves << " far " << check.farLeaves
             << " max d " << check.maxLeafDistance);
   CHECK(check.leaves == leaves.size());
-  CHECK(check.leaves == b.octree.voxelCount());
+  // The octree's voxel count includes the voxels the surface only touches at an edge or a
+  // corner (coverage 0: present, empty), which the export leaves out.
+  CHECK(check.leaves <= b.octree.voxelCount());
   CHECK(check.inner > 0);
   CHECK(check.missingInner == 0);
   CHECK(check.farLeaves == 0);
@@ -79,6 +81,20 @@ void checkGpuBounds(const Scene& scene, int depth, const char* name) {
 // this scene's uniform lamp makes them.
 constexpr double kStoredTolerance[4] = {1.0 / 255.0 + 1e-6, 1.0 / 255.0 + 1e-6,
                                         1.0 / 255.0 + 1e-6, 1.0 / 64.0};
+
+// The cells an export of `octree` holds at `level`: every node above the voxels; at the voxels
+// those with opacity after RGBA8 rounding (a voxel the surface only touches has none).
+std::vector<std::uint32_t> exportedCells(const ReferenceOctree& octree, int level) {
+  if (level < octree.voxelDepth()) return octree.occupied(level);
+  std::vector<std::uint32_t> cells;
+  for (const ReferenceOctree::VoxelValue& v : octree.voxels()) {
+    if (std::round(v.opacity * 255.0f) > 0.0f) cells.push_back(v.position);
+  }
+  return cells;
+}
+std::size_t exportedCount(const ReferenceOctree& octree, int level) {
+  return exportedCells(octree, level).size();
+}
 
 // Exports the GPU octree of `scene` and its CPU reference, reads both files back and checks
 // every level: the same voxels, and each premultiplied channel within kStoredTolerance.
@@ -110,7 +126,7 @@ std::vector<VdbComparison> compareExports(const Scene& scene, int depth, const c
     CHECK(c.iou == 1.0);
     CHECK(c.onlyA == 0);
     CHECK(c.onlyB == 0);
-    CHECK(c.both == octree.occupiedCount(c.level));
+    CHECK(c.both == exportedCount(octree, c.level));
     REQUIRE(c.attributes);
     for (std::size_t i = 0; i < 4; ++i) {
       INFO(kVdbChannels[i]);
@@ -176,7 +192,7 @@ TEST_CASE("GPU octree export: occupancy only, one level, bad input", "[gl][vdb]"
   CHECK_FALSE(levels.attributes);
   REQUIRE(levels.levels.size() == std::size_t(kDepth) + 1);
   for (int l = 1; l <= kDepth; ++l)
-    CHECK(levels.levels[std::size_t(l)].occupied == octree.occupied(l));
+    CHECK(levels.levels[std::size_t(l)].occupied == exportedCells(octree, l));
   CHECK_THROWS_WITH(gpuOctreeLevels(b.octree, false), Catch::Contains("no leaf values"));
   writeVdb(tmp.path / "l3.vdb", levels, grid, 3, "svo test");
   const VdbFile l3 = readVdb(tmp.path / "l3.vdb");

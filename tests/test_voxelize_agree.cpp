@@ -65,7 +65,7 @@ PairComparison comparePairs(const std::vector<glm::vec3>& positions, const Grid&
   ReferenceOptions options;
   options.mode = mode;
   const ReferenceResult cpu = voxelizeReference(tris, grid.resolution(), options);
-  const ReferenceValues values = referenceValues(scene, soup, tris, cpu);
+  const ReferenceValues values = referenceValues(scene, soup, tris, cpu, mode);
 
   std::vector<std::pair<std::uint64_t, shared::VoxelFragment>> g, c;
   for (const auto& f : gpu.fragments) g.emplace_back(pairKey(f.position, f.albedo & 0xffffffu), f);

@@ -1,6 +1,8 @@
 // The GPU voxelization pass against the CPU reference, fragment for fragment.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <random>
@@ -32,7 +34,7 @@ VoxelComparison compareScene(const Scene& scene, const Grid& grid, VoxelMode mod
   ReferenceOptions options;
   options.mode = mode;
   const ReferenceResult cpu = voxelizeReference(tris, grid.resolution(), options);
-  const ReferenceValues values = referenceValues(scene, soup, tris, cpu);
+  const ReferenceValues values = referenceValues(scene, soup, tris, cpu, mode);
   const VoxelComparison cmp = compareWithReference(gpu.fragments, cpu, &values, tris, mode);
   std::printf("[voxelize %s %d^3 %s] %s\n", name, grid.resolution(),
               mode == VoxelMode::Conservative ? "conservative" : "thin", cmp.summary().c_str());
@@ -179,8 +181,16 @@ TEST_CASE("voxel fragments carry the material's albedo, emission and the normal"
   const glm::vec3 n = glm::normalize(glm::cross(tri[1] - tri[0], tri[2] - tri[0]));
   const test::GpuVoxels gpu = test::voxelizeOnGpu(scene, grid, VoxelMode::Conservative);
   REQUIRE(gpu.fragments.size() > 50);
+  // The albedo's rgb is the material's; its alpha is the voxel's coverage by the triangle
+  // (svoVoxelCoverage): over all fragments, the triangle's area projected along its dominant
+  // axis (z here), in voxel faces, within the 8-bit rounding of each fragment's.
+  const glm::vec3 cr = glm::cross(tri[1] - tri[0], tri[2] - tri[0]);
+  const double projected = 0.5 * double(std::fabs(cr.z));
+  REQUIRE(std::fabs(cr.z) >= std::max(std::fabs(cr.x), std::fabs(cr.y)));
+  double coverage = 0.0;
   for (const auto& f : gpu.fragments) {
-    CHECK(f.albedo == shared::packUnorm4x8(glm::vec4(m.albedo, 1.0f)));
+    CHECK((f.albedo & 0xFFFFFFu) == (shared::packUnorm4x8(glm::vec4(m.albedo, 1.0f)) & 0xFFFFFFu));
+    coverage += double(f.albedo >> 24u) / 255.0;
     const glm::vec3 e = shared::svoUnpackRgb9e5(f.emission);
     CHECK(glm::length(e - m.emission) < 17.0f / 256.0f);  // 9-bit mantissa
     const glm::vec3 fn(shared::unpackSnorm4x8(f.normal));
@@ -188,13 +198,15 @@ TEST_CASE("voxel fragments carry the material's albedo, emission and the normal"
     const glm::uvec3 p = shared::svoUnpackPosition(f.position);
     CHECK(glm::all(glm::lessThan(p, glm::uvec3(16))));
   }
+  CHECK(std::fabs(coverage - projected) <= 0.5 / 255.0 * double(gpu.fragments.size()) + 1e-4);
   // A texture multiplies the albedo: a one-texel pure red texture keeps only the red part.
   scene.textures.push_back(Texture{"red", 1, 1, {255, 0, 0, 255}});
   scene.materials[0].texture = 0;
   const test::GpuVoxels red = test::voxelizeOnGpu(scene, grid, VoxelMode::Conservative);
   REQUIRE(!red.fragments.empty());
   for (const auto& f : red.fragments) {
-    CHECK(f.albedo == shared::packUnorm4x8(glm::vec4(m.albedo.x, 0.0f, 0.0f, 1.0f)));
+    CHECK((f.albedo & 0xFFFFFFu) ==
+          (shared::packUnorm4x8(glm::vec4(m.albedo.x, 0.0f, 0.0f, 1.0f)) & 0xFFFFFFu));
   }
 }
 

@@ -17,12 +17,20 @@
 // voxels 2p + (i, j, k) - 1 + (0..1)^3, and holds their composition (border_transfer.comp).
 #define SVO_VOXELS_PER_LEAF 8u
 // Per-voxel accumulator of the leaf write: fixed-point sums, order independent.
-//   [0..2] albedo rgb in 1/255 units, [3] opacity in 1/255, [4..6] normal xyz in 1/127,
-//   [7..9] emission rgb in 1/SVO_EMISSION_SCALE, [10] fragment count, [11] the leaf's packed position,
-//   [12] count of the emitting fragments (emission > 0). The leaf's emission is the mean over its
-//   emitting fragments only: a lamp lying on a ceiling shares its voxels with the ceiling's
-//   fragments, and the lamp (in front) is what the voxel shows; a mean over all fragments
-//   halved its emission (docs/octree.md, "Leaf values").
+//   [0..2] albedo rgb in 1/255 units times the fragment's coverage, [3] opacity (the
+//   fragments' coverage, their albedo alpha) in 1/255, [4..6] normal xyz in 1/127 times the
+//   coverage in 1/255, over 16, [7..9] emission rgb in 1/SVO_EMISSION_SCALE times the
+//   coverage (each product rounded to an integer), [10] fragment count, [11] the leaf's
+//   packed position, [12] the emitting fragments' (emission > 0) coverage in 1/255.
+// The voxel's value ("coverage", docs/octree.md, "Leaf values"): albedo and normal are the
+// coverage-weighted means over its fragments; opacity is their coverage summed, at most 1, so that a voxel a
+// surface crosses is opaque and one it only touches (at an edge or a corner, which the
+// conservative test keeps) is empty; the premultiplied emission is [7..9] over
+// max([12], 1 voxel): over the emitters only (a lamp lying on a ceiling shares its voxels with
+// the ceiling's fragments, and the lamp, in front, is what the voxel shows; a mean over all
+// fragments halved it), and a voxel an emitter covers a quarter of emits a quarter of its
+// radiance, so that the voxels emit the surface's flux (at full radiance in every voxel it
+// touched, a two-voxel emitter gave three to four times its flux).
 #define SVO_ACCUMULATOR_WORDS 13u
 #define SVO_EMISSION_SCALE 64.0f
 // Per-voxel leaf value (each of a leaf's 8 voxels, kept for the whole octree's life): what the

@@ -52,6 +52,60 @@ SVO_INLINE vec3 svoFragmentNormal(vec3 bc, vec3 n0, vec3 n1, vec3 n2, vec3 faceN
   return svoNormalized(faceNormal);
 }
 
+// How much of voxel `voxel` (its integer corner; the box [voxel, voxel + 1]) the triangle
+// (a, b, c) covers: the area of the triangle's part inside the box, projected onto the face
+// across the triangle's dominant axis (the largest component of its normal), as a fraction of
+// that face, in [0, 1]. The triangle is clipped against the box's six planes (Sutherland and
+// Hodgman) and the polygon's area taken along the dominant axis. A voxel crossed by a large
+// face covers 1; one that the conservative test keeps because the triangle touches its box at
+// an edge or a corner only covers 0; the pieces of a plane in the voxels of one column along
+// the dominant axis add up to 1. The leaf write weights opacity and emission by it
+// (shared/brick.h, "coverage"). Grid coordinates are shifted to the voxel's corner first
+// (exact), so the clip errs by about 1e-7 of a voxel.
+SVO_INLINE float svoVoxelCoverage(vec3 a, vec3 b, vec3 c, vec3 voxel) {
+  SVO_PRECISE vec3 n = svoCross(b - a, c - a);
+  vec3 an = abs(n);
+  int w = (an.x >= an.y && an.x >= an.z) ? 0 : (an.y >= an.z ? 1 : 2);
+  if (!(an[w] > 0.0f)) return 0.0f;
+  vec3 poly[12];
+  vec3 next[12];
+  poly[0] = a - voxel;
+  poly[1] = b - voxel;
+  poly[2] = c - voxel;
+  int count = 3;
+  for (int k = 0; k < 6; ++k) {
+    int axis = k >> 1;
+    bool upper = (k & 1) != 0;
+    int m = 0;
+    for (int i = 0; i < count; ++i) {
+      vec3 p = poly[i];
+      vec3 q = poly[(i + 1) % count];
+      SVO_PRECISE float dp = upper ? 1.0f - p[axis] : p[axis];
+      SVO_PRECISE float dq = upper ? 1.0f - q[axis] : q[axis];
+      if (dp >= 0.0f && m < 12) {
+        next[m] = p;
+        ++m;
+      }
+      if ((dp >= 0.0f) != (dq >= 0.0f) && m < 12) {
+        SVO_PRECISE float t = dp / (dp - dq);
+        SVO_PRECISE vec3 r = p + t * (q - p);
+        r[axis] = upper ? 1.0f : 0.0f;
+        next[m] = r;
+        ++m;
+      }
+    }
+    count = m;
+    if (count < 3) return 0.0f;
+    for (int i = 0; i < count; ++i) poly[i] = next[i];
+  }
+  SVO_PRECISE float twice = 0.0f;
+  for (int i = 1; i + 1 < count; ++i) {
+    SVO_PRECISE vec3 s = svoCross(poly[i] - poly[0], poly[i + 1] - poly[0]);
+    twice += s[w];
+  }
+  return clamp(0.5f * abs(twice), 0.0f, 1.0f);
+}
+
 SVO_NAMESPACE_END
 
 #endif

@@ -91,7 +91,7 @@ int runVoxelize(const VoxelizeArgs& args) {
     const ReferenceResult ref = voxelizeReference(tris, grid.resolution(), ro);
     const double cpuMs =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const ReferenceValues values = referenceValues(scene, soup, tris, ref);
+    const ReferenceValues values = referenceValues(scene, soup, tris, ref, args.mode);
     const VoxelComparison cmp = compareWithReference(fragments, ref, &values, tris, args.mode);
     std::printf("reference        %.1f ms on the CPU\n", cpuMs);
     std::printf("compare          %s\n", cmp.summary().c_str());

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -23,48 +24,53 @@ std::uint32_t childOf(std::uint32_t p, std::uint32_t c) {
   return (p << 1u) | (c & 1u) | (((c >> 1u) & 1u) << 10u) | (((c >> 2u) & 1u) << 20u);
 }
 
+// The leaf write's sums (lib/brick_leaf.glsl, leafAccumulate), in the same integers.
 struct Accumulator {
-  double albedo[3] = {0.0, 0.0, 0.0};
-  double opacity = 0.0;
-  double normal[3] = {0.0, 0.0, 0.0};
-  double emission[3] = {0.0, 0.0, 0.0};
+  std::int64_t albedo[3] = {0, 0, 0};    // each fragment's rgb in 1/255 times its coverage, rounded
+  std::int64_t coverage = 0;             // the fragments' coverage (albedo alpha) in 1/255
+  std::int64_t normal[3] = {0, 0, 0};    // snorm8 xyz times coverage (in 1/255) / 16, rounded
+  std::int64_t emission[3] = {0, 0, 0};  // in 1/SVO_EMISSION_SCALE times coverage, rounded
   std::uint32_t count = 0;
-  std::uint32_t emitting = 0;  // fragments with emission (the GPU's fixed-point value > 0)
+  std::int64_t emitting = 0;  // the emitting fragments' coverage in 1/255
 
   void add(const shared::VoxelFragment& f) {
-    const glm::vec4 a = shared::unpackUnorm4x8(f.albedo);
-    const glm::vec4 n = shared::unpackSnorm4x8(f.normal);
+    const int w = int(f.albedo >> 24u);
     const glm::vec3 e = shared::svoUnpackRgb9e5(f.emission);
+    bool emits = false;
     for (int i = 0; i < 3; ++i) {
-      albedo[i] += double(a[i]);
-      normal[i] += double(n[i]);
-      emission[i] += double(e[i]);
+      const int a = int((f.albedo >> (8u * unsigned(i))) & 255u);
+      const int n = int(std::int8_t(std::uint8_t((f.normal >> (8u * unsigned(i))) & 255u)));
+      // GLSL round() may round halves either way; the fixed-point values are far from halves.
+      const int fixedPoint = int(std::round(e[i] * SVO_EMISSION_SCALE));
+      emits = emits || fixedPoint > 0;
+      albedo[i] += (a * w + 127) / 255;
+      normal[i] += (n < 0 ? -1 : 1) * ((std::abs(n) * w + 8) / 16);
+      emission[i] += (fixedPoint * w + 127) / 255;
     }
-    opacity += double(a.w);
+    coverage += w;
     ++count;
-    // The GPU counts a fragment as emitting when a fixed-point component rounds above zero.
-    if (std::round(e.x * SVO_EMISSION_SCALE) > 0.0f ||
-        std::round(e.y * SVO_EMISSION_SCALE) > 0.0f ||
-        std::round(e.z * SVO_EMISSION_SCALE) > 0.0f) {
-      ++emitting;
-    }
+    if (emits) emitting += w;
   }
 
   ReferenceOctree::VoxelValue mean(std::uint32_t position) const {
     ReferenceOctree::VoxelValue v;
     v.position = position;
     v.fragments = count;
-    const double inv = 1.0 / double(count);
+    // As leafMeanAt: opacity the coverage, at most 1; albedo the coverage-weighted mean;
+    // emission over the emitters' coverage, no less than one voxel, then unpremultiplied.
+    v.opacity = float(std::min(double(coverage) / 255.0, 1.0));
+    const double weight = double(std::max<std::int64_t>(coverage, 1));
+    const double emitters = std::max(double(emitting) / 255.0, 1.0);
     for (int i = 0; i < 3; ++i) {
-      v.albedo[i] = float(albedo[i] * inv);
-      // The mean over the emitting fragments: an emitter is not diluted by the surfaces it lies on.
-      v.emission[i] = emitting > 0 ? float(emission[i] / double(emitting)) : 0.0f;
+      v.albedo[i] = float(double(albedo[i]) / weight);
+      v.emission[i] =
+          v.opacity > 0.0f
+              ? float(double(emission[i]) / (double(SVO_EMISSION_SCALE) * emitters) / double(v.opacity))
+              : 0.0f;
     }
-    v.opacity = float(opacity * inv);
-    const double nx = normal[0] * inv, ny = normal[1] * inv, nz = normal[2] * inv;
+    const double nx = double(normal[0]), ny = double(normal[1]), nz = double(normal[2]);
     const double len = std::sqrt(nx * nx + ny * ny + nz * nz);
-    // Snorm8 components are multiples of 1/127, so a mean that does not cancel is far larger.
-    if (len > 1e-9) v.normal = glm::vec3(float(nx / len), float(ny / len), float(nz / len));
+    if (len > 0.0) v.normal = glm::vec3(float(nx / len), float(ny / len), float(nz / len));
     return v;
   }
 };

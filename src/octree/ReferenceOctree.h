@@ -36,14 +36,17 @@ class ReferenceOctree {
   static constexpr int kMinDepth = 4;
   static constexpr int kMaxDepth = 10;
 
-  // The mean of the fragments of one voxel (level D, inside a leaf of level L).
+  // The value of one voxel (level D, inside a leaf of level L) from its fragments, as the leaf
+  // write computes it (shared/brick.h): each fragment weighted by its coverage of the voxel
+  // (unpackUnorm4x8(albedo).a).
   struct VoxelValue {
     std::uint32_t position = 0;   // packed voxel position
-    glm::vec3 albedo{0.0f};       // mean of unpackUnorm4x8(albedo).rgb
-    float opacity = 0.0f;         // mean of unpackUnorm4x8(albedo).a
-    glm::vec3 normal{0.0f};       // mean of unpackSnorm4x8(normal).xyz, normalised;
-                                  // zero when the mean (nearly) cancels
-    glm::vec3 emission{0.0f};     // mean of svoUnpackRgb9e5(emission) over the emitting fragments
+    glm::vec3 albedo{0.0f};       // coverage-weighted mean of unpackUnorm4x8(albedo).rgb
+    float opacity = 0.0f;         // the coverage summed, at most 1
+    glm::vec3 normal{0.0f};       // coverage-weighted sum of the snorm8 normals, normalised;
+                                  // zero when it cancels
+    glm::vec3 emission{0.0f};     // radiance (not premultiplied): the emitters' radiance times
+                                  // their coverage, over max(their coverage, 1), over opacity
     std::uint32_t fragments = 0;  // how many fragments fell in this voxel
   };
 

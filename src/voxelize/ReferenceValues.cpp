@@ -22,7 +22,7 @@ bool hasUsableTexture(const Scene& scene, const Material& material) {
 
 ReferenceValues referenceValues(const Scene& scene, const TriangleSoup& soup,
                                 const std::vector<glm::vec3>& gridTriangles,
-                                const ReferenceResult& reference) {
+                                const ReferenceResult& reference, VoxelMode mode) {
   const std::size_t triangles = soup.size();
   if (gridTriangles.size() != 3 * triangles || soup.positions.size() != 3 * triangles ||
       soup.normals.size() != 3 * triangles) {
@@ -53,8 +53,12 @@ ReferenceValues referenceValues(const Scene& scene, const TriangleSoup& soup,
     const glm::vec3 voxel(shared::svoUnpackPosition(f.position));
     const glm::vec3 bc = shared::svoBarycentric(voxel + glm::vec3(0.5f), g[0], g[1], g[2]);
     const glm::vec3 normal = shared::svoFragmentNormal(bc, n[0], n[1], n[2], s.n);
+    // Opacity as voxelize.frag gives it: the coverage in the conservative mode, 1 in the thin.
+    const float coverage = mode == VoxelMode::Conservative
+                               ? shared::svoVoxelCoverage(g[0], g[1], g[2], voxel)
+                               : 1.0f;
     out.fragments.push_back(shared::VoxelFragment{
-        f.position, shared::packUnorm4x8(glm::vec4(material.albedo, 1.0f)),
+        f.position, shared::packUnorm4x8(glm::vec4(material.albedo, coverage)),
         shared::packSnorm4x8(glm::vec4(normal, 0.0f)), shared::svoPackRgb9e5(material.emission)});
   }
   return out;

@@ -1,6 +1,7 @@
 // The values the GPU voxelization pass gives each (triangle, voxel) fragment, computed on the
 // CPU for the reference fragments with the same shared code (shaders/shared/
-// voxel_attributes.h): material albedo (opacity 1), the interpolated shading normal at the
+// voxel_attributes.h): material albedo with the voxel's coverage as opacity (svoVoxelCoverage,
+// 1 in the thin mode), the interpolated shading normal at the
 // voxel centre's projection, material emission. With them the GPU fragment list can be
 // checked value for value, not only voxel for voxel.
 #pragma once
@@ -29,6 +30,7 @@ struct ReferenceValues {
 // that is not there.
 ReferenceValues referenceValues(const Scene& scene, const TriangleSoup& soup,
                                 const std::vector<glm::vec3>& gridTriangles,
-                                const ReferenceResult& reference);
+                                const ReferenceResult& reference,
+                                VoxelMode mode = VoxelMode::Conservative);
 
 }  // namespace svo
