@@ -5,7 +5,8 @@ as the suite runs them (octree store, stride 16, 32 rays per cone; docs/stabilit
 What must hold by construction: the right room of every leak scene gets no light from the rays
 (it sees the lit room only through the wall), and in the furnace every ray sees radiance 1.
 
-What the cones measured when these bounds were set (stop 29, llvmpipe; the tracer and the
+What the cones measured when these bounds were set (stop 29, llvmpipe; at stop 30, with
+coverage-weighted voxels, in brackets where it moved; the tracer and the
 seeded rays are deterministic, so a run repeats these figures), and the bound that makes a
 regression fail, each about a quarter above (or below) the measurement: the issue's targets
 (a leak under 1% from two voxels on) are not met yet, so these bounds hold the renderer where
@@ -14,13 +15,15 @@ it is, not where it should be.
     each thicker wall leaks less than a thinner one;
   - the furnace (energy): cones / rays 0.62-0.68 on every surface; at least 0.55, and never
     above 1 (a cone must not gather more than is there);
-  - the open box lit from outside: 0.56-0.85; at least 0.45, at most 1.05;
-  - concave corners (glow): the floor in front of the step 1.86, the back wall 1.30; at most
+  - the open box lit from outside: 0.56-0.85 [0.54-0.82]; at least 0.45, at most 1.05;
+  - concave corners (glow): the floor in front of the step 1.86 [1.78], the back wall 1.30
+    [1.27]; at most
     2.3 and 1.6;
-  - the thin fence: the floor 1.24, the back wall 0.73; at most 1.5, at least 0.6.
+  - the thin fence: the floor 1.24 [1.22], the back wall 0.73 [0.71]; at most 1.5, at least 0.6.
 The small emitter (case-small-emitter.json) is only checked for being measured: its emitter
 fills 0.3% of a cone, so the suite's 32 rays per point mostly miss it (the rays' estimate is 0
-on most surfaces); its figures come from the run in docs/stability.md, with 8,192 rays."""
+on most surfaces); its figures come from the run in docs/stability.md, and its flux is checked
+by its own cone-check test with 4,096 rays ("the small emitter's voxels emit its flux")."""
 import json
 import sys
 
