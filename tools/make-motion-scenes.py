@@ -12,6 +12,11 @@
                      motion-light*.json file moves): the true light on every surface changes
                      smoothly; what the cones add to that change comes from the light's
                      injection into the voxels.
+  motion-camera.json the same floor, back wall and panel, with the light fixed; `svo stability`
+                     moves the camera (position and target) along +x in steps of 1/8 voxel
+                     (the camera of a motion-camera*.json file moves). Nothing in the scene
+                     changes, so each surface point's light does not either: what changes is
+                     which points the pixels see, for the rays and the cones alike.
 
 Depth 6 of a 1.02 m grid (a voxel is 15.9 mm). Usage: tools/make-motion-scenes.py [DIR]
 """
@@ -71,3 +76,10 @@ light_scene = {
 
 with open(os.path.join(out_dir, "motion-light.json"), "w") as f:
     json.dump(light_scene, f, indent=1)
+
+# The camera motion case: the light motion case's scene, nothing moving but the camera.
+camera_scene = dict(light_scene)
+camera_scene["description"] = "Stability case (motion of the camera): a floor, a back wall and a ceiling panel lit by a point light; svo stability moves the camera of a motion-camera*.json file (position and target) along +x by 1/8 voxel per step. Written by tools/make-motion-scenes.py."
+with open(os.path.join(out_dir, "motion-camera.json"), "w") as f:
+    json.dump(camera_scene, f, indent=1)
+    f.write("\n")

@@ -7,9 +7,9 @@
 //   - per-surface cases: scenes/stability/case-*.json (an open box lit from outside, a step
 //     with concave corners): each surface's one-bounce E/pi from the cones against the rays';
 //   - motion: scenes/stability/motion-*.json, whose meshes named mover* (or, in
-//     motion-light*.json, whose lights) move along +x by 1/8 voxel per step; each other
-//     surface's one-bounce E/pi at every step, rays and cones, and how much each changes from
-//     step to step (flicker).
+//     motion-light*.json, whose lights; in motion-camera*.json, its camera) move along +x by
+//     1/8 voxel per step; each other surface's one-bounce E/pi at every step, rays and cones,
+//     and how much each changes from step to step (flicker).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -101,20 +101,35 @@ std::vector<fs::path> motionCases(const fs::path& dir) {
 
 bool isMover(const std::string& mesh) { return mesh.rfind("mover", 0) == 0; }
 
-// motion-light*.json moves its lights instead of meshes named mover*.
-bool movesLights(const fs::path& file) {
-  return file.filename().string().rfind("motion-light", 0) == 0;
+// What a motion case moves: meshes named mover*, or, in motion-light*.json, its lights, or, in
+// motion-camera*.json, its camera (position and target together).
+enum class Moves { Meshes, Lights, Camera };
+Moves movesOf(const fs::path& file) {
+  const std::string name = file.filename().string();
+  if (name.rfind("motion-light", 0) == 0) return Moves::Lights;
+  if (name.rfind("motion-camera", 0) == 0) return Moves::Camera;
+  return Moves::Meshes;
+}
+const char* movesName(Moves m) {
+  return m == Moves::Lights ? "lights" : m == Moves::Camera ? "camera" : "meshes";
 }
 
 // The motion case's step: 1/8 of a leaf voxel of the scene's own grid (its voxel bounds, made
 // cubic, over 2^depth). Throws naming the file when the scene has no bounds or nothing to move
-// (no mesh named mover*; in motion-light*.json, no point or spot light).
+// (no mesh named mover*; in motion-light*.json, no point or spot light; in motion-camera*.json,
+// no camera).
 float motionStep(const Scene& scene, const fs::path& file) {
   if (!scene.voxels.bounds) {
     throw std::invalid_argument(file.string() + ": a motion case needs voxels.bounds (its step is "
                                 "1/8 of a voxel of that grid)");
   }
-  if (movesLights(file)) {
+  const Moves moves = movesOf(file);
+  if (moves == Moves::Camera) {
+    if (!scene.camera) {
+      throw std::invalid_argument(file.string() + ": a camera motion case needs a camera to move; "
+                                  "the scene has none");
+    }
+  } else if (moves == Moves::Lights) {
     if (scene.lights.empty()) {
       throw std::invalid_argument(file.string() + ": a light motion case needs a point or spot "
                                   "light to move; the scene has none");
@@ -184,7 +199,7 @@ CLI::App* addStabilityCommand(CLI::App& cli, StabilityArgs& args) {
       "stability",
       "Where voxel cone tracing fails, measured against ray casting, both stores: light leaking "
       "through walls from a quarter of a voxel to four voxels thick, an open box lit from "
-      "outside, concave corners, the furnace, flicker while an object or the light moves "
+      "outside, concave corners, the furnace, flicker while an object, the light or the camera moves "
       "(docs/stability.md)");
   cmd->add_option("--scenes-dir", args.scenesDir, "Folder of the stability scenes")
       ->capture_default_str();
@@ -286,10 +301,13 @@ int runStability(const StabilityArgs& args) {
   for (std::size_t f = 0; f < motionFiles.size(); ++f) {
     const fs::path& file = motionFiles[f];
     const auto& [scene, step] = motionScenes[f];
-    const bool lights = movesLights(file);
+    const Moves moves = movesOf(file);
     std::printf("\n%s: one-bounce E/pi per surface while %s %d steps of 1/8 voxel "
                 "(%.3g mm);\nstep change = mean |E(k+1) - E(k)| / mean E, max = the largest\n",
-                file.filename().string().c_str(), lights ? "the lights move" : "mover* moves",
+                file.filename().string().c_str(),
+                moves == Moves::Lights   ? "the lights move"
+                : moves == Moves::Camera ? "the camera moves"
+                                         : "mover* moves",
                 args.motionSteps, double(step) * 1000.0);
     std::printf("%-10s %-7s %7s %10s %10s %10s %10s %9s %9s\n", "surface", "store", "points",
                 "rays", "cones", "rays step", "cones step", "rays max", "cones max");
@@ -304,8 +322,11 @@ int runStability(const StabilityArgs& args) {
         Scene moved = scene;
         const glm::mat4 shift =
             glm::translate(glm::mat4(1.0f), glm::vec3(float(k) * step, 0.0f, 0.0f));
-        if (lights) {
+        if (moves == Moves::Lights) {
           for (Light& l : moved.lights) l.position.x += float(k) * step;
+        } else if (moves == Moves::Camera) {
+          moved.camera->position.x += float(k) * step;
+          moved.camera->target.x += float(k) * step;
         } else {
           for (Mesh& m : moved.meshes) {
             if (isMover(m.name)) m.transform = shift * m.transform;
@@ -338,7 +359,7 @@ int runStability(const StabilityArgs& args) {
                           {"cones_max_change", fc.maxStep}};
       }
       motionRows.push_back({{"scene", file.filename().string()},
-                            {"moves", lights ? "lights" : "meshes"},
+                            {"moves", movesName(moves)},
                             {"store", store},
                             {"depth", depth},
                             {"steps", args.motionSteps},
