@@ -50,6 +50,12 @@ void main() {
     vec3 voxel = swizzleFromDominant(vec3(px, float(z)), gAxis);
     if (svoTriBoxOverlap(s, voxel) == 0u) continue;
     uint index = atomicCounterIncrement(fragmentCounter);
+#ifdef SVO_VOXELIZE_COUNT
+    // The counting program (VoxelizePass): the writing code below is compiled out, so that its
+    // cost (the coverage's clip above all) is not paid for a count.
+  }
+}
+#else
     if (params.writeFragments == 0u || index >= params.capacity) continue;
 
     vec3 bc = svoBarycentric(voxel + vec3(0.5), gV0, gV1, gV2);
@@ -64,12 +70,18 @@ void main() {
     VoxelFragment f;
     f.position = svoPackPosition(uvec3(voxel));
     // Opacity: the voxel's coverage by the triangle in the conservative mode (the voxels it
-    // only touches get 0); the thin mode's one voxel per column keeps 1.
+    // only touches get 0), compiled into the conservative writing program only
+    // (SVO_VOXELIZE_COVERAGE); the thin mode's one voxel per column keeps 1.
+#ifdef SVO_VOXELIZE_COVERAGE
     float coverage =
         params.mode == SVO_MODE_CONSERVATIVE ? svoVoxelCoverage(gV0, gV1, gV2, voxel) : 1.0;
+#else
+    float coverage = 1.0;
+#endif
     f.albedo = packUnorm4x8(vec4(albedo, coverage));
     f.normal = packSnorm4x8(vec4(normal, 0.0));
     f.emission = svoPackRgb9e5(params.emission.rgb);
     fragments[index] = f;
   }
 }
+#endif

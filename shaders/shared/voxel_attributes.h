@@ -67,6 +67,29 @@ SVO_INLINE float svoVoxelCoverage(vec3 a, vec3 b, vec3 c, vec3 voxel) {
   vec3 an = abs(n);
   int w = (an.x >= an.y && an.x >= an.z) ? 0 : (an.y >= an.z ? 1 : 2);
   if (!(an[w] > 0.0f)) return 0.0f;
+  // The usual case inside a large face: the voxel's square across the dominant axis lies inside
+  // the triangle's projection and the plane stays within the voxel's depth over it; then the
+  // clip is the whole square, coverage 1.
+  {
+    int u = w == 0 ? 1 : 0;
+    int v = w == 2 ? 1 : 2;
+    SVO_PRECISE vec3 a0 = a - voxel;
+    SVO_PRECISE vec3 b0 = b - voxel;
+    SVO_PRECISE vec3 c0 = c - voxel;
+    bool whole = true;
+    for (int corner = 0; corner < 4; ++corner) {
+      float pu = float(corner & 1);
+      float pv = float(corner >> 1);
+      SVO_PRECISE float e0 = (b0[u] - a0[u]) * (pv - a0[v]) - (b0[v] - a0[v]) * (pu - a0[u]);
+      SVO_PRECISE float e1 = (c0[u] - b0[u]) * (pv - b0[v]) - (c0[v] - b0[v]) * (pu - b0[u]);
+      SVO_PRECISE float e2 = (a0[u] - c0[u]) * (pv - c0[v]) - (a0[v] - c0[v]) * (pu - c0[u]);
+      bool within = (e0 >= 0.0f && e1 >= 0.0f && e2 >= 0.0f) || (e0 <= 0.0f && e1 <= 0.0f && e2 <= 0.0f);
+      // The plane's depth at the corner: n . (p - a0) = 0 solved for p[w].
+      SVO_PRECISE float depth = a0[w] - (n[u] * (pu - a0[u]) + n[v] * (pv - a0[v])) / n[w];
+      whole = whole && within && depth >= 0.0f && depth <= 1.0f;
+    }
+    if (whole) return 1.0f;
+  }
   vec3 poly[12];
   vec3 next[12];
   poly[0] = a - voxel;
@@ -76,6 +99,11 @@ SVO_INLINE float svoVoxelCoverage(vec3 a, vec3 b, vec3 c, vec3 voxel) {
   for (int k = 0; k < 6; ++k) {
     int axis = k >> 1;
     bool upper = (k & 1) != 0;
+    // A plane that every vertex is inside of changes nothing (the usual case for most of the
+    // six): skip its copy.
+    bool inside = true;
+    for (int i = 0; i < count; ++i) inside = inside && (upper ? poly[i][axis] <= 1.0f : poly[i][axis] >= 0.0f);
+    if (inside) continue;
     int m = 0;
     for (int i = 0; i < count; ++i) {
       vec3 p = poly[i];

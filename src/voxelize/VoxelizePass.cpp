@@ -16,7 +16,12 @@ std::vector<shared::VoxelFragment> FragmentList::download() const {
 }
 
 VoxelizePass::VoxelizePass(const gl::ShaderLibrary& shaders)
-    : program_(shaders.build("voxelize", {"voxelize.vert", "voxelize.geom", "voxelize.frag"})),
+    : count_(shaders.build("voxelize.count", {"voxelize.vert", "voxelize.geom", "voxelize.frag"},
+                           {{"SVO_VOXELIZE_COUNT", "1"}})),
+      writeConservative_(shaders.build("voxelize.write.conservative",
+                                       {"voxelize.vert", "voxelize.geom", "voxelize.frag"},
+                                       {{"SVO_VOXELIZE_COVERAGE", "1"}})),
+      writeThin_(shaders.build("voxelize.write.thin", {"voxelize.vert", "voxelize.geom", "voxelize.frag"})),
       framebuffer_("voxelize.framebuffer"),
       params_("voxelize.params", sizeof(shared::VoxelizeParams)),
       counter_("voxelize.counter", sizeof(std::uint32_t)) {}
@@ -34,7 +39,7 @@ void VoxelizePass::draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode
   glDisable(GL_MULTISAMPLE);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   counter_.clearToZero();
-  program_.use();
+  (!write ? count_ : mode == VoxelMode::Conservative ? writeConservative_ : writeThin_).use();
   glBindVertexArray(geometry.vertexArray().id());
   glBindBufferBase(GL_UNIFORM_BUFFER, SVO_BIND_VOXELIZE_PARAMS, params_.id());
   glBindBufferBase(GL_ATOMIC_COUNTER_BUFFER, SVO_BIND_FRAGMENT_COUNTER, counter_.id());

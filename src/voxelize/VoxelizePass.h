@@ -50,7 +50,11 @@ class VoxelizePass {
  private:
   void draw(const GpuGeometry& geometry, const Grid& grid, VoxelMode mode, std::uint32_t capacity,
             bool write);
-  gl::Program program_;
+  // Three builds of the same shaders: the counting pass (no writing code), the conservative
+  // writing pass (with the voxels' coverage) and the thin one (coverage 1, its code left out).
+  gl::Program count_;
+  gl::Program writeConservative_;
+  gl::Program writeThin_;
   gl::Framebuffer framebuffer_;
   gl::Buffer params_;
   gl::Buffer counter_;
