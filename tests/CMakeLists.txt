@@ -590,7 +590,8 @@ svo_cli_test("stability rejects a light motion case with a directional light, na
   --store octree --stride 32 --cone-rays 16 --json ${SVO_CLI_OUT}/stability-light-bad.json)
 svo_cli_test("stability rejects a camera motion case without a camera, naming it"
   "gl;cli;stability" fail
-  "motion-camera-none[.]json: a camera motion case needs a camera to move" --
+  "motion-camera-none[.]json: a camera motion case needs a camera to move"
+  --absent ${SVO_CLI_OUT}/stability-camera-bad.json --
   $<TARGET_FILE:svo> stability --scenes-dir ${CMAKE_CURRENT_SOURCE_DIR}/data/stability-motion-camera-bad
   --store octree --stride 32 --cone-rays 16 --json ${SVO_CLI_OUT}/stability-camera-bad.json)
 svo_cli_test("stability rejects a missing scenes folder" "cpu;cli;stability" fail

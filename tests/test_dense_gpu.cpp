@@ -155,6 +155,7 @@ TEST_CASE("the dense occupancy pyramid equals the CPU's", "[gl][dense]") {
               "only touched\n", occupied, near, differing, touchedOnly);
   CHECK(occupied > 0);
   CHECK(near > occupied);
+  CHECK(touchedOnly > 0);  // the scene has such voxels, so the rule above is exercised
   CHECK(differing == 0);  // exact: bits
 }
 
